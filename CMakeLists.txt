@@ -1,0 +1,54 @@
+# Consistent_cross_fields: consistent cross fields and quad remeshing, a CGAL-style package.
+cmake_minimum_required(VERSION 3.16)
+project(Consistent_cross_fields CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CGAL_CONSISTENT_CROSS_FIELDS_WITH_CHOLMOD "Use CHOLMOD for the sparse factorizations where it is installed" ON)
+option(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_TESTS "Build the tests" ON)
+option(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_EXAMPLES "Build the examples" ON)
+option(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED)
+include(CGAL_Eigen3_support)
+find_package(spectra CONFIG REQUIRED PATHS /usr/share/spectra/cmake)
+
+# The header-only package as an interface target.
+add_library(Consistent_cross_fields INTERFACE)
+target_include_directories(Consistent_cross_fields INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(Consistent_cross_fields INTERFACE CGAL::CGAL CGAL::Eigen3_support Spectra::Spectra)
+
+if(CGAL_CONSISTENT_CROSS_FIELDS_WITH_CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CHOLMOD_LIBRARY cholmod)
+  if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+    message(STATUS "CHOLMOD found: ${CHOLMOD_LIBRARY}")
+    target_include_directories(Consistent_cross_fields INTERFACE ${CHOLMOD_INCLUDE_DIR})
+    target_link_libraries(Consistent_cross_fields INTERFACE ${CHOLMOD_LIBRARY})
+    target_compile_definitions(Consistent_cross_fields INTERFACE CGAL_CONSISTENT_CROSS_FIELDS_USE_CHOLMOD)
+  else()
+    message(STATUS "CHOLMOD not found: Eigen's SimplicialLDLT is the solver")
+  endif()
+endif()
+
+if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_TESTS)
+  enable_testing()
+endif()
+
+# The command-line program lands at the top of the build tree.
+add_subdirectory(demo/Consistent_cross_fields)
+
+if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_EXAMPLES)
+  add_subdirectory(examples/Consistent_cross_fields)
+endif()
+if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_TESTS)
+  add_subdirectory(test/Consistent_cross_fields)
+endif()
+if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark/Consistent_cross_fields)
+endif()

@@ -1,0 +1,2 @@
+add_executable(benchmark_cross_fields benchmark_cross_fields.cpp)
+target_link_libraries(benchmark_cross_fields PRIVATE Consistent_cross_fields)

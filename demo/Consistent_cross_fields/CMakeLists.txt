@@ -1,0 +1,3 @@
+add_executable(consistent_cross_fields consistent_cross_fields.cpp)
+target_link_libraries(consistent_cross_fields PRIVATE Consistent_cross_fields)
+set_target_properties(consistent_cross_fields PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

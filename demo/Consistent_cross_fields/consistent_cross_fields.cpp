@@ -1,0 +1,982 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// consistent_cross_fields: the command-line program of the package (SPEC 8), a thin layer
+// over the library. It reads one triangle mesh with a self-map (a given MAP file or a mirror
+// symmetry), designs the consistent cross field and writes the field, its singularities and
+// a JSON report.
+//
+// Every check (options, input files, map) happens before the computation, and the output
+// files are written only after the whole computation succeeded, each to a temporary file
+// in its own directory that is then renamed into place: no output file is ever partially
+// written, and a failed run leaves existing files untouched.
+
+#include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
+#include <CGAL/Consistent_cross_fields/Pointwise_map.h>
+#include <CGAL/Consistent_cross_fields/design_cross_fields.h>
+#include <CGAL/Consistent_cross_fields/quality_measures.h>
+#include <CGAL/Consistent_cross_fields/symmetry_map.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Real_timer.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace {
+
+namespace CCF = CGAL::Consistent_cross_fields;
+namespace fs = std::filesystem;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point_3;
+typedef CGAL::Surface_mesh<Point_3> Mesh;
+
+const char* const program = "consistent_cross_fields";
+
+// ---------------------------------------------------------------------------------------
+// errors
+
+/// An error that ends the run: the message goes to stderr after the common prefix.
+struct Cli_error : std::runtime_error
+{
+  int status;
+  Cli_error(const std::string& m, int s) : std::runtime_error(m), status(s) {}
+};
+
+[[noreturn]] void fail(const std::string& message) { throw Cli_error(message, 1); }
+[[noreturn]] void usage_error(const std::string& message) { throw Cli_error(message, 2); }
+
+std::string quote(const std::string& s) { return "'" + s + "'"; }
+
+/// "'file', line N: " or "'file': "
+std::string at(const std::string& file, long line = 0)
+{
+  return line > 0 ? quote(file) + ", line " + std::to_string(line) + ": " : quote(file) + ": ";
+}
+
+// ---------------------------------------------------------------------------------------
+// number parsing (whole token, no leading or trailing garbage)
+
+bool parse_double(const std::string& s, double& x)
+{
+  if(s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
+  errno = 0;
+  char* end = nullptr;
+  x = std::strtod(s.c_str(), &end);
+  if(end != s.c_str() + s.size()) return false;
+  // overflow gives +-HUGE_VAL: keep it as an infinite value, which the checks reject
+  return true;
+}
+
+bool parse_integer(const std::string& s, long long& x)
+{
+  if(s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
+  errno = 0;
+  char* end = nullptr;
+  x = std::strtoll(s.c_str(), &end, 10);
+  return end == s.c_str() + s.size() && errno == 0;
+}
+
+std::vector<std::string> split_fields(const std::string& line)
+{
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  std::string tok;
+  while(in >> tok) out.push_back(tok);
+  return out;
+}
+
+std::string format_double(double x, const char* fmt = "%.10g")
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), fmt, x);
+  return buf;
+}
+
+std::string lower(std::string s)
+{
+  for(char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------
+// options
+
+struct Options
+{
+  std::string mesh;
+  std::string symmetry; // "", "x", "y", "z", "auto"
+  std::string self_map;
+  std::string basis = "full";
+  long long basis_k = 0; // > 0 when an integer K was given
+  double alpha_c = CCF::Design_options().alpha_consistency;
+  double alpha_l = CCF::Design_options().alpha_alignment;
+  bool alpha_c_given = false;
+  int test_functions = CCF::Design_options().number_of_test_functions;
+  std::string field, singularities, stats;
+  bool quiet = false;
+};
+
+void print_help(std::ostream& out)
+{
+  const CCF::Design_options d;
+  out << "Usage: " << program << " --mesh A.off [options]\n"
+      << "\n"
+      << "Designs a cross field on the triangle mesh A that is smooth, aligned to the principal\n"
+      << "curvature directions and consistent with a self-map (a symmetry) of A.\n"
+      << "\n"
+      << "Input:\n"
+      << "  --mesh A            triangle mesh (OFF, OBJ, PLY, STL); vertices and faces keep the\n"
+      << "                      order of the file, 0-based (required)\n"
+      << "  --symmetry AXIS     self-map: reflection across the plane through the area centroid\n"
+      << "                      normal to AXIS = x, y or z, or the best such plane (auto),\n"
+      << "                      mapped back onto the surface by closest point\n"
+      << "  --self-map MAP      self-map from a file: one line per vertex of A, in order,\n"
+      << "                      either 't' (image is vertex t) or 't b0 b1 b2' (image in face t,\n"
+      << "                      barycentric weights of its vertices in the order of the file)\n"
+      << "  One of --symmetry and --self-map is required, unless --alpha-c 0 is given.\n"
+      << "\n"
+      << "Design:\n"
+      << "  --basis full|K      functional basis: 'full' (hat functions, sparse map); reduced\n"
+      << "                      bases of K eigenfunctions are not available yet (default full)\n"
+      << "  --alpha-c F         weight of consistency against smoothness, in [0, 1] (default "
+      << d.alpha_consistency << ")\n"
+      << "  --alpha-l F         weight of alignment to principal curvatures, in [0, 1] (default "
+      << d.alpha_alignment << ")\n"
+      << "  --test-functions M  number of Laplace-Beltrami test functions of the consistency\n"
+      << "                      term, M >= 1 (default " << d.number_of_test_functions << ")\n"
+      << "\n"
+      << "Output (each written only if the whole run succeeds):\n"
+      << "  --field OUT         one line per face: 'x y z', a unit vector of the cross (world)\n"
+      << "  --singularities OUT one line per singular vertex: 'vertex_index index'\n"
+      << "  --stats OUT.json    timings, energies, solver report and counts as JSON\n"
+      << "\n"
+      << "Other:\n"
+      << "  --quiet             no progress messages on stderr\n"
+      << "  --help              this message\n"
+      << "\n"
+      << "Not available yet (later versions): --mesh2 --map12 --map21 --field2\n"
+      << "  --singularities2 --quads --quads2 --edge-length --unit-length\n";
+}
+
+Options parse_options(int argc, char** argv)
+{
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for(const std::string& a : args)
+    if(a == "--help" || a == "-h") {
+      print_help(std::cout);
+      std::exit(0);
+    }
+  const std::set<std::string> with_value = {"--mesh", "--symmetry", "--self-map", "--basis",
+                                            "--alpha-c", "--alpha-l", "--test-functions",
+                                            "--field", "--singularities", "--stats"};
+  const std::set<std::string> flags = {"--quiet"};
+  const std::set<std::string> later_with_value = {"--mesh2", "--map12", "--map21", "--field2",
+                                                  "--singularities2", "--quads", "--quads2",
+                                                  "--edge-length"};
+  const std::set<std::string> later_flags = {"--unit-length"};
+
+  Options o;
+  std::set<std::string> seen;
+  for(std::size_t i = 0; i < args.size(); ++i) {
+    std::string name = args[i], value;
+    bool has_inline_value = false;
+    if(name.compare(0, 2, "--") == 0) {
+      const std::size_t eq = name.find('=');
+      if(eq != std::string::npos) {
+        value = name.substr(eq + 1);
+        name = name.substr(0, eq);
+        has_inline_value = true;
+      }
+    } else {
+      usage_error("unexpected argument " + quote(name) + " (options start with --; see --help)");
+    }
+    if(later_with_value.count(name) || later_flags.count(name))
+      usage_error(name + ": not available yet (two-shape design, quadrangulation and the "
+                  "unit-length variant come in a later version)");
+    if(flags.count(name)) {
+      if(has_inline_value) usage_error(name + " takes no value");
+      o.quiet = true;
+      continue;
+    }
+    if(!with_value.count(name)) usage_error("unknown option " + quote(name) + " (see --help)");
+    if(!has_inline_value) {
+      if(i + 1 >= args.size()) usage_error(name + ": missing value");
+      if(args[i + 1].compare(0, 2, "--") == 0)
+        usage_error(name + ": missing value (found the option " + quote(args[i + 1]) +
+                    "; write " + name + "=VALUE for a value that starts with --)");
+      value = args[++i];
+    }
+    if(!seen.insert(name).second) usage_error(name + " is given more than once");
+
+    if(name == "--mesh") o.mesh = value;
+    else if(name == "--self-map") o.self_map = value;
+    else if(name == "--field") o.field = value;
+    else if(name == "--singularities") o.singularities = value;
+    else if(name == "--stats") o.stats = value;
+    else if(name == "--symmetry") {
+      if(value != "x" && value != "y" && value != "z" && value != "auto")
+        usage_error("--symmetry: " + quote(value) + " must be x, y, z or auto");
+      o.symmetry = value;
+    } else if(name == "--basis") {
+      long long k = 0;
+      if(value == "full") o.basis = value;
+      else if(parse_integer(value, k)) {
+        if(k < 1) usage_error("--basis: K = " + value + " must be at least 1");
+        o.basis = value;
+        o.basis_k = k;
+      } else
+        usage_error("--basis: " + quote(value) + " must be 'full' or a positive integer K");
+    } else if(name == "--alpha-c" || name == "--alpha-l") {
+      double x = 0.;
+      if(!parse_double(value, x) || std::isnan(x))
+        usage_error(name + ": " + quote(value) + " is not a number (expected a value in [0, 1])");
+      if(!(x >= 0. && x <= 1.))
+        usage_error(name + ": " + value + " is outside [0, 1]");
+      if(name == "--alpha-c") {
+        o.alpha_c = x;
+        o.alpha_c_given = true;
+      } else
+        o.alpha_l = x;
+    } else if(name == "--test-functions") {
+      long long m = 0;
+      if(!parse_integer(value, m) || m < 1 || m > 1000000)
+        usage_error("--test-functions: " + quote(value) + " must be a positive integer");
+      o.test_functions = static_cast<int>(m);
+    }
+  }
+  if(o.mesh.empty()) usage_error("--mesh is required (see --help)");
+  if(!o.symmetry.empty() && !o.self_map.empty())
+    usage_error("--symmetry and --self-map exclude each other: give one self-map");
+  if(o.symmetry.empty() && o.self_map.empty() && !(o.alpha_c_given && o.alpha_c == 0.))
+    usage_error("a self-map is required: give --symmetry x|y|z|auto or --self-map MAP "
+                "(or --alpha-c 0 for an independent design without consistency)");
+  return o;
+}
+
+// ---------------------------------------------------------------------------------------
+// files
+
+/// Fails unless `path` names an existing, readable regular file.
+void check_readable(const std::string& path, const std::string& what)
+{
+  struct stat st;
+  if(::stat(path.c_str(), &st) != 0)
+    fail("cannot open " + what + " " + quote(path) + ": " + std::strerror(errno));
+  if(S_ISDIR(st.st_mode)) fail("cannot read " + what + " " + quote(path) + ": it is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if(!in) fail("cannot open " + what + " " + quote(path) + ": " + std::strerror(errno));
+  char c;
+  in.get(c);
+  if(in.bad()) fail("cannot read " + what + " " + quote(path) + ": " + std::strerror(errno));
+}
+
+std::vector<std::string> read_lines(const std::string& path, const std::string& what)
+{
+  check_readable(path, what);
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::string> lines;
+  std::string line;
+  while(std::getline(in, line)) {
+    if(!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  if(in.bad()) fail("cannot read " + what + " " + quote(path) + ": " + std::strerror(errno));
+  return lines;
+}
+
+/// An output file given by an option: checked before the computation, written to a
+/// temporary file in the same directory after it, renamed into place at the very end.
+struct Output
+{
+  std::string option, path, temporary;
+};
+
+void check_output(const Output& out, const std::vector<std::string>& inputs)
+{
+  const std::string& p = out.path;
+  if(p.empty()) usage_error(out.option + ": empty file name");
+  struct stat st;
+  if(::stat(p.c_str(), &st) == 0) {
+    if(S_ISDIR(st.st_mode)) fail(out.option + ": " + quote(p) + " is a directory");
+    if(!S_ISREG(st.st_mode)) fail(out.option + ": " + quote(p) + " exists and is not a regular file");
+    for(const std::string& in : inputs) {
+      std::error_code ec;
+      if(!in.empty() && fs::equivalent(fs::path(in), fs::path(p), ec))
+        fail(out.option + ": " + quote(p) + " is an input file of this run");
+    }
+  }
+  fs::path dir = fs::path(p).parent_path();
+  if(dir.empty()) dir = ".";
+  if(::stat(dir.c_str(), &st) != 0)
+    fail(out.option + ": cannot write " + quote(p) + ": directory " + quote(dir.string()) + ": " +
+         std::strerror(errno));
+  if(!S_ISDIR(st.st_mode))
+    fail(out.option + ": cannot write " + quote(p) + ": " + quote(dir.string()) + " is not a directory");
+  if(::access(dir.c_str(), W_OK) != 0)
+    fail(out.option + ": cannot write " + quote(p) + ": directory " + quote(dir.string()) + ": " +
+         std::strerror(errno));
+}
+
+void remove_temporaries(std::vector<Output>& outputs)
+{
+  for(Output& o : outputs)
+    if(!o.temporary.empty()) {
+      ::unlink(o.temporary.c_str());
+      o.temporary.clear();
+    }
+}
+
+/// Writes `content` to a fresh temporary file next to `out.path`.
+void write_temporary(Output& out, const std::string& content)
+{
+  const fs::path target(out.path);
+  fs::path dir = target.parent_path();
+  std::string tmpl = (dir.empty() ? std::string() : dir.string() + "/") + "." +
+                     target.filename().string() + ".tmp.XXXXXX";
+  std::vector<char> name(tmpl.begin(), tmpl.end());
+  name.push_back('\0');
+  const int fd = ::mkstemp(name.data());
+  if(fd < 0) fail(out.option + ": cannot create a temporary file next to " + quote(out.path) + ": " +
+                  std::strerror(errno));
+  out.temporary = name.data();
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
+  std::size_t done = 0;
+  while(done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if(n < 0) {
+      if(errno == EINTR) continue;
+      const std::string e = std::strerror(errno);
+      ::close(fd);
+      fail(out.option + ": cannot write " + quote(out.path) + ": " + e);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if(::close(fd) != 0) fail(out.option + ": cannot write " + quote(out.path) + ": " + std::strerror(errno));
+}
+
+// ---------------------------------------------------------------------------------------
+// mesh
+
+struct Soup
+{
+  std::vector<Point_3> points;
+  std::vector<std::vector<std::size_t> > faces;
+  std::vector<long> vertex_line, face_line; // 1-based lines in the file, when known (OFF)
+  long vertex_line_of(std::size_t v) const { return v < vertex_line.size() ? vertex_line[v] : 0; }
+  long face_line_of(std::size_t f) const { return f < face_line.size() ? face_line[f] : 0; }
+};
+
+bool read_with_cgal(const std::string& path, Soup& soup)
+{
+  soup = Soup();
+  try {
+    return CGAL::IO::read_polygon_soup(path, soup.points, soup.faces,
+                                       CGAL::parameters::verbose(false));
+  } catch(const std::exception&) {
+    return false;
+  }
+}
+
+/// ASCII OFF, read line by line so that every error names its line. A binary OFF goes to
+/// CGAL's reader.
+void read_off(const std::string& path, Soup& soup)
+{
+  const std::vector<std::string> raw = read_lines(path, "mesh file");
+  // lines without comments, as token lists
+  std::vector<std::vector<std::string> > tokens(raw.size());
+  for(std::size_t i = 0; i < raw.size(); ++i) {
+    std::string l = raw[i];
+    const std::size_t hash = l.find('#');
+    if(hash != std::string::npos) l.erase(hash);
+    tokens[i] = split_fields(l);
+  }
+  std::size_t line = 0; // index of the next line to look at
+  auto next_nonblank = [&]() {
+    while(line < tokens.size() && tokens[line].empty()) ++line;
+    return line < tokens.size();
+  };
+  if(!next_nonblank()) fail(at(path) + "the file is empty");
+  std::vector<std::string> head = tokens[line];
+  long head_line = long(line) + 1;
+  std::size_t first_count = 0;
+  const std::string& h = head[0];
+  double dummy;
+  if(h.size() >= 3 && h.compare(h.size() - 3, 3, "OFF") == 0) {
+    const std::string prefix = h.substr(0, h.size() - 3);
+    if(prefix.find('4') != std::string::npos || prefix.find('n') != std::string::npos)
+      fail(at(path, head_line) + "header " + quote(h) + ": only 3D OFF meshes are supported");
+    for(char c : prefix)
+      if(c != 'S' && c != 'T' && c != 'C' && c != 'N')
+        fail(at(path, head_line) + "unknown OFF header " + quote(h));
+    if(head.size() > 1 && head[1] == "BINARY") {
+      if(!read_with_cgal(path, soup)) fail(at(path) + "cannot read the binary OFF file");
+      return;
+    }
+    first_count = 1;
+  } else if(!parse_double(h, dummy)) {
+    fail(at(path, head_line) + "not an OFF file (expected the header 'OFF', found " + quote(h) + ")");
+  }
+  // the counts: on the header line or on the next non-blank line
+  std::vector<std::string> counts(head.begin() + first_count, head.end());
+  long counts_line = head_line;
+  ++line;
+  if(counts.empty()) {
+    if(!next_nonblank()) fail(at(path) + "the file ends before the counts 'vertices faces edges'");
+    counts = tokens[line];
+    counts_line = long(line) + 1;
+    ++line;
+  }
+  long long nv = -1, nf = -1;
+  if(counts.size() < 2 || !parse_integer(counts[0], nv) || !parse_integer(counts[1], nf) || nv < 0 ||
+     nf < 0)
+    fail(at(path, counts_line) + "expected the counts 'vertices faces edges' (non-negative integers)");
+  if(nv > 100000000 || nf > 100000000) fail(at(path, counts_line) + "implausibly large counts");
+
+  soup.points.reserve(std::size_t(nv));
+  soup.vertex_line.reserve(std::size_t(nv));
+  for(long long v = 0; v < nv; ++v) {
+    if(!next_nonblank())
+      fail(at(path) + "the file ends after " + std::to_string(v) + " of the " + std::to_string(nv) +
+           " vertices announced on line " + std::to_string(counts_line));
+    const std::vector<std::string>& t = tokens[line];
+    const long l = long(line) + 1;
+    if(t.size() < 3)
+      fail(at(path, l) + "vertex " + std::to_string(v) + ": expected 3 coordinates, found " +
+           std::to_string(t.size()));
+    double x[3];
+    for(int i = 0; i < 3; ++i)
+      if(!parse_double(t[i], x[i]))
+        fail(at(path, l) + "vertex " + std::to_string(v) + ": coordinate " + quote(t[i]) +
+             " is not a number");
+    soup.points.emplace_back(x[0], x[1], x[2]);
+    soup.vertex_line.push_back(l);
+    ++line;
+  }
+  soup.faces.reserve(std::size_t(nf));
+  soup.face_line.reserve(std::size_t(nf));
+  for(long long f = 0; f < nf; ++f) {
+    if(!next_nonblank())
+      fail(at(path) + "the file ends after " + std::to_string(f) + " of the " + std::to_string(nf) +
+           " faces announced on line " + std::to_string(counts_line));
+    const std::vector<std::string>& t = tokens[line];
+    const long l = long(line) + 1;
+    long long n = 0;
+    if(!parse_integer(t[0], n) || n < 0)
+      fail(at(path, l) + "face " + std::to_string(f) + ": the vertex count " + quote(t[0]) +
+           " is not a non-negative integer");
+    if(static_cast<long long>(t.size()) < n + 1)
+      fail(at(path, l) + "face " + std::to_string(f) + ": expected " + std::to_string(n) +
+           " vertex indices, found " + std::to_string(t.size() - 1));
+    std::vector<std::size_t> face;
+    for(long long i = 1; i <= n; ++i) {
+      long long id = 0;
+      if(!parse_integer(t[i], id))
+        fail(at(path, l) + "face " + std::to_string(f) + ": vertex index " + quote(t[i]) +
+             " is not an integer");
+      if(id < 0 || id >= nv)
+        fail(at(path, l) + "face " + std::to_string(f) + ": vertex index " + t[i] +
+             " is out of range (the mesh has " + std::to_string(nv) + " vertices)");
+      face.push_back(std::size_t(id));
+    }
+    soup.faces.push_back(face);
+    soup.face_line.push_back(l);
+    ++line;
+  }
+}
+
+std::string line_note(long l) { return l > 0 ? " (line " + std::to_string(l) + ")" : ""; }
+
+/// Rejects what the package cannot use as it is, saying why. Nothing is repaired.
+void validate_soup(const std::string& path, const Soup& s)
+{
+  const std::size_t nv = s.points.size(), nf = s.faces.size();
+  if(nv == 0 && nf == 0) fail(at(path) + "the mesh is empty");
+  if(nv == 0) fail(at(path) + "the mesh has no vertices");
+  if(nf == 0) fail(at(path) + "the mesh has no faces");
+  for(std::size_t v = 0; v < nv; ++v) {
+    const Point_3& p = s.points[v];
+    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      fail(at(path, s.vertex_line_of(v)) + "vertex " + std::to_string(v) +
+           " has a non-finite coordinate (" + format_double(p.x(), "%g") + " " +
+           format_double(p.y(), "%g") + " " + format_double(p.z(), "%g") + ")");
+  }
+  for(std::size_t f = 0; f < nf; ++f) {
+    const std::vector<std::size_t>& t = s.faces[f];
+    const std::string where = at(path, s.face_line_of(f)) + "face " + std::to_string(f);
+    for(std::size_t v : t)
+      if(v >= nv)
+        fail(where + " refers to vertex " + std::to_string(v) + ", but the mesh has " +
+             std::to_string(nv) + " vertices");
+    if(t.size() != 3)
+      fail(where + " has " + std::to_string(t.size()) +
+           " vertices: only triangle meshes are supported");
+    if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+      fail(where + " uses a vertex twice (" + std::to_string(t[0]) + " " + std::to_string(t[1]) +
+           " " + std::to_string(t[2]) + ")");
+  }
+  std::vector<char> used(nv, 0);
+  for(const auto& t : s.faces)
+    for(std::size_t v : t) used[v] = 1;
+  for(std::size_t v = 0; v < nv; ++v)
+    if(!used[v])
+      fail(at(path, s.vertex_line_of(v)) + "vertex " + std::to_string(v) +
+           " is not used by any face (isolated vertices are not supported)");
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(s.faces)) {
+    // name the first offending edge if there is one
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t> > edges;
+    for(std::size_t f = 0; f < nf; ++f)
+      for(int i = 0; i < 3; ++i) {
+        const std::size_t a = s.faces[f][i], b = s.faces[f][(i + 1) % 3];
+        edges[std::make_pair((std::min)(a, b), (std::max)(a, b))].push_back(f);
+      }
+    std::string detail;
+    for(const auto& e : edges) {
+      if(e.second.size() > 2) {
+        detail = ": edge (" + std::to_string(e.first.first) + ", " + std::to_string(e.first.second) +
+                 ") has " + std::to_string(e.second.size()) + " incident faces (" +
+                 std::to_string(e.second[0]) + ", " + std::to_string(e.second[1]) + ", " +
+                 std::to_string(e.second[2]) + (e.second.size() > 3 ? ", ..." : "") + ")";
+        break;
+      }
+    }
+    if(detail.empty()) {
+      std::map<std::pair<std::size_t, std::size_t>, std::size_t> oriented;
+      for(std::size_t f = 0; f < nf && detail.empty(); ++f)
+        for(int i = 0; i < 3; ++i) {
+          const std::size_t a = s.faces[f][i], b = s.faces[f][(i + 1) % 3];
+          auto r = oriented.emplace(std::make_pair(a, b), f);
+          if(!r.second) {
+            detail = ": faces " + std::to_string(r.first->second) + " and " + std::to_string(f) +
+                     " traverse edge (" + std::to_string(a) + ", " + std::to_string(b) +
+                     ") in the same direction (inconsistent orientation)";
+            break;
+          }
+        }
+    }
+    if(detail.empty()) {
+      // a vertex whose incident faces form several fans (joined through the vertex only)
+      std::vector<std::vector<std::size_t> > incident(nv);
+      for(std::size_t f = 0; f < nf; ++f)
+        for(std::size_t v : s.faces[f]) incident[v].push_back(f);
+      for(std::size_t v = 0; v < nv && detail.empty(); ++v) {
+        const std::vector<std::size_t>& fs = incident[v];
+        std::vector<std::size_t> parent(fs.size());
+        for(std::size_t i = 0; i < fs.size(); ++i) parent[i] = i;
+        auto find = [&](std::size_t x) {
+          while(parent[x] != x) x = parent[x] = parent[parent[x]];
+          return x;
+        };
+        std::map<std::size_t, std::size_t> by_neighbor; // other end of an edge at v -> face
+        for(std::size_t i = 0; i < fs.size(); ++i)
+          for(std::size_t w : s.faces[fs[i]]) {
+            if(w == v) continue;
+            auto r = by_neighbor.emplace(w, i);
+            if(!r.second) parent[find(i)] = find(r.first->second);
+          }
+        std::set<std::size_t> fans;
+        for(std::size_t i = 0; i < fs.size(); ++i) fans.insert(find(i));
+        if(fans.size() > 1)
+          detail = ": the faces around vertex " + std::to_string(v) + " form " +
+                   std::to_string(fans.size()) + " separate fans (a non-manifold vertex)";
+      }
+    }
+    if(detail.empty()) detail = ": a vertex whose incident faces do not form a single fan";
+    fail(at(path) + "the mesh is non-manifold or non-orientable" + detail);
+  }
+}
+
+/// Builds the Surface_mesh and checks that it keeps the order of the file.
+void build_mesh(const std::string& path, const Soup& s, Mesh& mesh)
+{
+  mesh.clear();
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(s.points, s.faces, mesh);
+  auto internal_error = [&](const std::string& what) {
+    fail(at(path) + "internal error: the surface mesh does not keep the order of the file (" + what +
+         ")");
+  };
+  if(mesh.number_of_vertices() != s.points.size() || mesh.number_of_faces() != s.faces.size())
+    internal_error("different numbers of vertices or faces");
+  for(Mesh::Vertex_index v : mesh.vertices()) {
+    const std::size_t i = std::size_t(v);
+    if(i >= s.points.size() || mesh.point(v) != s.points[i]) internal_error("vertex " + std::to_string(i));
+  }
+  for(Mesh::Face_index f : mesh.faces()) {
+    const std::size_t j = std::size_t(f);
+    if(j >= s.faces.size()) internal_error("face " + std::to_string(j));
+    std::size_t k = 0;
+    for(Mesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+      if(k >= 3 || std::size_t(v) != s.faces[j][k]) internal_error("face " + std::to_string(j));
+      ++k;
+    }
+    if(k != 3) internal_error("face " + std::to_string(j));
+  }
+}
+
+void read_mesh(const std::string& path, Mesh& mesh, Soup& soup)
+{
+  check_readable(path, "mesh file");
+  const std::string ext = lower(fs::path(path).extension().string());
+  if(ext == ".off") read_off(path, soup);
+  else if(ext == ".obj" || ext == ".ply" || ext == ".stl") {
+    if(!read_with_cgal(path, soup))
+      fail(at(path) + "cannot read the " + ext.substr(1) + " file (CGAL's reader failed: malformed "
+           "content, or a coordinate that is not a number)");
+  } else
+    fail(at(path) + "unsupported mesh format " + quote(ext.empty() ? std::string("(no extension)") : ext) +
+         " (use .off, .obj, .ply or .stl)");
+  validate_soup(path, soup);
+  build_mesh(path, soup, mesh);
+}
+
+int boundary_loops(const Mesh& mesh)
+{
+  std::vector<char> seen(mesh.number_of_halfedges(), 0);
+  int loops = 0;
+  for(Mesh::Halfedge_index h : mesh.halfedges()) {
+    if(!mesh.is_border(h) || seen[std::size_t(h)]) continue;
+    ++loops;
+    Mesh::Halfedge_index g = h;
+    do {
+      seen[std::size_t(g)] = 1;
+      g = mesh.next(g);
+    } while(g != h && !seen[std::size_t(g)]);
+  }
+  return loops;
+}
+
+// ---------------------------------------------------------------------------------------
+// map files
+
+CCF::Pointwise_map read_map(const std::string& path, const std::string& mesh_path, const Soup& soup)
+{
+  std::vector<std::string> lines = read_lines(path, "map file");
+  while(!lines.empty() && split_fields(lines.back()).empty()) lines.pop_back();
+  const std::size_t nv = soup.points.size(), nf = soup.faces.size();
+  if(lines.size() != nv)
+    fail(at(path) + "expected " + std::to_string(nv) + " lines (one per vertex of " + quote(mesh_path) +
+         "), found " + std::to_string(lines.size()));
+  CCF::Pointwise_map phi;
+  phi.number_of_target_vertices = static_cast<int>(nv);
+  phi.images.resize(nv);
+  for(std::size_t i = 0; i < nv; ++i) {
+    const std::string where = at(path, long(i) + 1);
+    const std::vector<std::string> t = split_fields(lines[i]);
+    if(t.size() != 1 && t.size() != 4)
+      fail(where + std::to_string(t.size()) + " fields, expected 1 ('t': a vertex) or 4 "
+           "('t b0 b1 b2': a face and barycentric weights)");
+    long long id = 0;
+    double x = 0.;
+    if(!parse_integer(t[0], id)) {
+      if(parse_double(t[0], x)) fail(where + "the index " + quote(t[0]) + " is not an integer");
+      fail(where + "the index " + quote(t[0]) + " is not a number");
+    }
+    if(t.size() == 1) {
+      if(id < 0 || id >= static_cast<long long>(nv))
+        fail(where + "vertex index " + t[0] + " is out of range (the mesh " + quote(mesh_path) + " has " +
+             std::to_string(nv) + " vertices, 0.." + std::to_string(nv - 1) + ")");
+      phi.images[i] = CCF::Surface_point::at_vertex(static_cast<int>(id));
+      continue;
+    }
+    if(id < 0 || id >= static_cast<long long>(nf))
+      fail(where + "face index " + t[0] + " is out of range (the mesh " + quote(mesh_path) + " has " +
+           std::to_string(nf) + " faces, 0.." + std::to_string(nf - 1) + ")");
+    CCF::Surface_point p;
+    double sum = 0.;
+    for(int k = 0; k < 3; ++k) {
+      double b = 0.;
+      if(!parse_double(t[k + 1], b))
+        fail(where + "weight b" + std::to_string(k) + " = " + quote(t[k + 1]) + " is not a number");
+      if(std::isnan(b)) fail(where + "weight b" + std::to_string(k) + " is NaN");
+      if(!std::isfinite(b)) fail(where + "weight b" + std::to_string(k) + " is not finite");
+      if(b < -1e-6) fail(where + "weight b" + std::to_string(k) + " = " + t[k + 1] + " is negative");
+      p.vertices[k] = static_cast<int>(soup.faces[std::size_t(id)][k]);
+      p.weights[k] = b;
+      sum += b;
+    }
+    if(!(std::abs(sum - 1.) <= 1e-6))
+      fail(where + "the weights sum to " + format_double(sum, "%.9g") + ", not 1 (tolerance 1e-6)");
+    phi.images[i] = p;
+  }
+  return phi;
+}
+
+// ---------------------------------------------------------------------------------------
+// JSON
+
+std::string json_string(const std::string& s)
+{
+  std::string out = "\"";
+  for(unsigned char c : s) {
+    switch(c) {
+    case '"': out += "\\\""; break;
+    case '\\': out += "\\\\"; break;
+    case '\b': out += "\\b"; break;
+    case '\f': out += "\\f"; break;
+    case '\n': out += "\\n"; break;
+    case '\r': out += "\\r"; break;
+    case '\t': out += "\\t"; break;
+    default:
+      if(c < 0x20) {
+        char buf[8];
+        std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+        out += buf;
+      } else
+        out += char(c);
+    }
+  }
+  return out + "\"";
+}
+
+std::string json_number(double x, const char* fmt = "%.10g")
+{
+  return std::isfinite(x) ? format_double(x, fmt) : "null";
+}
+
+std::string json_vector(const Eigen::Vector3d& v)
+{
+  return "[" + json_number(v.x()) + ", " + json_number(v.y()) + ", " + json_number(v.z()) + "]";
+}
+
+// ---------------------------------------------------------------------------------------
+
+class Progress
+{
+public:
+  explicit Progress(bool quiet) : m_quiet(quiet) { m_total.start(); }
+  void say(const std::string& what)
+  {
+    if(m_quiet) return;
+    std::fprintf(stderr, "[%6.2f s] %s ...\n", m_total.time(), what.c_str());
+    std::fflush(stderr);
+  }
+  double total() const { return m_total.time(); }
+
+private:
+  bool m_quiet;
+  CGAL::Real_timer m_total;
+};
+
+int run(int argc, char** argv, std::vector<Output>& outputs)
+{
+  const Options o = parse_options(argc, argv);
+  Progress progress(o.quiet);
+  std::vector<std::pair<std::string, double> > stages;
+  CGAL::Real_timer stage;
+
+  // outputs: checked before anything is computed
+  if(!o.field.empty()) outputs.push_back({"--field", o.field, ""});
+  if(!o.singularities.empty()) outputs.push_back({"--singularities", o.singularities, ""});
+  if(!o.stats.empty()) outputs.push_back({"--stats", o.stats, ""});
+  for(std::size_t i = 0; i < outputs.size(); ++i) {
+    check_output(outputs[i], {o.mesh, o.self_map});
+    for(std::size_t j = 0; j < i; ++j) {
+      std::error_code ec;
+      if(outputs[i].path == outputs[j].path ||
+         fs::equivalent(fs::path(outputs[i].path), fs::path(outputs[j].path), ec))
+        usage_error(outputs[j].option + " and " + outputs[i].option + " name the same file " +
+                    quote(outputs[i].path));
+    }
+  }
+
+  // the mesh
+  progress.say("reading mesh " + o.mesh);
+  stage.start();
+  Mesh mesh;
+  Soup soup;
+  read_mesh(o.mesh, mesh, soup);
+  const long long nv = static_cast<long long>(mesh.number_of_vertices());
+  const long long nf = static_cast<long long>(mesh.number_of_faces());
+  if(o.basis_k > 0) {
+    if(o.basis_k > nv - 1)
+      usage_error("--basis " + o.basis + ": K is too large: the mesh " + quote(o.mesh) + " has " +
+                  std::to_string(nv) + " vertices, so K must be at most " + std::to_string(nv - 1));
+    usage_error("--basis " + o.basis + ": reduced bases are not available in this build yet "
+                "(use --basis full)");
+  }
+  stages.emplace_back("read mesh", stage.time());
+  stage.reset();
+
+  // the self-map
+  CCF::Pointwise_map self_map;
+  CCF::Reflection_plane plane;
+  double mirror_distance = 0.;
+  std::string map_description = "none";
+  if(!o.self_map.empty()) {
+    progress.say("reading map " + o.self_map);
+    self_map = read_map(o.self_map, o.mesh, soup);
+    map_description = "self-map " + o.self_map;
+  } else if(!o.symmetry.empty()) {
+    progress.say("computing the symmetry map (" + o.symmetry + ")");
+    if(o.symmetry == "auto") plane = CCF::best_reflection_plane(mesh);
+    else plane = CCF::axis_reflection_plane(mesh, o.symmetry == "x" ? 0 : o.symmetry == "y" ? 1 : 2);
+    self_map = CCF::reflection_symmetry_map(mesh, plane, CGAL::parameters::default_values(), &mirror_distance);
+    map_description = "symmetry " + o.symmetry;
+  }
+  stages.emplace_back("map", stage.time());
+  stage.reset();
+
+  // the design
+  progress.say("preparing the shape (frames, connection, curvatures)");
+  const CCF::Cross_field_shape shape(mesh);
+  stages.emplace_back("shape", stage.time());
+  stage.reset();
+
+  CCF::Design_options options;
+  options.alpha_consistency = o.alpha_c;
+  options.alpha_alignment = o.alpha_l;
+  options.number_of_test_functions = o.test_functions;
+  options.progress = [&](const std::string& s, double) { progress.say(s); };
+  CCF::Design_report report;
+  const CCF::Cross_field field = CCF::design_symmetric_cross_field(shape, self_map, options, report);
+  for(const auto& s : report.stage_seconds) stages.push_back(s);
+  stage.reset();
+
+  CCF::Angle_error_summary symmetry_error;
+  if(!o.symmetry.empty()) {
+    progress.say("measuring the symmetry angle error");
+    symmetry_error = CCF::symmetry_angle_error(shape, field.crosses, plane);
+    stages.emplace_back("symmetry error", stage.time());
+    stage.reset();
+  }
+
+  int positive = 0, negative = 0;
+  long long index_sum_quarters = 0;
+  for(int i : field.indices) {
+    positive += (i > 0);
+    negative += (i < 0);
+    index_sum_quarters += i;
+  }
+
+  // the outputs: all to temporary files first
+  progress.say("writing");
+  for(Output& out : outputs) {
+    if(out.option == "--field") {
+      std::string s;
+      s.reserve(std::size_t(nf) * 40);
+      for(int f = 0; f < shape.number_of_faces(); ++f) {
+        Eigen::Vector3d d = shape.frames().to_vector(f, field.crosses[f]);
+        if(d.norm() > 0.) d.normalize();
+        char buf[128];
+        std::snprintf(buf, sizeof(buf), "%.9g %.9g %.9g\n", d.x(), d.y(), d.z());
+        s += buf;
+      }
+      write_temporary(out, s);
+    } else if(out.option == "--singularities") {
+      std::string s;
+      for(std::size_t v = 0; v < field.indices.size(); ++v)
+        if(field.indices[v] != 0) {
+          char buf[64];
+          std::snprintf(buf, sizeof(buf), "%zu %g\n", v, field.indices[v] / 4.);
+          s += buf;
+        }
+      write_temporary(out, s);
+    }
+  }
+  for(Output& out : outputs) {
+    if(out.option != "--stats") continue;
+    stages.emplace_back("write", stage.time());
+    std::ostringstream j;
+    j << "{\n";
+    j << "  \"mesh\": " << json_string(o.mesh) << ",\n";
+    j << "  \"vertices\": " << nv << ",\n";
+    j << "  \"faces\": " << nf << ",\n";
+    j << "  \"euler_characteristic\": "
+      << (nv - static_cast<long long>(mesh.number_of_edges()) + nf) << ",\n";
+    j << "  \"boundary_loops\": " << boundary_loops(mesh) << ",\n";
+    j << "  \"alpha_c\": " << json_number(o.alpha_c) << ",\n";
+    j << "  \"alpha_l\": " << json_number(o.alpha_l) << ",\n";
+    j << "  \"basis\": " << json_string(o.basis) << ",\n";
+    j << "  \"test_functions\": " << o.test_functions << ",\n";
+    j << "  \"test_functions_used\": " << report.number_of_test_functions << ",\n";
+    j << "  \"map\": " << json_string(map_description) << ",\n";
+    if(!o.symmetry.empty())
+      j << "  \"symmetry_plane\": {\"point\": " << json_vector(plane.point)
+        << ", \"normal\": " << json_vector(plane.normal)
+        << ", \"mean_mirror_distance\": " << json_number(mirror_distance) << "},\n";
+    j << "  \"stages\": {";
+    for(std::size_t i = 0; i < stages.size(); ++i)
+      j << (i ? ", " : "") << json_string(stages[i].first) << ": " << json_number(stages[i].second, "%.6g");
+    j << "},\n";
+    j << "  \"total_seconds\": " << json_number(progress.total(), "%.6g") << ",\n";
+    j << "  \"energies\": {\"smoothness\": " << json_number(report.smoothness_energy)
+      << ", \"alignment\": " << json_number(report.alignment_energy)
+      << ", \"consistency\": " << json_number(report.consistency_energy)
+      << ", \"unit_smoothness\": " << json_number(report.unit_smoothness_energy)
+      << ", \"unit_consistency\": " << json_number(report.unit_consistency_energy) << "},\n";
+    j << "  \"solver\": {\"residual\": " << json_number(report.solve.residual)
+      << ", \"blocks\": " << report.solve.blocks
+      << ", \"homogeneous_blocks\": " << report.solve.homogeneous_blocks
+      << ", \"smallest_eigenvalue\": "
+      << (report.solve.homogeneous_blocks > 0 ? json_number(report.solve.smallest_eigenvalue) : "null")
+      << "},\n";
+    j << "  \"singularities\": {\"count\": " << (positive + negative)
+      << ", \"index_sum\": " << json_number(index_sum_quarters / 4.) << ", \"positive\": " << positive
+      << ", \"negative\": " << negative << "}";
+    if(!o.symmetry.empty())
+      j << ",\n  \"symmetry_angle_error\": {\"median_deg\": " << json_number(symmetry_error.median)
+        << ", \"mean_deg\": " << json_number(symmetry_error.mean)
+        << ", \"area_above_10deg\": " << json_number(symmetry_error.area_above_10) << "}";
+    j << "\n}\n";
+    write_temporary(out, j.str());
+  }
+  // every output is complete: move them into place
+  for(Output& out : outputs) {
+    if(std::rename(out.temporary.c_str(), out.path.c_str()) != 0)
+      fail(out.option + ": cannot write " + quote(out.path) + ": " + std::strerror(errno));
+    out.temporary.clear();
+  }
+  if(!o.quiet)
+    std::fprintf(stderr, "[%6.2f s] done: %lld vertices, %lld faces, %d singularities\n", progress.total(),
+                 nv, nf, positive + negative);
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<Output> outputs;
+  int status = 0;
+  try {
+    status = run(argc, argv, outputs);
+  } catch(const Cli_error& e) {
+    std::cerr << program << ": error: " << e.what() << std::endl;
+    status = e.status;
+  } catch(const std::bad_alloc&) {
+    std::cerr << program << ": error: out of memory" << std::endl;
+    status = 1;
+  } catch(const std::exception& e) {
+    std::cerr << program << ": error: " << e.what() << std::endl;
+    status = 1;
+  } catch(...) {
+    std::cerr << program << ": error: unknown exception" << std::endl;
+    status = 1;
+  }
+  remove_temporaries(outputs);
+  return status;
+}

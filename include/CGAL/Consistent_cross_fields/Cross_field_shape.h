@@ -1,0 +1,139 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_CROSS_FIELD_SHAPE_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_CROSS_FIELD_SHAPE_H
+
+#include <CGAL/Consistent_cross_fields/Laplace_beltrami_basis.h>
+#include <CGAL/Consistent_cross_fields/energy_terms.h>
+#include <CGAL/Consistent_cross_fields/internal/named_parameters.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+
+#include <memory>
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// Everything the design needs of one mesh, computed once: the mesh as plain arrays scaled
+/// to unit area, the face frames, the connection and smoothness Hessian, the alignment term,
+/// the face-to-vertex interpolation and the vertex mass; the Laplace-Beltrami eigenpairs on
+/// demand. Frames, curvatures and energies are all measured on the mesh scaled to unit
+/// area, so every threshold and weight means the same on every input (SPEC 2).
+class Cross_field_shape
+{
+public:
+  /// \tparam TriangleMesh a model of `FaceListGraph`, triangles only
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{vertex_point_map} \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_index_map} \cgalParamNEnd
+  ///   \cgalParamNBegin{face_index_map} \cgalParamNEnd
+  ///   \cgalParamNBegin{face_reference_direction_map} first frame axes (default: first edges) \cgalParamNEnd
+  ///   \cgalParamNBegin{face_alignment_direction_map} alignment directions (default: principal curvature) \cgalParamNEnd
+  ///   \cgalParamNBegin{face_alignment_weight_map} alignment weights (default: \f$|k_1-k_2|^2\f$) \cgalParamNEnd
+  ///   \cgalParamNBegin{curvature_weight_threshold} default 0.1 \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  /// Throws `std::invalid_argument` on a mesh the package cannot use (not triangles,
+  /// non-manifold edges, zero area).
+  template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+  explicit Cross_field_shape(const TriangleMesh& tm,
+                             const NamedParameters& np = CGAL::parameters::default_values())
+      : m_mesh(internal::make_triangle_mesh_arrays(tm, np))
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    using CGAL::parameters::is_default_parameter;
+    namespace np_ = Consistent_cross_fields::internal_np;
+    auto fim = CGAL::get_initialized_face_index_map(tm, np);
+    const int nf = m_mesh.number_of_faces();
+
+    auto ref_map = get_parameter(np, np_::face_reference_direction_map);
+    if constexpr(!is_default_parameter<NamedParameters, np_::face_reference_direction_map_t>::value) {
+      std::vector<Eigen::Vector3d> ref(nf);
+      for(auto f : faces(tm)) ref[get(fim, f)] = to_eigen(get(ref_map, f));
+      m_frames = Face_frames(m_mesh, ref);
+    } else {
+      m_frames = Face_frames(m_mesh);
+    }
+    m_transports = power_connection(m_mesh, m_frames);
+    m_smoothness = Consistent_cross_fields::smoothness_hessian(m_transports, nf);
+    m_interpolation = face_to_vertex_interpolation(m_mesh, m_frames);
+    m_mass = lumped_vertex_mass(m_mesh);
+
+    const double threshold = choose_parameter(get_parameter(np, np_::curvature_weight_threshold), 0.1);
+    m_curvatures = principal_curvatures(m_mesh, m_frames);
+    std::vector<Complex> dirs(nf);
+    std::vector<double> weights(nf);
+    for(int f = 0; f < nf; ++f) {
+      dirs[f] = m_curvatures[f].direction;
+      const double k = m_curvatures[f].k1 - m_curvatures[f].k2;
+      weights[f] = k * k < threshold ? 0. : k * k;
+    }
+    if constexpr(!is_default_parameter<NamedParameters, np_::face_alignment_direction_map_t>::value) {
+      auto dmap = get_parameter(np, np_::face_alignment_direction_map);
+      for(auto f : faces(tm)) {
+        const int i = static_cast<int>(get(fim, f));
+        dirs[i] = m_frames.to_complex(i, to_eigen(get(dmap, f)));
+      }
+    }
+    if constexpr(!is_default_parameter<NamedParameters, np_::face_alignment_weight_map_t>::value) {
+      auto wmap = get_parameter(np, np_::face_alignment_weight_map);
+      for(auto f : faces(tm)) weights[get(fim, f)] = CGAL::to_double(get(wmap, f));
+    }
+    m_alignment = alignment_term(m_frames, dirs, weights);
+  }
+
+  const internal::Triangle_mesh_arrays& mesh() const { return m_mesh; }
+  const Face_frames& frames() const { return m_frames; }
+  const std::vector<Edge_transport>& transports() const { return m_transports; }
+  /// \f$ H_s \f$
+  const Sparse_matrix& smoothness_hessian() const { return m_smoothness; }
+  const Alignment_term& alignment() const { return m_alignment; }
+  const std::vector<Face_curvature>& curvatures() const { return m_curvatures; }
+  /// \f$ I_V^F \f$
+  const Sparse_matrix& interpolation() const { return m_interpolation; }
+  const Eigen::VectorXd& vertex_mass() const { return m_mass; }
+  int number_of_faces() const { return m_mesh.number_of_faces(); }
+  int number_of_vertices() const { return m_mesh.number_of_vertices(); }
+
+  /// face areas twice (one per unknown), the mass \f$ G_F \f$ of power fields
+  Eigen::VectorXd unknown_areas() const
+  {
+    Eigen::VectorXd a(2 * number_of_faces());
+    for(int f = 0; f < number_of_faces(); ++f) a(2 * f) = a(2 * f + 1) = m_frames.area(f);
+    return a;
+  }
+
+  /// The first k Laplace-Beltrami eigenpairs, computed at the first call that asks for at
+  /// least k of them.
+  const Laplace_beltrami_basis& laplace_beltrami_basis(int k) const
+  {
+    if(!m_basis || m_basis->size() < k) m_basis = std::make_shared<Laplace_beltrami_basis>(m_mesh, k);
+    return *m_basis;
+  }
+
+private:
+  template <class V>
+  static Eigen::Vector3d to_eigen(const V& v)
+  {
+    return Eigen::Vector3d(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
+  }
+
+  internal::Triangle_mesh_arrays m_mesh;
+  Face_frames m_frames;
+  std::vector<Edge_transport> m_transports;
+  Sparse_matrix m_smoothness;
+  Alignment_term m_alignment;
+  std::vector<Face_curvature> m_curvatures;
+  Sparse_matrix m_interpolation;
+  Eigen::VectorXd m_mass;
+  mutable std::shared_ptr<Laplace_beltrami_basis> m_basis;
+};
+
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,56 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_POINTWISE_MAP_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_POINTWISE_MAP_H
+
+#include <CGAL/Consistent_cross_fields/Sparse_solver_traits.h>
+
+#include <array>
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// A point of a target surface, as a convex combination of (at most three) target vertices:
+/// a vertex (weights 1, 0, 0) or a point in a face (its barycentric coordinates).
+struct Surface_point
+{
+  std::array<int, 3> vertices = {{0, 0, 0}};
+  std::array<double, 3> weights = {{1., 0., 0.}};
+
+  static Surface_point at_vertex(int v) { return Surface_point{{{v, v, v}}, {{1., 0., 0.}}}; }
+};
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// A pointwise map \f$ \phi : M_{source} \to M_{target} \f$ given at the source vertices:
+/// `images[v]` is \f$ \phi(v) \f$. A self-map (symmetry) has the same mesh on both sides.
+struct Pointwise_map
+{
+  std::vector<Surface_point> images;
+  int number_of_target_vertices = 0;
+};
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The functional map of \f$ \phi \f$ in the full (hat) basis: the pull-back
+/// \f$ f \mapsto f \circ \phi \f$, a sparse \f$ |V_{source}| \times |V_{target}| \f$ matrix
+/// with the barycentric weights of the images (SPEC 3). For \f$ \phi_{21} : M_2 \to M_1 \f$
+/// it is \f$ C_{12} \f$, which takes functions on \f$ M_1 \f$ to functions on \f$ M_2 \f$.
+inline Sparse_matrix pull_back_matrix(const Pointwise_map& phi)
+{
+  std::vector<Eigen::Triplet<double> > t;
+  t.reserve(3 * phi.images.size());
+  for(std::size_t v = 0; v < phi.images.size(); ++v)
+    for(int i = 0; i < 3; ++i)
+      if(phi.images[v].weights[i] != 0.)
+        t.emplace_back(int(v), phi.images[v].vertices[i], phi.images[v].weights[i]);
+  Sparse_matrix C(int(phi.images.size()), phi.number_of_target_vertices);
+  C.setFromTriplets(t.begin(), t.end());
+  return C;
+}
+
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,155 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_CONSISTENCY_TERM_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_CONSISTENCY_TERM_H
+
+#include <CGAL/Consistent_cross_fields/energy_terms.h>
+
+#include <Eigen/Core>
+#include <Eigen/Sparse>
+
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// What the consistency term needs to know of one shape: its arrays, frames, face-to-vertex
+/// interpolation and lumped vertex mass.
+struct Consistency_shape
+{
+  const internal::Triangle_mesh_arrays* mesh;
+  const Face_frames* frames;
+  const Sparse_matrix* interpolation; ///< \f$ I_V^F \f$
+  const Eigen::VectorXd* mass;        ///< lumped vertex mass
+  int offset;                         ///< index of this shape's first unknown in y
+};
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// One consistency term in the full (hat) basis, from a source shape s to a target shape t
+/// (the same shape for a symmetry):
+/// \f[ E = \frac{\nu}{2} \sum_i \| C \tilde D_s(f_i)\, y_s - \tilde D_t(C f_i)\, y_t \|^2_{M_t} \f]
+/// with C the pull-back matrix taking functions on s to functions on t, \f$ f_i \f$ the test
+/// functions on s with weights \f$ c_i \f$ (applied to the power gradients), and
+/// \f$ \nu = \sigma/\sum_i c_i^2 \|\nabla f_i\|^2 \f$: the term is of order \f$ \sigma \f$
+/// for a unit field whatever the number and the weights of the test functions. The design
+/// takes for the strength \f$ \sigma \f$ the largest eigenvalue of the test functions:
+/// inconsistency is then penalized like a field varying at the frequency of the test
+/// functions is by the smoothness energy, on every shape and at every sampling.
+///
+/// The norm is the \f$ M_t \f$ norm (SPEC 3 leaves the norm open): it makes the energy
+/// independent of the sampling and is the limit of the reduced-basis energy
+/// \f$ \|B^+ x\|^2 \f$ as the basis grows to the whole space.
+///
+/// Writing \f$ h_s = \langle y_s, q_i \rangle \f$ per face (\f$ q_i = c_i (\nabla f_i)_p \f$)
+/// and \f$ h_t = \langle y_t, q'_i \rangle \f$ (\f$ q'_i = c_i (\nabla C f_i)_p \f$), every term
+/// is \f$ \|A [h_s; h_t]\|^2_M \f$ with the fixed sparse \f$ A = [C I_s, -I_t] \f$. So the
+/// Hessian is \f$ \sum_i Q_i^T K Q_i \f$, \f$ K = A^T M A \f$: its sparsity is that of K
+/// whatever the number of test functions, and it is assembled in one pass over K.
+class Full_basis_consistency_term
+{
+public:
+  Full_basis_consistency_term(const Consistency_shape& source, const Consistency_shape& target,
+                              const Sparse_matrix& C, const Eigen::MatrixXd& test_functions,
+                              const Eigen::VectorXd& weights, double strength = 1.)
+      : m_source(source), m_target(target), m_C(C)
+  {
+    const int nfs = source.mesh->number_of_faces(), nft = target.mesh->number_of_faces();
+    const int m = static_cast<int>(test_functions.cols());
+    m_Qs.resize(m, 2 * nfs);
+    m_Qt.resize(m, 2 * nft);
+    double norm = 0.;
+    for(int i = 0; i < m; ++i) {
+      const Eigen::VectorXd f = test_functions.col(i);
+      const Eigen::VectorXd Cf = C * f;
+      const std::vector<Complex> gs = face_gradients(*source.mesh, *source.frames, f);
+      const std::vector<Complex> gt = face_gradients(*target.mesh, *target.frames, Cf);
+      for(int k = 0; k < nfs; ++k) {
+        const Complex p = weights(i) * power_vector(gs[k]);
+        m_Qs(i, 2 * k) = p.real();
+        m_Qs(i, 2 * k + 1) = p.imag();
+        norm += source.frames->area(k) * std::norm(p);
+      }
+      for(int k = 0; k < nft; ++k) {
+        const Complex p = weights(i) * power_vector(gt[k]);
+        m_Qt(i, 2 * k) = p.real();
+        m_Qt(i, 2 * k + 1) = p.imag();
+      }
+    }
+    m_nu = norm > 0. ? strength / norm : 0.;
+    // A = [C I_s, -I_t]  (|V_t| x (|F_s| + |F_t|))
+    const Sparse_matrix CI = C * (*source.interpolation);
+    std::vector<Eigen::Triplet<double> > t;
+    t.reserve(CI.nonZeros() + target.interpolation->nonZeros());
+    for(int k = 0; k < CI.outerSize(); ++k)
+      for(Sparse_matrix::InnerIterator it(CI, k); it; ++it) t.emplace_back(it.row(), it.col(), it.value());
+    for(int k = 0; k < target.interpolation->outerSize(); ++k)
+      for(Sparse_matrix::InnerIterator it(*target.interpolation, k); it; ++it)
+        t.emplace_back(it.row(), nfs + it.col(), -it.value());
+    m_A.resize(target.mesh->number_of_vertices(), nfs + nft);
+    m_A.setFromTriplets(t.begin(), t.end());
+  }
+
+  int number_of_test_functions() const { return static_cast<int>(m_Qs.rows()); }
+  double normalization() const { return m_nu; }
+
+  /// Adds \f$ \gamma \f$ times the Hessian to `triplets` (indices in the global y).
+  void add_hessian(double gamma, std::vector<Eigen::Triplet<double> >& triplets) const
+  {
+    const int nfs = static_cast<int>(m_Qs.cols() / 2);
+    Sparse_matrix MA = m_A;
+    const Eigen::VectorXd& M = *m_target.mass;
+    for(int k = 0; k < MA.outerSize(); ++k)
+      for(Sparse_matrix::InnerIterator it(MA, k); it; ++it) it.valueRef() *= M(it.row());
+    const Sparse_matrix K = Sparse_matrix(m_A.transpose()) * MA;
+    triplets.reserve(triplets.size() + 4 * K.nonZeros());
+    const double scale = gamma * m_nu;
+    for(int c = 0; c < K.outerSize(); ++c) {
+      const bool cs = c < nfs;
+      const Eigen::MatrixXd& Qc = cs ? m_Qs : m_Qt;
+      const int gc = cs ? c : c - nfs;
+      const int oc = (cs ? m_source.offset : m_target.offset) + 2 * gc;
+      for(Sparse_matrix::InnerIterator it(K, c); it; ++it) {
+        const int r = static_cast<int>(it.row());
+        const bool rs = r < nfs;
+        const Eigen::MatrixXd& Qr = rs ? m_Qs : m_Qt;
+        const int gr = rs ? r : r - nfs;
+        const int orow = (rs ? m_source.offset : m_target.offset) + 2 * gr;
+        const double k = scale * it.value();
+        for(int a = 0; a < 2; ++a)
+          for(int b = 0; b < 2; ++b)
+            triplets.emplace_back(orow + a, oc + b, k * Qr.col(2 * gr + a).dot(Qc.col(2 * gc + b)));
+      }
+    }
+  }
+
+  /// The energy E of the field y (global indexing), evaluated term by term.
+  double energy(const Eigen::VectorXd& y) const
+  {
+    const int nfs = static_cast<int>(m_Qs.cols() / 2), nft = static_cast<int>(m_Qt.cols() / 2);
+    const Eigen::VectorXd& M = *m_target.mass;
+    double e = 0.;
+    Eigen::VectorXd h(nfs + nft);
+    for(int i = 0; i < m_Qs.rows(); ++i) {
+      for(int k = 0; k < nfs; ++k)
+        h(k) = m_Qs(i, 2 * k) * y(m_source.offset + 2 * k) + m_Qs(i, 2 * k + 1) * y(m_source.offset + 2 * k + 1);
+      for(int k = 0; k < nft; ++k)
+        h(nfs + k) = m_Qt(i, 2 * k) * y(m_target.offset + 2 * k) + m_Qt(i, 2 * k + 1) * y(m_target.offset + 2 * k + 1);
+      const Eigen::VectorXd r = m_A * h;
+      e += r.cwiseAbs2().dot(M);
+    }
+    return 0.5 * m_nu * e;
+  }
+
+private:
+  Consistency_shape m_source, m_target;
+  Sparse_matrix m_C, m_A;
+  Eigen::MatrixXd m_Qs, m_Qt; // rows: test functions; columns: (face, component)
+  double m_nu = 0.;
+};
+
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,161 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The one place where the generic FaceGraph is read. Every numerical stage of the package
+// works on these plain arrays (as in Directional), indexed by the vertex and face index
+// maps of the input, so that a FaceGraph model is traversed once.
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_TRIANGLE_MESH_ARRAYS_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_TRIANGLE_MESH_ARRAYS_H
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/property_map.h>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+namespace internal {
+
+/// Plain-array view of a triangle mesh, with coordinates normalized to unit total area.
+///
+/// Corner `i` of face `f` is `faces[f][i]`; edge `i` of `f` goes from corner `i` to corner
+/// `(i+1)%3`. `neighbor[f][i]` is the face across edge `i` (or -1 on the boundary) and
+/// `neighbor_edge[f][i]` the index of the same edge in that face.
+struct Triangle_mesh_arrays
+{
+  std::vector<Eigen::Vector3d> points;          // normalized: (world - center) * scale
+  std::vector<std::array<int, 3> > faces;
+  std::vector<std::array<int, 3> > neighbor;
+  std::vector<std::array<int, 3> > neighbor_edge;
+  std::vector<char> vertex_on_boundary;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double scale = 1.;                            // world lengths times scale = normalized
+
+  int number_of_vertices() const { return static_cast<int>(points.size()); }
+  int number_of_faces() const { return static_cast<int>(faces.size()); }
+  const Eigen::Vector3d& corner(int f, int i) const { return points[faces[f][i]]; }
+  // edge vector from corner i to corner i+1
+  Eigen::Vector3d edge(int f, int i) const { return corner(f, (i + 1) % 3) - corner(f, i); }
+  Eigen::Vector3d to_world(const Eigen::Vector3d& p) const { return center + p / scale; }
+};
+
+/// Fills the arrays from plain coordinates and faces (0-based), then computes adjacency and
+/// the normalization. Throws `std::invalid_argument` if an oriented edge is used twice
+/// (non-manifold or inconsistently oriented input).
+inline void finish_triangle_mesh_arrays(Triangle_mesh_arrays& m)
+{
+  const int nf = m.number_of_faces();
+  const int nv = m.number_of_vertices();
+  // area-weighted centroid and total area
+  double area = 0.;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for(int f = 0; f < nf; ++f) {
+    const Eigen::Vector3d& a = m.corner(f, 0);
+    const Eigen::Vector3d& b = m.corner(f, 1);
+    const Eigen::Vector3d& d = m.corner(f, 2);
+    const double af = 0.5 * (b - a).cross(d - a).norm();
+    area += af;
+    c += af * (a + b + d) / 3.;
+  }
+  if(!(area > 0.) || !std::isfinite(area))
+    throw std::invalid_argument("the mesh has zero or non-finite total area");
+  c /= area;
+  m.center = c;
+  m.scale = 1. / std::sqrt(area);
+  for(Eigen::Vector3d& p : m.points) p = (p - c) * m.scale;
+
+  // adjacency through a vertex-sorted list of oriented edges
+  std::vector<int> first(nv + 1, 0);
+  for(const auto& t : m.faces)
+    for(int i = 0; i < 3; ++i) ++first[t[i] + 1];
+  for(int v = 0; v < nv; ++v) first[v + 1] += first[v];
+  std::vector<int> fill(first.begin(), first.end() - 1), out_face(3 * nf), out_edge(3 * nf);
+  for(int f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i) {
+      const int k = fill[m.faces[f][i]]++;
+      out_face[k] = f;
+      out_edge[k] = i;
+    }
+  m.neighbor.assign(nf, {-1, -1, -1});
+  m.neighbor_edge.assign(nf, {-1, -1, -1});
+  for(int f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i) {
+      const int a = m.faces[f][i], b = m.faces[f][(i + 1) % 3];
+      int found = 0;
+      for(int k = first[a]; k < first[a + 1]; ++k) {
+        const int g = out_face[k], j = out_edge[k];
+        if(g != f && m.faces[g][(j + 1) % 3] == b)
+          throw std::invalid_argument("edge (" + std::to_string(a) + ", " + std::to_string(b) +
+                                      ") is used twice in the same direction: the mesh is "
+                                      "non-manifold or not consistently oriented");
+      }
+      for(int k = first[b]; k < first[b + 1]; ++k) {
+        const int g = out_face[k], j = out_edge[k];
+        if(m.faces[g][(j + 1) % 3] == a) {
+          if(++found > 1)
+            throw std::invalid_argument("edge (" + std::to_string(a) + ", " + std::to_string(b) +
+                                        ") has more than two incident faces: the mesh is "
+                                        "non-manifold");
+          m.neighbor[f][i] = g;
+          m.neighbor_edge[f][i] = j;
+        }
+      }
+    }
+  m.vertex_on_boundary.assign(nv, 0);
+  for(int f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i)
+      if(m.neighbor[f][i] < 0) {
+        m.vertex_on_boundary[m.faces[f][i]] = 1;
+        m.vertex_on_boundary[m.faces[f][(i + 1) % 3]] = 1;
+      }
+}
+
+/// Reads a FaceGraph through its vertex point map and index maps.
+template <class TriangleMesh, class NamedParameters>
+Triangle_mesh_arrays make_triangle_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef boost::graph_traits<TriangleMesh> GT;
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                              get_const_property_map(CGAL::vertex_point, tm));
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  auto fim = CGAL::get_initialized_face_index_map(tm, np);
+
+  Triangle_mesh_arrays m;
+  m.points.resize(num_vertices(tm));
+  for(typename GT::vertex_descriptor v : vertices(tm)) {
+    const auto& p = get(vpm, v);
+    m.points[get(vim, v)] = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()),
+                                            CGAL::to_double(p.z()));
+  }
+  m.faces.resize(num_faces(tm));
+  for(typename GT::face_descriptor f : faces(tm)) {
+    std::array<int, 3> t;
+    int i = 0;
+    for(typename GT::vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm), tm)) {
+      if(i == 3) throw std::invalid_argument("the mesh has a face that is not a triangle");
+      t[i++] = static_cast<int>(get(vim, v));
+    }
+    if(i != 3) throw std::invalid_argument("the mesh has a face that is not a triangle");
+    m.faces[get(fim, f)] = t;
+  }
+  finish_triangle_mesh_arrays(m);
+  return m;
+}
+
+} // namespace internal
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif

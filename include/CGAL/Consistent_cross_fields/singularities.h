@@ -1,0 +1,107 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_SINGULARITIES_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_SINGULARITIES_H
+
+#include <CGAL/Consistent_cross_fields/connection.h>
+
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The power vectors of a field y (2 reals per face) as complex numbers.
+inline std::vector<Complex> power_vectors(const Eigen::VectorXd& y)
+{
+  std::vector<Complex> u(y.size() / 2);
+  for(std::size_t f = 0; f < u.size(); ++f) u[f] = Complex(y(2 * f), y(2 * f + 1));
+  return u;
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// Unit crosses from a power field (SPEC 4: normalize, then the 4th root): one unit
+/// representative per face, in the face frame. A zero power vector gives zero.
+inline std::vector<Complex> unit_crosses(const std::vector<Complex>& u)
+{
+  std::vector<Complex> z(u.size());
+  for(std::size_t f = 0; f < u.size(); ++f) {
+    const Complex c = cross_from_power_vector(u[f]);
+    z[f] = std::abs(c) > 0. ? c / std::abs(c) : Complex(0., 0.);
+  }
+  return z;
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The transport \f$ r \f$ from face f to its neighbor across each of its edges, per face and
+/// edge (1 on the boundary).
+inline std::vector<std::array<Complex, 3> >
+face_edge_transports(const internal::Triangle_mesh_arrays& m, const std::vector<Edge_transport>& transports)
+{
+  std::vector<std::array<Complex, 3> > r(m.number_of_faces(), {{Complex(1.), Complex(1.), Complex(1.)}});
+  for(const Edge_transport& e : transports) {
+    r[e.face][e.edge_in_face] = e.rotation;
+    r[e.other_face][m.neighbor_edge[e.face][e.edge_in_face]] = std::conj(e.rotation);
+  }
+  return r;
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The index of every vertex, in quarters (index = value / 4), of the cross field with
+/// power vectors `u`: 0 on boundary vertices and where the fan of faces is not a disk.
+///
+/// Around an interior vertex v, with its faces \f$ f_0 \dots f_{n-1} \f$ counterclockwise,
+/// the field turns by \f$ \Delta_v = \sum_j \frac14 \arg(u_{j+1} / (r_{j,j+1} u_j)) \f$
+/// relative to parallel transport, and \f$ \mathrm{index}(v) = (\Delta_v + K_v)/2\pi \f$
+/// with \f$ K_v \f$ the angle defect. Every edge turn enters two vertices with opposite
+/// signs, so on a closed mesh the indices sum to \f$ \sum K_v / 2\pi = \chi \f$ exactly
+/// (Poincare-Hopf, a test of the package).
+inline std::vector<int> singularity_indices(const internal::Triangle_mesh_arrays& m,
+                                            const std::vector<Edge_transport>& transports,
+                                            const std::vector<Complex>& u)
+{
+  const int nv = m.number_of_vertices(), nf = m.number_of_faces();
+  const std::vector<std::array<Complex, 3> > r = face_edge_transports(m, transports);
+  std::vector<int> start_face(nv, -1), start_corner(nv, -1), fan_size(nv, 0);
+  for(int f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i) {
+      const int v = m.faces[f][i];
+      ++fan_size[v];
+      if(start_face[v] < 0) {
+        start_face[v] = f;
+        start_corner[v] = i;
+      }
+    }
+  std::vector<int> index(nv, 0);
+  for(int v = 0; v < nv; ++v) {
+    if(start_face[v] < 0 || m.vertex_on_boundary[v]) continue;
+    int f = start_face[v], c = start_corner[v], steps = 0;
+    double turn = 0., angle_sum = 0.;
+    do {
+      const Eigen::Vector3d a = m.corner(f, (c + 1) % 3) - m.corner(f, c);
+      const Eigen::Vector3d b = m.corner(f, (c + 2) % 3) - m.corner(f, c);
+      angle_sum += std::atan2(a.cross(b).norm(), a.dot(b));
+      // counterclockwise, the next face is across the edge entering v
+      const int e = (c + 2) % 3;
+      const int g = m.neighbor[f][e];
+      if(g < 0) break;
+      const Complex moved = r[f][e] * u[f];
+      if(std::abs(moved) > 0. && std::abs(u[g]) > 0.) turn += std::arg(u[g] / moved);
+      const int eg = m.neighbor_edge[f][e];
+      f = g;
+      c = eg; // edge eg of g goes from v to the next corner: v is its first corner
+      ++steps;
+    } while((f != start_face[v] || c != start_corner[v]) && steps <= fan_size[v]);
+    if(f != start_face[v] || c != start_corner[v] || steps != fan_size[v]) continue;
+    const double defect = 2. * M_PI - angle_sum;
+    index[v] = static_cast<int>(std::lround((turn + 4. * defect) / (2. * M_PI)));
+  }
+  return index;
+}
+
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,231 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_SYMMETRY_MAP_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_SYMMETRY_MAP_H
+
+#include <CGAL/Consistent_cross_fields/Pointwise_map.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// A mirror plane in world coordinates.
+struct Reflection_plane
+{
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX(); ///< unit
+
+  Eigen::Vector3d reflect_point(const Eigen::Vector3d& p) const
+  {
+    return p - 2. * (p - point).dot(normal) * normal;
+  }
+  Eigen::Vector3d reflect_vector(const Eigen::Vector3d& v) const
+  {
+    return v - 2. * v.dot(normal) * normal;
+  }
+};
+
+namespace internal {
+
+/// Closest-point queries on a FaceGraph, answered as barycentric combinations of the
+/// vertices of the closest face (CGAL's AABB tree).
+template <class TriangleMesh, class VertexPointMap>
+class Closest_surface_point
+{
+  typedef typename boost::property_traits<VertexPointMap>::value_type Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel K;
+  typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
+  typedef boost::graph_traits<TriangleMesh> GT;
+
+public:
+  Closest_surface_point(const TriangleMesh& tm, VertexPointMap vpm)
+      : m_tm(tm), m_vpm(vpm), m_tree(faces(tm).first, faces(tm).second, tm, vpm)
+  {
+    m_tree.accelerate_distance_queries();
+  }
+
+  /// the closest point of the surface to p, its face and the barycentric weights of the
+  /// face's vertices (in `vertices_around_face` order)
+  template <class VertexIndexMap>
+  Surface_point query(const Eigen::Vector3d& p, VertexIndexMap vim, double* squared_distance = nullptr,
+                      typename GT::face_descriptor* face_out = nullptr) const
+  {
+    const Point q(p.x(), p.y(), p.z());
+    const auto pp = m_tree.closest_point_and_primitive(q);
+    const typename GT::face_descriptor f = pp.second;
+    std::array<Eigen::Vector3d, 3> c;
+    Surface_point s;
+    int i = 0;
+    for(auto v : vertices_around_face(halfedge(f, m_tm), m_tm)) {
+      const Point& x = get(m_vpm, v);
+      c[i] = Eigen::Vector3d(CGAL::to_double(x.x()), CGAL::to_double(x.y()), CGAL::to_double(x.z()));
+      s.vertices[i] = static_cast<int>(get(vim, v));
+      if(++i == 3) break;
+    }
+    const Eigen::Vector3d x(CGAL::to_double(pp.first.x()), CGAL::to_double(pp.first.y()),
+                            CGAL::to_double(pp.first.z()));
+    s.weights = barycentric(c, x);
+    if(squared_distance) *squared_distance = (x - p).squaredNorm();
+    if(face_out) *face_out = f;
+    return s;
+  }
+
+private:
+  static std::array<double, 3> barycentric(const std::array<Eigen::Vector3d, 3>& c,
+                                           const Eigen::Vector3d& x)
+  {
+    const Eigen::Vector3d e1 = c[1] - c[0], e2 = c[2] - c[0], d = x - c[0];
+    const double a = e1.dot(e1), b = e1.dot(e2), cc = e2.dot(e2), p = d.dot(e1), q = d.dot(e2);
+    const double det = a * cc - b * b;
+    std::array<double, 3> w = {{1., 0., 0.}};
+    if(det > 1e-300) {
+      const double l1 = (cc * p - b * q) / det, l2 = (a * q - b * p) / det;
+      w = {{1. - l1 - l2, l1, l2}};
+    }
+    double s = 0.;
+    for(double& x_ : w) {
+      x_ = std::max(0., std::min(1., x_));
+      s += x_;
+    }
+    for(double& x_ : w) x_ /= (s > 0. ? s : 1.);
+    return w;
+  }
+
+  const TriangleMesh& m_tm;
+  VertexPointMap m_vpm;
+  Tree m_tree;
+};
+
+template <class TriangleMesh, class NamedParameters>
+std::vector<Eigen::Vector3d> vertex_positions(const TriangleMesh& tm, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                              get_const_property_map(CGAL::vertex_point, tm));
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  std::vector<Eigen::Vector3d> out(num_vertices(tm));
+  for(auto v : vertices(tm)) {
+    const auto& p = get(vpm, v);
+    out[get(vim, v)] = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()),
+                                       CGAL::to_double(p.z()));
+  }
+  return out;
+}
+
+} // namespace internal
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The self-map of the reflection across `plane`, mapped back onto the surface by closest
+/// point: every vertex goes to the closest surface point of its mirror image, as a point in
+/// a face with barycentric weights (SPEC 8, `--symmetry`). If `mean_distance` is given, it
+/// receives the area-free mean distance of the mirror images to the surface.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map} \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map} \cgalParamNEnd
+/// \cgalNamedParamsEnd
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Pointwise_map reflection_symmetry_map(const TriangleMesh& tm, const Reflection_plane& plane,
+                                      const NamedParameters& np = CGAL::parameters::default_values(),
+                                      double* mean_distance = nullptr)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                              get_const_property_map(CGAL::vertex_point, tm));
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  internal::Closest_surface_point<TriangleMesh, decltype(vpm)> closest(tm, vpm);
+  const std::vector<Eigen::Vector3d> p = internal::vertex_positions(tm, np);
+  Pointwise_map phi;
+  phi.number_of_target_vertices = static_cast<int>(p.size());
+  phi.images.resize(p.size());
+  double sum = 0.;
+  for(std::size_t v = 0; v < p.size(); ++v) {
+    double d2 = 0.;
+    phi.images[v] = closest.query(plane.reflect_point(p[v]), vim, &d2);
+    sum += std::sqrt(d2);
+  }
+  if(mean_distance) *mean_distance = p.empty() ? 0. : sum / double(p.size());
+  return phi;
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The plane through the area centroid of the mesh normal to the world axis `axis`
+/// (0 = x, 1 = y, 2 = z).
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Reflection_plane axis_reflection_plane(const TriangleMesh& tm, int axis,
+                                       const NamedParameters& np = CGAL::parameters::default_values())
+{
+  const std::vector<Eigen::Vector3d> p = internal::vertex_positions(tm, np);
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  double area = 0.;
+  for(auto f : faces(tm)) {
+    std::array<Eigen::Vector3d, 3> x;
+    int i = 0;
+    for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
+      x[i] = p[get(vim, v)];
+      if(++i == 3) break;
+    }
+    const double a = 0.5 * (x[1] - x[0]).cross(x[2] - x[0]).norm();
+    c += a * (x[0] + x[1] + x[2]) / 3.;
+    area += a;
+  }
+  Reflection_plane plane;
+  plane.point = area > 0. ? Eigen::Vector3d(c / area) : Eigen::Vector3d::Zero();
+  plane.normal = Eigen::Vector3d::Unit(axis);
+  return plane;
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The best mirror plane among candidates through the area centroid: normal to the x, y
+/// and z axes and to the three principal axes of the vertex cloud. The best plane is the
+/// one whose mirror images of the vertices lie closest to the surface on average.
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Reflection_plane best_reflection_plane(const TriangleMesh& tm,
+                                       const NamedParameters& np = CGAL::parameters::default_values())
+{
+  const std::vector<Eigen::Vector3d> p = internal::vertex_positions(tm, np);
+  Reflection_plane base = axis_reflection_plane(tm, 0, np);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for(const Eigen::Vector3d& x : p) cov += (x - base.point) * (x - base.point).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  std::vector<Eigen::Vector3d> normals = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                          Eigen::Vector3d::UnitZ()};
+  for(int i = 0; i < 3; ++i) normals.push_back(es.eigenvectors().col(i).normalized());
+  double best = std::numeric_limits<double>::infinity();
+  Reflection_plane out = base;
+  for(const Eigen::Vector3d& n : normals) {
+    Reflection_plane cand = base;
+    cand.normal = n;
+    double d = 0.;
+    reflection_symmetry_map(tm, cand, np, &d);
+    if(d < best) {
+      best = d;
+      out = cand;
+    }
+  }
+  return out;
+}
+
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Configure and build in Release (tests, examples and benchmarks included).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCGAL_CONSISTENT_CROSS_FIELDS_BUILD_TESTS=ON \
+  -DCGAL_CONSISTENT_CROSS_FIELDS_BUILD_EXAMPLES=ON -DCGAL_CONSISTENT_CROSS_FIELDS_BUILD_BENCHMARKS=ON > build.log
+cmake --build build -j"$(nproc)" >> build.log

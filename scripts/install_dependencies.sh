@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The Debian 12 packages the project needs (run as root).
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq build-essential cmake python3 \
+  libcgal-dev libcgal-demo libeigen3-dev libboost-dev libspectra-dev libsuitesparse-dev \
+  libgmp-dev libmpfr-dev doxygen > /dev/null

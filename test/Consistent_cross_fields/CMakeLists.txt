@@ -1,0 +1,28 @@
+# Test data: real meshes from libcgal-demo's data, unpacked at configure time.
+set(CCF_DATA_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz)
+set(CCF_TEST_DATA ${CMAKE_BINARY_DIR}/test_data)
+set(CCF_TEST_MESHES cow.off sphere966.off knot1.off eight.off femur.off mesh_with_border.off camel.off elephant.off)
+if(NOT EXISTS ${CCF_DATA_ARCHIVE})
+  message(FATAL_ERROR "${CCF_DATA_ARCHIVE} is missing: install the Debian package libcgal-demo")
+endif()
+set(_members "")
+foreach(m ${CCF_TEST_MESHES})
+  list(APPEND _members data/meshes/${m})
+endforeach()
+file(MAKE_DIRECTORY ${CCF_TEST_DATA})
+execute_process(COMMAND tar xzf ${CCF_DATA_ARCHIVE} -C ${CCF_TEST_DATA} --strip-components=2 ${_members}
+                RESULT_VARIABLE _tar)
+if(NOT _tar EQUAL 0)
+  message(FATAL_ERROR "could not unpack the test meshes from ${CCF_DATA_ARCHIVE}")
+endif()
+
+add_executable(test_cross_fields test_cross_fields.cpp)
+target_link_libraries(test_cross_fields PRIVATE Consistent_cross_fields)
+foreach(case poincare_hopf known_indices frame_invariance rigid_motion_scaling refinement
+             consistency_hessian polyhedron_model symmetric_gain)
+  add_test(NAME cross_fields_${case} COMMAND test_cross_fields ${case} ${CCF_TEST_DATA})
+endforeach()
+
+add_test(NAME cli_bad_input
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh
+                 $<TARGET_FILE:consistent_cross_fields> ${CMAKE_CURRENT_BINARY_DIR}/cli_scratch)

@@ -1,0 +1,291 @@
+#!/usr/bin/env bash
+# Copyright (c) 2026 The Consistent_cross_fields authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Bad input of the command-line program (SPEC 8): every bad input must end with a message
+# on stderr that names the file and line or the option, a non-zero exit status, and no
+# output file written or overwritten. Also one good run that must write all three outputs.
+#
+# usage: cli_bad_input_test.sh PATH/TO/consistent_cross_fields SCRATCH_DIRECTORY
+
+set -u
+
+if [ $# -ne 2 ]; then
+  echo "usage: $0 EXECUTABLE SCRATCH_DIRECTORY" >&2
+  exit 2
+fi
+EXE=$1
+if [ ! -x "$EXE" ]; then
+  echo "$0: $EXE is not an executable" >&2
+  exit 2
+fi
+mkdir -p "$2" || exit 2
+W="$(cd "$2" && pwd)/cli_bad_input_test"
+rm -rf "$W"
+mkdir -p "$W/in" "$W/out" || exit 2
+IN="$W/in"
+OUT="$W/out"
+
+passed=0
+failed=0
+pass() { passed=$((passed + 1)); echo "PASS: $1"; }
+fail() { failed=$((failed + 1)); echo "FAIL: $1"; shift; for l in "$@"; do echo "      $l"; done; }
+
+# ---------------------------------------------------------------------------------------
+# input files
+
+# octahedron: header on line 1, counts on line 2, vertex i on line 3+i, face j on line 9+j
+cat > "$IN/oct.off" <<'EOF'
+OFF
+6 8 12
+1 0 0
+-1 0 0
+0 1 0
+0 -1 0
+0 0 1
+0 0 -1
+3 0 2 4
+3 2 1 4
+3 1 3 4
+3 3 0 4
+3 2 0 5
+3 1 2 5
+3 3 1 5
+3 0 3 5
+EOF
+
+cat > "$IN/tet.off" <<'EOF'
+OFF
+4 4 6
+0 0 0
+1 0 0
+0 1 0
+0 0 1
+3 0 2 1
+3 0 1 3
+3 1 2 3
+3 0 3 2
+EOF
+
+# NaN in vertex 3 (line 6), inf in vertex 4 (line 7)
+sed '6s/.*/nan 0 0/' "$IN/oct.off" > "$IN/nan.off"
+sed '7s/.*/0 0 inf/' "$IN/oct.off" > "$IN/inf.off"
+
+# a pyramid whose base, face 4 on line 12, is a quad
+cat > "$IN/quad.off" <<'EOF'
+OFF
+5 5 8
+0 0 0
+1 0 0
+1 1 0
+0 1 0
+0.5 0.5 1
+3 0 1 4
+3 1 2 4
+3 2 3 4
+3 3 0 4
+4 0 3 2 1
+EOF
+
+# three triangles sharing the edge (0, 1)
+cat > "$IN/nonmanifold.off" <<'EOF'
+OFF
+5 3 7
+0 0 0
+1 0 0
+0 1 0
+0 -1 0
+0 0 1
+3 0 1 2
+3 1 0 3
+3 0 1 4
+EOF
+
+# a good mesh in a format the program does not read
+cp "$IN/oct.off" "$IN/oct.xyz"
+
+# a directory posing as a mesh file: exists, cannot be read
+mkdir -p "$IN/directory.off"
+
+# maps on the octahedron (6 vertices, 8 faces)
+printf '0\n1\n2\n3\n4\n5\n' > "$IN/identity.map"
+printf '1\n0\n2\n3\n4\n5\n\n\n' > "$IN/mirror_x.map" # trailing blank lines are fine
+printf '0 0.2 0.3 0.5\n1\n2\n3\n4\n5\n' > "$IN/face_form.map"
+printf '0\n1\n2\n3\n4\n' > "$IN/short.map"
+printf '0\n1\n2\n3\n4\n5\n6\n' > "$IN/long.map"
+printf '0\n1\n6\n3\n4\n5\n' > "$IN/vertex_range.map"
+printf '0\n8 0.2 0.3 0.5\n2\n3\n4\n5\n' > "$IN/face_range.map"
+printf '0\n1\n2\n0 0.2 0.2 0.2\n4\n5\n' > "$IN/weight_sum.map"
+printf '0\n1\n2\n3\n0 1.5 -0.5 0\n5\n' > "$IN/negative_weight.map"
+printf '0\n1\n2\n3\n4\n0 nan 0.5 0.5\n' > "$IN/nan_weight.map"
+printf '0\n1 2\n2\n3\n4\n5\n' > "$IN/two_fields.map"
+printf '0\n1\n2.5\n3\n4\n5\n' > "$IN/non_integer.map"
+printf '0\n1\n2\nthree\n4\n5\n' > "$IN/non_numeric.map"
+
+PRE_CONTENT="pre-existing output, must stay byte-identical"
+reset_outputs() {
+  rm -rf "$OUT"
+  mkdir -p "$OUT"
+  printf '%s\n' "$PRE_CONTENT" > "$OUT/pre.field"
+  cp "$OUT/pre.field" "$W/pre.field.reference"
+}
+
+# run_bad NAME "SUBSTRING1|SUBSTRING2|..." ARGS...
+# Runs the program with ARGS plus --field (pre-existing) --singularities --stats (new).
+run_bad() {
+  local name=$1 expected=$2
+  shift 2
+  reset_outputs
+  "$EXE" "$@" --field "$OUT/pre.field" --singularities "$OUT/new.sing" --stats "$OUT/new.json" \
+    > "$W/stdout" 2> "$W/stderr"
+  local status=$?
+  local problems=()
+  [ $status -ne 0 ] || problems+=("exit status is 0")
+  grep -q '^consistent_cross_fields: error: ' "$W/stderr" ||
+    problems+=("stderr does not start with 'consistent_cross_fields: error: '")
+  local IFS='|'
+  for s in $expected; do
+    grep -qF -- "$s" "$W/stderr" || problems+=("stderr does not contain '$s'")
+  done
+  unset IFS
+  cmp -s "$OUT/pre.field" "$W/pre.field.reference" || problems+=("the pre-existing --field file changed")
+  [ ! -e "$OUT/new.sing" ] || problems+=("a --singularities file was written")
+  [ ! -e "$OUT/new.json" ] || problems+=("a --stats file was written")
+  local extra
+  extra=$(ls -A "$OUT" | grep -v '^pre\.field$')
+  [ -z "$extra" ] || problems+=("stray files in the output directory: $extra")
+  if [ ${#problems[@]} -eq 0 ]; then
+    pass "$name (exit $status)"
+  else
+    fail "$name" "${problems[@]}" "command: $EXE $*" "stderr: $(cat "$W/stderr")"
+  fi
+}
+
+OCT="$IN/oct.off"
+
+# ---------------------------------------------------------------------------------------
+# bad meshes
+run_bad "missing mesh file" "missing.off|No such file" --mesh "$IN/missing.off" --symmetry x
+run_bad "unreadable mesh file (a directory)" "directory.off" --mesh "$IN/directory.off" --symmetry x
+run_bad "non-triangle face" "quad.off|line 12|face 4" --mesh "$IN/quad.off" --symmetry x
+run_bad "non-manifold mesh" "nonmanifold.off|non-manifold|edge (0, 1)" --mesh "$IN/nonmanifold.off" --symmetry x
+run_bad "NaN coordinate" "nan.off|line 6|vertex 3" --mesh "$IN/nan.off" --symmetry x
+run_bad "inf coordinate" "inf.off|line 7|vertex 4" --mesh "$IN/inf.off" --symmetry x
+run_bad "unsupported mesh format" "oct.xyz|format" --mesh "$IN/oct.xyz" --symmetry x
+
+# bad maps
+run_bad "missing map file" "missing.map" --mesh "$OCT" --self-map "$IN/missing.map"
+run_bad "unreadable map file (a directory)" "directory.off" --mesh "$OCT" --self-map "$IN/directory.off"
+run_bad "map with too few lines" "short.map|expected 6 lines|found 5" --mesh "$OCT" --self-map "$IN/short.map"
+run_bad "map with too many lines" "long.map|expected 6 lines|found 7" --mesh "$OCT" --self-map "$IN/long.map"
+run_bad "map vertex index out of range" "vertex_range.map|line 3|out of range" --mesh "$OCT" --self-map "$IN/vertex_range.map"
+run_bad "map face index out of range" "face_range.map|line 2|face index 8|out of range" --mesh "$OCT" --self-map "$IN/face_range.map"
+run_bad "map weights not summing to 1" "weight_sum.map|line 4|sum" --mesh "$OCT" --self-map "$IN/weight_sum.map"
+run_bad "map negative weight" "negative_weight.map|line 5|negative" --mesh "$OCT" --self-map "$IN/negative_weight.map"
+run_bad "map NaN weight" "nan_weight.map|line 6|NaN" --mesh "$OCT" --self-map "$IN/nan_weight.map"
+run_bad "map line with 2 fields" "two_fields.map|line 2|2 fields" --mesh "$OCT" --self-map "$IN/two_fields.map"
+run_bad "map non-integer index" "non_integer.map|line 3|not an integer" --mesh "$OCT" --self-map "$IN/non_integer.map"
+run_bad "map non-numeric index" "non_numeric.map|line 4|not a number" --mesh "$OCT" --self-map "$IN/non_numeric.map"
+
+# bad options
+run_bad "alpha-c above 1" "--alpha-c|[0, 1]" --mesh "$OCT" --symmetry x --alpha-c 1.5
+run_bad "alpha-c below 0" "--alpha-c|[0, 1]" --mesh "$OCT" --symmetry x --alpha-c -0.1
+run_bad "alpha-l above 1" "--alpha-l|[0, 1]" --mesh "$OCT" --symmetry x --alpha-l 2
+run_bad "alpha-l below 0" "--alpha-l|[0, 1]" --mesh "$OCT" --symmetry x --alpha-l -1e-9
+run_bad "non-numeric alpha-c" "--alpha-c|not a number" --mesh "$OCT" --symmetry x --alpha-c abc
+run_bad "non-numeric alpha-l" "--alpha-l|not a number" --mesh "$OCT" --symmetry x --alpha-l 0.5x
+run_bad "NaN alpha-l" "--alpha-l" --mesh "$OCT" --symmetry x --alpha-l nan
+run_bad "K larger than the mesh allows" "--basis|too large|at most 5" --mesh "$OCT" --symmetry x --basis 6
+run_bad "reduced basis not available yet" "--basis 3|not available" --mesh "$OCT" --symmetry x --basis 3
+run_bad "bad --basis value" "--basis" --mesh "$OCT" --symmetry x --basis half
+run_bad "bad --symmetry value" "--symmetry" --mesh "$OCT" --symmetry w
+run_bad "no self-map" "--symmetry|--self-map|--alpha-c 0" --mesh "$OCT"
+run_bad "both --symmetry and --self-map" "--symmetry|--self-map" --mesh "$OCT" --symmetry x --self-map "$IN/identity.map"
+run_bad "missing --mesh" "--mesh" --symmetry x
+run_bad "unknown option" "--frobnicate" --mesh "$OCT" --symmetry x --frobnicate
+run_bad "option without value" "--alpha-c|missing value" --mesh "$OCT" --symmetry x --alpha-c
+run_bad "bad --test-functions" "--test-functions" --mesh "$OCT" --symmetry x --test-functions 0
+for opt in --mesh2 --map12 --map21 --field2 --singularities2 --quads --quads2 --edge-length; do
+  run_bad "$opt not available yet" "$opt|not available yet" --mesh "$OCT" --symmetry x "$opt" foo
+done
+run_bad "--unit-length not available yet" "--unit-length|not available yet" --mesh "$OCT" --symmetry x --unit-length
+# output paths that cannot be written: the run_bad helper gives its own outputs, so these
+# two are checked by hand
+reset_outputs
+"$EXE" --mesh "$OCT" --symmetry x --field "$OUT/pre.field" --singularities "$OUT/no_such_dir/x.sing" \
+  --stats "$OUT/new.json" > "$W/stdout" 2> "$W/stderr"
+status=$?
+if [ $status -ne 0 ] && grep -qF -- "--singularities" "$W/stderr" && grep -qF "no_such_dir" "$W/stderr" &&
+   cmp -s "$OUT/pre.field" "$W/pre.field.reference" && [ ! -e "$OUT/new.json" ]; then
+  pass "output directory missing (exit $status)"
+else
+  fail "output directory missing" "exit $status" "stderr: $(cat "$W/stderr")"
+fi
+reset_outputs
+"$EXE" --mesh "$OCT" --symmetry x --field "$OUT" > "$W/stdout" 2> "$W/stderr"
+status=$?
+if [ $status -ne 0 ] && grep -qF -- "--field" "$W/stderr" && [ -d "$OUT" ]; then
+  pass "output path is a directory (exit $status)"
+else
+  fail "output path is a directory" "exit $status" "stderr: $(cat "$W/stderr")"
+fi
+
+# ---------------------------------------------------------------------------------------
+# good runs
+
+# run_good NAME ARGS... : must succeed and write the three files, the field replacing the
+# pre-existing file
+run_good() {
+  local name=$1
+  shift
+  reset_outputs
+  "$EXE" "$@" --field "$OUT/pre.field" --singularities "$OUT/new.sing" --stats "$OUT/new.json" \
+    > "$W/stdout" 2> "$W/stderr"
+  local status=$?
+  local problems=()
+  [ $status -eq 0 ] || problems+=("exit status $status")
+  local nf=8
+  [ -f "$OUT/pre.field" ] && [ "$(wc -l < "$OUT/pre.field")" -eq $nf ] ||
+    problems+=("the field file does not have $nf lines")
+  if [ -f "$OUT/pre.field" ] &&
+     ! awk 'NF != 3 { exit 1 } { n = sqrt($1*$1 + $2*$2 + $3*$3); if (n < 0.999 || n > 1.001) exit 1 }' "$OUT/pre.field"; then
+    problems+=("the field file does not hold one unit vector 'x y z' per line")
+  fi
+  [ -f "$OUT/new.sing" ] || problems+=("no singularities file")
+  if [ -f "$OUT/new.json" ]; then
+    if python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$OUT/new.json" 2> "$W/json_err"; then
+      local count
+      count=$(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(d["singularities"]["count"])' "$OUT/new.json")
+      [ "$(wc -l < "$OUT/new.sing")" -eq "$count" ] ||
+        problems+=("the singularities file does not have $count lines")
+      python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["vertices"]==6 and d["faces"]==8 and abs(d["singularities"]["index_sum"]-2)<1e-9' "$OUT/new.json" ||
+        problems+=("wrong counts or index sum in the stats file")
+    else
+      problems+=("the stats file is not valid JSON: $(cat "$W/json_err")")
+    fi
+  else
+    problems+=("no stats file")
+  fi
+  local extra
+  extra=$(ls -A "$OUT" | grep -v -e '^pre\.field$' -e '^new\.sing$' -e '^new\.json$')
+  [ -z "$extra" ] || problems+=("stray files in the output directory: $extra")
+  if [ ${#problems[@]} -eq 0 ]; then
+    pass "$name"
+  else
+    fail "$name" "${problems[@]}" "command: $EXE $*" "stderr: $(cat "$W/stderr")"
+  fi
+}
+
+run_good "good run: octahedron --symmetry x" --mesh "$OCT" --symmetry x
+run_good "good run: octahedron --self-map (vertex form)" --mesh "$OCT" --self-map "$IN/mirror_x.map" --quiet
+run_good "good run: octahedron --self-map (face form)" --mesh "$OCT" --self-map "$IN/face_form.map" --quiet
+run_good "good run: octahedron --alpha-c 0 without a map" --mesh "$OCT" --alpha-c 0 --quiet
+
+if "$EXE" --help > "$W/help" 2>&1 && grep -qF -- "--alpha-c" "$W/help"; then
+  pass "--help"
+else
+  fail "--help" "$(cat "$W/help")"
+fi
+
+echo "$passed passed, $failed failed"
+[ $failed -eq 0 ]

@@ -1,0 +1,367 @@
+// Tests of the cross field design (issue 2). Every check runs in every build type.
+//
+//   test_cross_fields <case> <data directory>
+//
+// Each case checks a property that a wrong implementation would break: Poincare-Hopf,
+// invariance under a change of the face frames (Proposition 1), under rigid motion and
+// scaling, convergence under refinement, known indices on a planar field, the assembled
+// consistency Hessian against the energy evaluated term by term, two FaceGraph models
+// giving the same field, and the gain of consistency on a mirror-symmetric real mesh whose
+// triangulation is not symmetric.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Polyhedron_items_with_id_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+
+#include <CGAL/Consistent_cross_fields/design_cross_fields.h>
+#include <CGAL/Consistent_cross_fields/quality_measures.h>
+#include <CGAL/Consistent_cross_fields/symmetry_map.h>
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <random>
+#include <string>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace CCF = CGAL::Consistent_cross_fields;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+static int failures = 0;
+#define CHECK(cond, what)                                                                \
+  do {                                                                                   \
+    if(!(cond)) {                                                                        \
+      ++failures;                                                                        \
+      std::cerr << "FAILED: " << what << " (" #cond ") at line " << __LINE__ << std::endl; \
+    } else {                                                                             \
+      std::cout << "ok: " << what << std::endl;                                          \
+    }                                                                                    \
+  } while(false)
+
+static std::string data_dir;
+
+static Mesh load(const std::string& name)
+{
+  Mesh m;
+  if(!CGAL::IO::read_polygon_mesh(data_dir + "/" + name, m) || num_faces(m) == 0) {
+    std::cerr << "cannot read " << data_dir + "/" + name << std::endl;
+    std::exit(2);
+  }
+  return m;
+}
+
+static int euler_characteristic(const Mesh& m)
+{
+  return int(num_vertices(m)) - int(num_edges(m)) + int(num_faces(m));
+}
+
+static CCF::Cross_field design(const Mesh& m, const CCF::Pointwise_map& phi, double ac, double al,
+                               CCF::Design_report& r)
+{
+  CCF::Cross_field_shape shape(m);
+  CCF::Design_options o;
+  o.alpha_consistency = ac;
+  o.alpha_alignment = al;
+  return CCF::design_symmetric_cross_field(shape, phi, o, r);
+}
+
+// world-space cross of every face
+static std::vector<Eigen::Vector3d> world_crosses(const CCF::Cross_field_shape& s, const CCF::Cross_field& f)
+{
+  std::vector<Eigen::Vector3d> out(f.crosses.size());
+  for(std::size_t i = 0; i < out.size(); ++i) out[i] = s.frames().to_vector(int(i), f.crosses[i]);
+  return out;
+}
+
+// largest angle (degrees, modulo 90) between the crosses of two fields on the same mesh
+static double max_cross_difference(const CCF::Cross_field_shape& s, const std::vector<Eigen::Vector3d>& a,
+                                   const std::vector<Eigen::Vector3d>& b)
+{
+  double worst = 0.;
+  for(int f = 0; f < s.number_of_faces(); ++f)
+    worst = std::max(worst, CCF::cross_angle_degrees(s.frames().to_complex(f, a[f]), s.frames().to_complex(f, b[f])));
+  return worst;
+}
+
+static void test_poincare_hopf()
+{
+  for(const std::string name : {"sphere966.off", "knot1.off", "eight.off"}) {
+    const Mesh m = load(name);
+    for(double al : {0.01, 0.}) {
+      CCF::Design_report r;
+      const CCF::Cross_field f = design(m, CCF::Pointwise_map(), 0., al, r);
+      int sum = 0;
+      for(int i : f.indices) sum += i;
+      CHECK(sum == 4 * euler_characteristic(m),
+            name + " alpha_l=" + std::to_string(al) + ": index sum " + std::to_string(sum / 4.) +
+                " = Euler characteristic " + std::to_string(euler_characteristic(m)));
+      CHECK(f.power.norm() > 0. && r.solve.success, name + ": the field is not zero");
+      if(al == 0.) CHECK(r.solve.homogeneous_blocks == 1, name + ": alpha_l = 0 solved as an eigenproblem");
+    }
+  }
+  // with consistency on too (genus 2 and a symmetric sphere)
+  const Mesh m = load("sphere966.off");
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 0));
+  CCF::Design_report r;
+  const CCF::Cross_field f = design(m, phi, 0.9, 0.01, r);
+  int sum = 0;
+  for(int i : f.indices) sum += i;
+  CHECK(sum == 8, "sphere with consistency: index sum 2");
+}
+
+static void test_known_indices()
+{
+  // a planar disk, fan of 12 triangles around the origin, with the power field z (a +1/4
+  // cross singularity at the center) and conj(z) (-1/4)
+  Mesh m;
+  std::vector<Mesh::Vertex_index> ring;
+  const Mesh::Vertex_index c = m.add_vertex(K::Point_3(0, 0, 0));
+  const int n = 12;
+  for(int i = 0; i < n; ++i) ring.push_back(m.add_vertex(K::Point_3(std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0)));
+  for(int i = 0; i < n; ++i) m.add_face(c, ring[i], ring[(i + 1) % n]);
+  CCF::Cross_field_shape s(m);
+  for(int sign : {1, -1}) {
+    std::vector<CCF::Complex> u(s.number_of_faces());
+    for(int f = 0; f < s.number_of_faces(); ++f) {
+      const auto& M = s.mesh();
+      const Eigen::Vector3d centroid = (M.corner(f, 0) + M.corner(f, 1) + M.corner(f, 2)) / 3.;
+      // power vector of angle sign * polar angle, in world coordinates, then in the frame
+      const double phi = sign * std::atan2(centroid.y(), centroid.x());
+      const CCF::Complex frame_x = s.frames().to_complex(f, Eigen::Vector3d::UnitX());
+      u[f] = std::polar(1., phi) * std::pow(frame_x / std::abs(frame_x), 4);
+    }
+    const std::vector<int> idx = CCF::singularity_indices(s.mesh(), s.transports(), u);
+    CHECK(idx[0] == sign, "planar field: center index " + std::to_string(idx[0] / 4.) + " expected " + std::to_string(sign / 4.));
+  }
+}
+
+static void test_frame_invariance()
+{
+  Mesh m = load("cow.off");
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 2));
+  CCF::Design_options o;
+  CCF::Design_report r1, r2;
+  const CCF::Cross_field_shape s1(m);
+  const CCF::Cross_field f1 = CCF::design_symmetric_cross_field(s1, phi, o, r1);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g;
+  auto ref = m.add_property_map<Mesh::Face_index, K::Vector_3>("f:ref").first;
+  for(auto f : faces(m)) ref[f] = K::Vector_3(g(rng), g(rng), g(rng));
+  const CCF::Cross_field_shape s2(m, CCF::parameters::face_reference_direction_map(ref));
+  const CCF::Cross_field f2 = CCF::design_symmetric_cross_field(s2, phi, o, r2);
+  double moved = 0.;
+  for(int f = 0; f < s1.number_of_faces(); ++f) moved += std::abs(s1.frames().first_axis(f).dot(s2.frames().second_axis(f)));
+  CHECK(moved > 0.3 * s1.number_of_faces(), "the random frames differ from the default ones");
+  const double d = max_cross_difference(s1, world_crosses(s1, f1), world_crosses(s2, f2));
+  CHECK(d < 1e-5, "random face frames: largest change of a cross " + std::to_string(d) + " degrees");
+  CHECK(f1.indices == f2.indices, "random face frames: same singularities");
+  CHECK(std::abs(r1.consistency_energy - r2.consistency_energy) < 1e-8 * (1. + r1.consistency_energy),
+        "random face frames: same consistency energy");
+}
+
+static void test_rigid_motion_and_scaling()
+{
+  Mesh m = load("cow.off");
+  const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m, 2);
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, plane);
+  CCF::Design_options o;
+  CCF::Design_report r1, r2;
+  const CCF::Cross_field_shape s1(m);
+  const CCF::Cross_field f1 = CCF::design_symmetric_cross_field(s1, phi, o, r1);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Vector3d T(10., -3., 4.);
+  const double scale = 37.;
+  Mesh m2 = m;
+  for(auto v : vertices(m2)) {
+    const K::Point_3& p = m2.point(v);
+    const Eigen::Vector3d q = scale * (R * Eigen::Vector3d(p.x(), p.y(), p.z())) + T;
+    m2.point(v) = K::Point_3(q.x(), q.y(), q.z());
+  }
+  CCF::Reflection_plane plane2;
+  plane2.point = scale * (R * plane.point) + T;
+  plane2.normal = R * plane.normal;
+  const CCF::Pointwise_map phi2 = CCF::reflection_symmetry_map(m2, plane2);
+  const CCF::Cross_field_shape s2(m2);
+  const CCF::Cross_field f2 = CCF::design_symmetric_cross_field(s2, phi2, o, r2);
+  std::vector<Eigen::Vector3d> a = world_crosses(s1, f1), b = world_crosses(s2, f2);
+  for(auto& x : a) x = R * x;
+  const double d = max_cross_difference(s2, a, b);
+  CHECK(d < 1e-4, "rigid motion and scaling: largest change of a cross " + std::to_string(d) + " degrees");
+  CHECK(f1.indices == f2.indices, "rigid motion and scaling: same singularities");
+  CHECK(std::abs(r1.unit_smoothness_energy - r2.unit_smoothness_energy) < 1e-6 * r1.unit_smoothness_energy,
+        "rigid motion and scaling: same smoothness energy");
+}
+
+// a torus of radii R = 1, r = 0.4 sampled on an n x (n/2) grid, diagonals alternating
+static Mesh make_torus(int n)
+{
+  Mesh m;
+  const int nu = n, nv = n / 2;
+  std::vector<Mesh::Vertex_index> v(nu * nv);
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j) {
+      const double a = 2 * M_PI * i / nu, b = 2 * M_PI * j / nv;
+      v[i * nv + j] = m.add_vertex(K::Point_3((1 + 0.4 * std::cos(b)) * std::cos(a), (1 + 0.4 * std::cos(b)) * std::sin(a), 0.4 * std::sin(b)));
+    }
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j) {
+      const auto a = v[i * nv + j], b = v[((i + 1) % nu) * nv + j], c = v[((i + 1) % nu) * nv + (j + 1) % nv], d = v[i * nv + (j + 1) % nv];
+      if((i + j) % 2) { m.add_face(a, b, c); m.add_face(a, c, d); }
+      else { m.add_face(a, b, d); m.add_face(b, c, d); }
+    }
+  return m;
+}
+
+static void test_refinement()
+{
+  // E_s of the unit field at 30 degrees to the parallels converges as the torus is refined;
+  // its exact value does not depend on the sampling
+  std::vector<double> e;
+  for(int n : {40, 80, 160}) {
+    const Mesh m = make_torus(n);
+    CCF::Cross_field_shape s(m);
+    Eigen::VectorXd y(2 * s.number_of_faces());
+    for(int f = 0; f < s.number_of_faces(); ++f) {
+      const auto& M = s.mesh();
+      const Eigen::Vector3d c = (M.corner(f, 0) + M.corner(f, 1) + M.corner(f, 2)) / 3.;
+      const Eigen::Vector3d par = Eigen::Vector3d(-c.y(), c.x(), 0.).normalized();
+      const Eigen::Vector3d d = std::cos(0.5) * par + std::sin(0.5) * s.frames().normal(f).cross(par);
+      const CCF::Complex p = CCF::power_vector(s.frames().to_complex(f, d));
+      y(2 * f) = p.real() / std::abs(p);
+      y(2 * f + 1) = p.imag() / std::abs(p);
+    }
+    e.push_back(0.5 * y.dot(s.smoothness_hessian() * y));
+    std::cout << "torus n=" << n << " E_s=" << e.back() << std::endl;
+  }
+  CHECK(e[0] > 1., "torus: the field is not parallel, E_s > 0");
+  CHECK(std::abs(e[2] - e[1]) < 0.5 * std::abs(e[1] - e[0]) + 1e-3 * e[2], "torus: E_s converges under refinement");
+  CHECK(std::abs(e[2] - e[1]) < 0.03 * e[2], "torus: E_s stable (3%) from n=80 to n=160");
+}
+
+static void test_consistency_hessian()
+{
+  // the assembled Hessian and the energy evaluated term by term agree: E(y) = 1/2 y^T H y
+  const Mesh m = load("sphere966.off");
+  CCF::Cross_field_shape s(m);
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 1));
+  Eigen::MatrixXd F;
+  Eigen::VectorXd w;
+  double strength;
+  CCF::internal::test_functions(s, 10, F, w, strength);
+  const CCF::Consistency_shape cs{&s.mesh(), &s.frames(), &s.interpolation(), &s.vertex_mass(), 0};
+  CCF::Full_basis_consistency_term term(cs, cs, CCF::pull_back_matrix(phi), F, w, strength);
+  std::vector<Eigen::Triplet<double> > t;
+  term.add_hessian(1., t);
+  CCF::Sparse_matrix H(2 * s.number_of_faces(), 2 * s.number_of_faces());
+  H.setFromTriplets(t.begin(), t.end());
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g;
+  Eigen::VectorXd y(H.rows());
+  for(int i = 0; i < y.size(); ++i) y(i) = g(rng);
+  const double e1 = term.energy(y), e2 = 0.5 * y.dot(H * y);
+  CHECK(std::abs(e1 - e2) < 1e-9 * std::abs(e1), "consistency Hessian matches the energy");
+  CHECK((CCF::Sparse_matrix(H.transpose()) - H).norm() < 1e-12 * H.norm(), "consistency Hessian is symmetric");
+}
+
+static void test_polyhedron_model()
+{
+  typedef CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3> Polyhedron;
+  Mesh m = load("knot1.off");
+  Polyhedron p;
+  CGAL::copy_face_graph(m, p);
+  CGAL::set_halfedgeds_items_id(p);
+  auto cross_p = boost::make_vector_property_map<K::Vector_3>(get(boost::face_index, p));
+  auto index_p = boost::make_vector_property_map<double>(get(boost::vertex_index, p));
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(p, CCF::axis_reflection_plane(p, 2));
+  CCF::design_symmetric_cross_field(p, phi, cross_p, index_p);
+  auto cross_m = m.add_property_map<Mesh::Face_index, K::Vector_3>("f:cross").first;
+  auto index_m = m.add_property_map<Mesh::Vertex_index, double>("v:index").first;
+  const CCF::Pointwise_map phi_m = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 2));
+  CCF::design_symmetric_cross_field(m, phi_m, cross_m, index_m);
+  // copy_face_graph keeps the order of faces and vertices
+  double worst = 0.;
+  int fi = 0;
+  std::vector<K::Vector_3> pc;
+  for(auto f : faces(p)) pc.push_back(get(cross_p, f));
+  CCF::Cross_field_shape s(m);
+  for(auto f : faces(m)) {
+    const K::Vector_3 a = cross_m[f], b = pc[fi];
+    worst = std::max(worst, CCF::cross_angle_degrees(s.frames().to_complex(fi, Eigen::Vector3d(a.x(), a.y(), a.z())),
+                                                     s.frames().to_complex(fi, Eigen::Vector3d(b.x(), b.y(), b.z()))));
+    ++fi;
+  }
+  // the two models start their faces at different corners, so their default frames differ:
+  // the fields agree to the round-off of the solve, amplified near the singularities, as
+  // in the rigid-motion test
+  CHECK(worst < 1e-4, "Polyhedron_3 and Surface_mesh give the same field (largest difference " + std::to_string(worst) + " degrees)");
+  double sum = 0.;
+  for(auto v : vertices(p)) sum += get(index_p, v);
+  CHECK(std::abs(sum - 0.) < 1e-9, "Polyhedron_3: genus-1 index sum 0");
+}
+
+// the cow (mirror-symmetric across z) with the faces of one side remeshed finer
+static Mesh asymmetric_cow()
+{
+  Mesh m = load("cow.off");
+  double c = 0.;
+  for(auto v : vertices(m)) c += m.point(v).z();
+  c /= num_vertices(m);
+  std::vector<Mesh::Face_index> side;
+  for(auto f : faces(m)) {
+    double z = 0.;
+    for(auto v : vertices_around_face(halfedge(f, m), m)) z += m.point(v).z();
+    if(z / 3. > c) side.push_back(f);
+  }
+  PMP::isotropic_remeshing(side, 0.012, m, CGAL::parameters::number_of_iterations(3));
+  m.collect_garbage();
+  return m;
+}
+
+static void test_symmetric_gain()
+{
+  const Mesh m = asymmetric_cow();
+  const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m, 2);
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, plane);
+  CCF::Cross_field_shape s(m);
+  CCF::Design_options on, off;
+  off.alpha_consistency = 0.;
+  CCF::Design_report r_on, r_off;
+  const CCF::Cross_field f_on = CCF::design_symmetric_cross_field(s, phi, on, r_on);
+  const CCF::Cross_field f_off = CCF::design_symmetric_cross_field(s, phi, off, r_off);
+  const CCF::Angle_error_summary e_on = CCF::symmetry_angle_error(s, f_on.crosses, plane);
+  const CCF::Angle_error_summary e_off = CCF::symmetry_angle_error(s, f_off.crosses, plane);
+  std::cout << "asymmetric cow (" << num_vertices(m) << " vertices): median " << e_on.median << " vs " << e_off.median
+            << " degrees; above 10 degrees " << e_on.area_above_10 << " vs " << e_off.area_above_10 << std::endl;
+  CHECK(e_on.median < 0.5 * e_off.median, "consistency halves the median symmetry error at least");
+  CHECK(e_on.median < 1., "median symmetry error below 1 degree");
+  CHECK(e_on.area_above_10 < 0.05, "less than 5% of the area above 10 degrees");
+  CHECK(r_on.unit_smoothness_energy < 1.25 * r_off.unit_smoothness_energy, "consistency costs less than 25% of smoothness");
+}
+
+int main(int argc, char** argv)
+{
+  if(argc < 3) {
+    std::cerr << "usage: test_cross_fields <case> <data directory>" << std::endl;
+    return 2;
+  }
+  data_dir = argv[2];
+  const std::map<std::string, std::function<void()> > cases = {
+      {"poincare_hopf", test_poincare_hopf},       {"known_indices", test_known_indices},
+      {"frame_invariance", test_frame_invariance}, {"rigid_motion_scaling", test_rigid_motion_and_scaling},
+      {"refinement", test_refinement},             {"consistency_hessian", test_consistency_hessian},
+      {"polyhedron_model", test_polyhedron_model}, {"symmetric_gain", test_symmetric_gain}};
+  const auto it = cases.find(argv[1]);
+  if(it == cases.end()) {
+    std::cerr << "unknown case " << argv[1] << std::endl;
+    return 2;
+  }
+  it->second();
+  std::cout << (failures ? "FAILED" : "PASSED") << std::endl;
+  return failures ? 1 : 0;
+}
