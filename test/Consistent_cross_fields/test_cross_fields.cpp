@@ -236,7 +236,7 @@ static void test_refinement()
       y(2 * f) = p.real() / std::abs(p);
       y(2 * f + 1) = p.imag() / std::abs(p);
     }
-    e.push_back(0.5 * y.dot(s.smoothness_hessian() * y));
+    e.push_back(s.smoothness_energy(y));
     std::cout << "torus n=" << n << " E_s=" << e.back() << std::endl;
   }
   CHECK(e[0] > 1., "torus: the field is not parallel, E_s > 0");

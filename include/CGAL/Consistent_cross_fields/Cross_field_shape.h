@@ -59,7 +59,7 @@ public:
       m_frames = Face_frames(m_mesh);
     }
     m_transports = power_connection(m_mesh, m_frames);
-    m_smoothness = Consistent_cross_fields::smoothness_hessian(m_transports, nf);
+    m_smoothness = Consistent_cross_fields::smoothness_matrix(m_transports, nf);
     m_interpolation = face_to_vertex_interpolation(m_mesh, m_frames);
     m_mass = lumped_vertex_mass(m_mesh);
 
@@ -89,8 +89,10 @@ public:
   const internal::Triangle_mesh_arrays& mesh() const { return m_mesh; }
   const Face_frames& frames() const { return m_frames; }
   const std::vector<Edge_transport>& transports() const { return m_transports; }
-  /// \f$ H_s \f$
-  const Sparse_matrix& smoothness_hessian() const { return m_smoothness; }
+  /// \f$ A_s \f$, the smoothness Hessian in complex form (see `smoothness_matrix()`)
+  const Complex_sparse_matrix& smoothness_matrix() const { return m_smoothness; }
+  /// \f$ E_s(y) \f$
+  double smoothness_energy(const Eigen::VectorXd& y) const { return hermitian_energy(m_smoothness, y); }
   const Alignment_term& alignment() const { return m_alignment; }
   const std::vector<Face_curvature>& curvatures() const { return m_curvatures; }
   /// \f$ I_V^F \f$
@@ -125,7 +127,7 @@ private:
   internal::Triangle_mesh_arrays m_mesh;
   Face_frames m_frames;
   std::vector<Edge_transport> m_transports;
-  Sparse_matrix m_smoothness;
+  Complex_sparse_matrix m_smoothness;
   Alignment_term m_alignment;
   std::vector<Face_curvature> m_curvatures;
   Sparse_matrix m_interpolation;

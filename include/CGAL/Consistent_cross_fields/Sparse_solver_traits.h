@@ -12,42 +12,51 @@
 #include <Eigen/CholmodSupport>
 #endif
 
+#include <complex>
 #include <memory>
 #include <type_traits>
 
 namespace CGAL {
 namespace Consistent_cross_fields {
 
-/// The sparse matrix type the package assembles its systems in.
+/// The real sparse matrix type of the package (Laplacians, consistency operators).
 typedef Eigen::SparseMatrix<double> Sparse_matrix;
+/// The complex sparse matrix type of the Hermitian power-field systems.
+typedef Eigen::SparseMatrix<std::complex<double> > Complex_sparse_matrix;
 
 /// \ingroup PkgConsistentCrossFieldsRef
-/// The default model of `SparseLinearAlgebraWithFactorTraits_d` for the symmetric positive
-/// (semi-)definite systems of the package: CHOLMOD's supernodal Cholesky where the package
-/// was built with `CGAL_CONSISTENT_CROSS_FIELDS_USE_CHOLMOD` (the CMake option
+/// The default model of `SparseLinearAlgebraWithFactorTraits_d` for the Hermitian positive
+/// (semi-)definite power-field systems, in complex arithmetic (|F| unknowns):
+/// CHOLMOD's simplicial LDL^T where the package was built with
+/// `CGAL_CONSISTENT_CROSS_FIELDS_USE_CHOLMOD` (CMake option
 /// `CGAL_CONSISTENT_CROSS_FIELDS_WITH_CHOLMOD`), Eigen's `SimplicialLDLT` otherwise.
 #ifdef CGAL_CONSISTENT_CROSS_FIELDS_USE_CHOLMOD
-typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<Sparse_matrix> >
+typedef CGAL::Eigen_solver_traits<Eigen::CholmodSimplicialLDLT<Complex_sparse_matrix> >
     Default_sparse_solver_traits;
 #else
-typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Sparse_matrix> >
+typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Complex_sparse_matrix> >
     Default_sparse_solver_traits;
 #endif
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The default model of `SparseLinearAlgebraWithFactorTraits_d` for the real symmetric
+/// systems (the shifted Laplacian of the eigenbasis): Eigen's `SimplicialLDLT`.
+typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Sparse_matrix> > Default_real_sparse_solver_traits;
 
 namespace internal {
 
 /// Converts an assembled Eigen matrix to the traits' matrix type: directly when the type
 /// can be built from an Eigen matrix (CGAL's Eigen wrappers), through `set_coef` otherwise.
-template <class SolverTraits>
-typename SolverTraits::Matrix to_traits_matrix(const Sparse_matrix& A)
+template <class SolverTraits, class EigenMatrix>
+typename SolverTraits::Matrix to_traits_matrix(const EigenMatrix& A)
 {
   typedef typename SolverTraits::Matrix Matrix;
-  if constexpr(std::is_constructible<Matrix, const Sparse_matrix&>::value) {
+  if constexpr(std::is_constructible<Matrix, const EigenMatrix&>::value) {
     return Matrix(A);
   } else {
     Matrix M(A.rows(), A.cols());
     for(int k = 0; k < A.outerSize(); ++k)
-      for(Sparse_matrix::InnerIterator it(A, k); it; ++it)
+      for(typename EigenMatrix::InnerIterator it(A, k); it; ++it)
         M.set_coef(it.row(), it.col(), it.value(), true);
     return M;
   }
@@ -59,8 +68,11 @@ class Factorization
 {
 public:
   typedef typename SolverTraits::Vector Vector;
+  typedef typename SolverTraits::NT NT;
+  typedef Eigen::SparseMatrix<NT> Eigen_matrix;
+  typedef Eigen::Matrix<NT, Eigen::Dynamic, 1> Dense_vector;
 
-  bool factor(const Sparse_matrix& A)
+  bool factor(const Eigen_matrix& A)
   {
     m_matrix = std::make_unique<typename SolverTraits::Matrix>(to_traits_matrix<SolverTraits>(A));
     m_n = A.rows();
@@ -72,7 +84,7 @@ public:
   Eigen::Index size() const { return m_n; }
 
   /// x = A^{-1} b; returns false if the solver failed
-  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x)
+  bool solve(const Dense_vector& b, Dense_vector& x)
   {
     Vector B(b.size()), X(b.size());
     for(Eigen::Index i = 0; i < b.size(); ++i) B.set(i, b(i));

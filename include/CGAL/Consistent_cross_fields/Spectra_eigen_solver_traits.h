@@ -19,7 +19,7 @@ namespace Consistent_cross_fields {
 /// eigenpairs of \f$ A x = \lambda B x \f$ (A symmetric positive semi-definite, B symmetric
 /// positive definite) by Spectra's Lanczos iteration in shift-invert mode, the shifted
 /// matrix factored once with `SparseSolverTraits`.
-template <class SparseSolverTraits = Default_sparse_solver_traits>
+template <class SparseSolverTraits = Default_real_sparse_solver_traits>
 class Spectra_eigen_solver_traits
 {
 public:

@@ -89,6 +89,89 @@ public:
         t.emplace_back(it.row(), nfs + it.col(), -it.value());
     m_A.resize(target.mesh->number_of_vertices(), nfs + nft);
     m_A.setFromTriplets(t.begin(), t.end());
+    m_At = m_A.transpose();
+    m_A_rows = m_A;
+    m_At_rows = m_At;
+  }
+
+  /// out += gamma H y, matrix-free (appendix B: products with the low-rank factors only):
+  /// per test function, the face values h, then \f$ A^T M A h \f$, then back to y.
+  void apply(double gamma, const Eigen::VectorXd& y, Eigen::VectorXd& out) const
+  {
+    const int nfs = static_cast<int>(m_Qs.cols() / 2), nft = static_cast<int>(m_Qt.cols() / 2);
+    if(m_Qs_even.rows() != nfs) split_components();
+    typedef Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<2> > Strided;
+    const Strided ys0(y.data() + m_source.offset, nfs), ys1(y.data() + m_source.offset + 1, nfs);
+    const Strided yt0(y.data() + m_target.offset, nft), yt1(y.data() + m_target.offset + 1, nft);
+    Row_matrix& h = m_h;
+    h.resize(nfs + nft, m_Qs.rows());
+    h.topRows(nfs) = ys0.asDiagonal() * m_Qs_even + ys1.asDiagonal() * m_Qs_odd;
+    h.bottomRows(nft) = yt0.asDiagonal() * m_Qt_even + yt1.asDiagonal() * m_Qt_odd;
+    m_r.noalias() = m_A_rows * h;
+    m_r = m_target.mass->asDiagonal() * m_r;
+    m_z.noalias() = m_At_rows * m_r;
+    const Row_matrix& z = m_z;
+    const double g = gamma * m_nu;
+    const Eigen::VectorXd s0 = z.topRows(nfs).cwiseProduct(m_Qs_even).rowwise().sum();
+    const Eigen::VectorXd s1 = z.topRows(nfs).cwiseProduct(m_Qs_odd).rowwise().sum();
+    const Eigen::VectorXd t0 = z.bottomRows(nft).cwiseProduct(m_Qt_even).rowwise().sum();
+    const Eigen::VectorXd t1 = z.bottomRows(nft).cwiseProduct(m_Qt_odd).rowwise().sum();
+    for(int k = 0; k < nfs; ++k) {
+      out(m_source.offset + 2 * k) += g * s0(k);
+      out(m_source.offset + 2 * k + 1) += g * s1(k);
+    }
+    for(int k = 0; k < nft; ++k) {
+      out(m_target.offset + 2 * k) += g * t0(k);
+      out(m_target.offset + 2 * k + 1) += g * t1(k);
+    }
+  }
+
+  /// Adds to `d` (one entry per face of the global unknowns) gamma times the isotropic part
+  /// (half the trace) of the 2x2 diagonal blocks of the Hessian: the part of the
+  /// consistency Hessian that the complex preconditioner can hold.
+  void add_isotropic_diagonal(double gamma, Eigen::VectorXd& d) const
+  {
+    const int nfs = static_cast<int>(m_Qs.cols() / 2), nft = static_cast<int>(m_Qt.cols() / 2);
+    const Eigen::VectorXd& M = *m_target.mass;
+    auto column_dot = [&](int r, int c) {
+      double s = 0.;
+      Sparse_matrix::InnerIterator a(m_A, r), b(m_A, c);
+      while(a && b) {
+        if(a.row() < b.row()) ++a;
+        else if(b.row() < a.row()) ++b;
+        else {
+          s += a.value() * b.value() * M(a.row());
+          ++a;
+          ++b;
+        }
+      }
+      return s;
+    };
+    const double g = gamma * m_nu;
+    for(int k = 0; k < nfs; ++k)
+      d(m_source.offset / 2 + k) += 0.5 * g * column_dot(k, k) * m_Qs.middleCols(2 * k, 2).squaredNorm();
+    for(int k = 0; k < nft; ++k)
+      d(m_target.offset / 2 + k) += 0.5 * g * column_dot(nfs + k, nfs + k) * m_Qt.middleCols(2 * k, 2).squaredNorm();
+    if(m_source.offset == m_target.offset && nfs == nft)
+      for(int k = 0; k < nfs; ++k) // cross terms of the same face in both slots
+        d(m_source.offset / 2 + k) += g * column_dot(k, nfs + k) *
+                                      (m_Qs.col(2 * k).dot(m_Qt.col(2 * k)) + m_Qs.col(2 * k + 1).dot(m_Qt.col(2 * k + 1)));
+  }
+
+  /// the faces coupled by the term, as pairs (global face indices), for the block structure
+  template <class F>
+  void for_each_coupling(F f) const
+  {
+    const int nfs = static_cast<int>(m_Qs.cols() / 2);
+    for(int v = 0; v < m_At.outerSize(); ++v) {
+      int first = -1;
+      for(Sparse_matrix::InnerIterator it(m_At, v); it; ++it) {
+        const int c = static_cast<int>(it.row());
+        const int face = c < nfs ? m_source.offset / 2 + c : m_target.offset / 2 + (c - nfs);
+        if(first < 0) first = face;
+        else f(first, face);
+      }
+    }
   }
 
   int number_of_test_functions() const { return static_cast<int>(m_Qs.rows()); }
@@ -143,8 +226,30 @@ public:
   }
 
 private:
+  // the power gradients per face and component, |F| x m, for vectorized products
+  void split_components() const
+  {
+    const int m = static_cast<int>(m_Qs.rows());
+    m_Qs_even.resize(m_Qs.cols() / 2, m);
+    m_Qs_odd.resize(m_Qs.cols() / 2, m);
+    m_Qt_even.resize(m_Qt.cols() / 2, m);
+    m_Qt_odd.resize(m_Qt.cols() / 2, m);
+    for(Eigen::Index k = 0; k < m_Qs.cols() / 2; ++k) {
+      m_Qs_even.row(k) = m_Qs.col(2 * k).transpose();
+      m_Qs_odd.row(k) = m_Qs.col(2 * k + 1).transpose();
+    }
+    for(Eigen::Index k = 0; k < m_Qt.cols() / 2; ++k) {
+      m_Qt_even.row(k) = m_Qt.col(2 * k).transpose();
+      m_Qt_odd.row(k) = m_Qt.col(2 * k + 1).transpose();
+    }
+  }
+
+  typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Row_matrix;
+  mutable Row_matrix m_Qs_even, m_Qs_odd, m_Qt_even, m_Qt_odd, m_h, m_r, m_z; // buffers of apply()
+  Eigen::SparseMatrix<double, Eigen::RowMajor> m_A_rows, m_At_rows;
   Consistency_shape m_source, m_target;
   Sparse_matrix m_C, m_A;
+  Sparse_matrix m_At; // A^T, column v = row v of A
   Eigen::MatrixXd m_Qs, m_Qt; // rows: test functions; columns: (face, component)
   double m_nu = 0.;
 };

@@ -159,7 +159,12 @@ Cross_field design_symmetric_cross_field(const Cross_field_shape& shape, const P
     if(options.progress) options.progress(s, x);
   };
 
-  Sparse_matrix H = ((1. - al) * (1. - ac)) * shape.smoothness_hessian();
+  // H = (1-al)[(1-ac) H_s + ac H_c] + al H_l: the Hermitian part holds H_s, H_l and the
+  // isotropic diagonal of H_c; the rest of H_c is applied matrix-free (never formed)
+  Quadratic_problem problem;
+  problem.hermitian_part = ((1. - al) * (1. - ac)) * shape.smoothness_matrix();
+  problem.dof_area = shape.unknown_areas();
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(nf);
   std::unique_ptr<Full_basis_consistency_term> consistency;
   if(ac > 0.) {
     progress("test functions", 0.);
@@ -173,34 +178,38 @@ Cross_field design_symmetric_cross_field(const Cross_field_shape& shape, const P
     const Sparse_matrix C = pull_back_matrix(self_map);
     const Consistency_shape s{&shape.mesh(), &shape.frames(), &shape.interpolation(), &shape.vertex_mass(), 0};
     consistency = std::make_unique<Full_basis_consistency_term>(s, s, C, F, w, strength);
-    std::vector<Eigen::Triplet<double> > t;
-    consistency->add_hessian((1. - al) * ac, t);
-    Sparse_matrix Hc(2 * nf, 2 * nf);
-    Hc.setFromTriplets(t.begin(), t.end());
-    H += Hc;
+    const double gamma = (1. - al) * ac;
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(nf);
+    consistency->add_isotropic_diagonal(gamma, d);
+    diagonal += d;
+    const Full_basis_consistency_term* term = consistency.get();
+    problem.extra_product = [term, gamma, d](const Eigen::VectorXd& y, Eigen::VectorXd& out) {
+      term->apply(gamma, y, out);
+      for(Eigen::Index f = 0; f < d.size(); ++f) {
+        out(2 * f) -= d(f) * y(2 * f);
+        out(2 * f + 1) -= d(f) * y(2 * f + 1);
+      }
+    };
+    problem.extra_couplings = [term](const std::function<void(int, int)>& unite) { term->for_each_coupling(unite); };
     clock.lap("consistency");
   }
   const Alignment_term& align = shape.alignment();
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(2 * nf);
+  problem.rhs = Eigen::VectorXd::Zero(2 * nf);
   if(al > 0. && !align.is_zero()) {
-    Sparse_matrix Hl(2 * nf, 2 * nf);
-    std::vector<Eigen::Triplet<double> > t;
-    for(int i = 0; i < 2 * nf; ++i)
-      if(align.hessian_diagonal(i) != 0.) t.emplace_back(i, i, al * align.hessian_diagonal(i));
-    Hl.setFromTriplets(t.begin(), t.end());
-    H += Hl;
-    b = al * align.rhs;
+    for(int f = 0; f < nf; ++f) diagonal(f) += al * align.hessian_diagonal(2 * f);
+    problem.rhs = al * align.rhs;
   }
+  for(int f = 0; f < nf; ++f) problem.hermitian_part.coeffRef(f, f) += diagonal(f);
   clock.lap("assembly");
   progress("solve", 0.);
   Cross_field field;
-  field.power = solve_quadratic_power_field<SparseSolverTraits>(H, b, shape.unknown_areas(), report.solve);
+  field.power = solve_quadratic_power_field<SparseSolverTraits>(problem, report.solve);
   if(!report.solve.success) throw std::runtime_error(report.solve.message);
   clock.lap("solve");
   internal::finish_cross_field(shape, field);
   const Eigen::VectorXd unit = internal::unit_power_field(field.crosses);
-  report.smoothness_energy = 0.5 * field.power.dot(shape.smoothness_hessian() * field.power);
-  report.unit_smoothness_energy = 0.5 * unit.dot(shape.smoothness_hessian() * unit);
+  report.smoothness_energy = shape.smoothness_energy(field.power);
+  report.unit_smoothness_energy = shape.smoothness_energy(unit);
   report.alignment_energy = align.energy(field.power);
   if(consistency) {
     report.consistency_energy = consistency->energy(field.power);

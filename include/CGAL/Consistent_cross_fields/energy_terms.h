@@ -24,30 +24,52 @@ namespace CGAL {
 namespace Consistent_cross_fields {
 
 /// \ingroup PkgConsistentCrossFieldsRef
-/// The Hessian \f$ H_s \f$ of \f$ E_s = \frac12 \sum_e w_e |u_g - r_{fg} u_f|^2 \f$,
-/// \f$ 2|F| \times 2|F| \f$, lower and upper parts stored.
-inline Sparse_matrix smoothness_hessian(const std::vector<Edge_transport>& transports, int nf)
+/// The Hessian of \f$ E_s = \frac12 \sum_e w_e |u_g - r_{fg} u_f|^2 \f$ as the Hermitian
+/// \f$ |F| \times |F| \f$ complex matrix \f$ A_s \f$ with \f$ E_s = \frac12 u^* A_s u \f$
+/// (the connection Laplacian of power vectors); its real form on \f$ y \in R^{2|F|} \f$ is
+/// the real Hessian \f$ H_s \f$. Both triangles are stored.
+inline Complex_sparse_matrix smoothness_matrix(const std::vector<Edge_transport>& transports, int nf)
 {
-  std::vector<Eigen::Triplet<double> > t;
-  t.reserve(16 * transports.size());
+  std::vector<Eigen::Triplet<Complex> > t;
+  t.reserve(4 * transports.size());
   for(const Edge_transport& e : transports) {
-    const int f = 2 * e.face, g = 2 * e.other_face;
-    const double c = e.rotation.real(), s = e.rotation.imag(), w = e.weight;
-    for(int k = 0; k < 2; ++k) {
-      t.emplace_back(f + k, f + k, w);
-      t.emplace_back(g + k, g + k, w);
-    }
-    // block (g, f) = -w R, block (f, g) = -w R^T, R = [[c, -s], [s, c]]
-    const double R[2][2] = {{c, -s}, {s, c}};
-    for(int a = 0; a < 2; ++a)
-      for(int b = 0; b < 2; ++b) {
-        t.emplace_back(g + a, f + b, -w * R[a][b]);
-        t.emplace_back(f + b, g + a, -w * R[a][b]);
-      }
+    t.emplace_back(e.face, e.face, e.weight);
+    t.emplace_back(e.other_face, e.other_face, e.weight);
+    t.emplace_back(e.other_face, e.face, -e.weight * e.rotation);
+    t.emplace_back(e.face, e.other_face, -e.weight * std::conj(e.rotation));
   }
-  Sparse_matrix H(2 * nf, 2 * nf);
-  H.setFromTriplets(t.begin(), t.end());
-  return H;
+  Complex_sparse_matrix A(nf, nf);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+namespace internal {
+
+inline Eigen::VectorXcd to_complex_vector(const Eigen::VectorXd& y)
+{
+  Eigen::VectorXcd u(y.size() / 2);
+  for(Eigen::Index f = 0; f < u.size(); ++f) u(f) = Complex(y(2 * f), y(2 * f + 1));
+  return u;
+}
+
+inline Eigen::VectorXd to_real_vector(const Eigen::VectorXcd& u)
+{
+  Eigen::VectorXd y(2 * u.size());
+  for(Eigen::Index f = 0; f < u.size(); ++f) {
+    y(2 * f) = u(f).real();
+    y(2 * f + 1) = u(f).imag();
+  }
+  return y;
+}
+
+} // namespace internal
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// \f$ \frac12 y^T H y \f$ for a Hermitian H given in complex form.
+inline double hermitian_energy(const Complex_sparse_matrix& A, const Eigen::VectorXd& y)
+{
+  const Eigen::VectorXcd u = internal::to_complex_vector(y);
+  return 0.5 * u.dot(A * u).real();
 }
 
 /// \ingroup PkgConsistentCrossFieldsRef
