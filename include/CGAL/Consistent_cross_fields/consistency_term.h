@@ -53,7 +53,7 @@ public:
   Full_basis_consistency_term(const Consistency_shape& source, const Consistency_shape& target,
                               const Sparse_matrix& C, const Eigen::MatrixXd& test_functions,
                               const Eigen::VectorXd& weights, double strength = 1.)
-      : m_source(source), m_target(target), m_C(C)
+      : m_source(source), m_target(target)
   {
     const int nfs = source.mesh->number_of_faces(), nft = target.mesh->number_of_faces();
     const int m = static_cast<int>(test_functions.cols());
@@ -89,9 +89,9 @@ public:
         t.emplace_back(it.row(), nfs + it.col(), -it.value());
     m_A.resize(target.mesh->number_of_vertices(), nfs + nft);
     m_A.setFromTriplets(t.begin(), t.end());
-    m_At = m_A.transpose();
     m_A_rows = m_A;
-    m_At_rows = m_At;
+    m_At_rows = m_A.transpose();
+    split_components();
   }
 
   /// out += gamma H y, matrix-free (appendix B: products with the low-rank factors only):
@@ -99,7 +99,6 @@ public:
   void apply(double gamma, const Eigen::VectorXd& y, Eigen::VectorXd& out) const
   {
     const int nfs = static_cast<int>(m_Qs.cols() / 2), nft = static_cast<int>(m_Qt.cols() / 2);
-    if(m_Qs_even.rows() != nfs) split_components();
     typedef Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<2> > Strided;
     const Strided ys0(y.data() + m_source.offset, nfs), ys1(y.data() + m_source.offset + 1, nfs);
     const Strided yt0(y.data() + m_target.offset, nft), yt1(y.data() + m_target.offset + 1, nft);
@@ -163,10 +162,10 @@ public:
   void for_each_coupling(F f) const
   {
     const int nfs = static_cast<int>(m_Qs.cols() / 2);
-    for(int v = 0; v < m_At.outerSize(); ++v) {
+    for(int v = 0; v < m_A_rows.outerSize(); ++v) {
       int first = -1;
-      for(Sparse_matrix::InnerIterator it(m_At, v); it; ++it) {
-        const int c = static_cast<int>(it.row());
+      for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(m_A_rows, v); it; ++it) {
+        const int c = static_cast<int>(it.col());
         const int face = c < nfs ? m_source.offset / 2 + c : m_target.offset / 2 + (c - nfs);
         if(first < 0) first = face;
         else f(first, face);
@@ -227,7 +226,7 @@ public:
 
 private:
   // the power gradients per face and component, |F| x m, for vectorized products
-  void split_components() const
+  void split_components()
   {
     const int m = static_cast<int>(m_Qs.rows());
     m_Qs_even.resize(m_Qs.cols() / 2, m);
@@ -245,11 +244,11 @@ private:
   }
 
   typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Row_matrix;
-  mutable Row_matrix m_Qs_even, m_Qs_odd, m_Qt_even, m_Qt_odd, m_h, m_r, m_z; // buffers of apply()
-  Eigen::SparseMatrix<double, Eigen::RowMajor> m_A_rows, m_At_rows;
+  Row_matrix m_Qs_even, m_Qs_odd, m_Qt_even, m_Qt_odd; // m_Qs, m_Qt split by component
+  mutable Row_matrix m_h, m_r, m_z;                      // scratch buffers of apply()
+  Eigen::SparseMatrix<double, Eigen::RowMajor> m_A_rows, m_At_rows; // A and A^T by rows, for products
   Consistency_shape m_source, m_target;
-  Sparse_matrix m_C, m_A;
-  Sparse_matrix m_At; // A^T, column v = row v of A
+  Sparse_matrix m_A;
   Eigen::MatrixXd m_Qs, m_Qt; // rows: test functions; columns: (face, component)
   double m_nu = 0.;
 };
