@@ -267,6 +267,10 @@ static void test_consistency_hessian()
   const double e1 = term.energy(y), e2 = 0.5 * y.dot(H * y);
   CHECK(std::abs(e1 - e2) < 1e-9 * std::abs(e1), "consistency Hessian matches the energy");
   CHECK((CCF::Sparse_matrix(H.transpose()) - H).norm() < 1e-12 * H.norm(), "consistency Hessian is symmetric");
+  // the matrix-free product of the solver is the same operator
+  Eigen::VectorXd Hy = Eigen::VectorXd::Zero(y.size());
+  term.apply(1., y, Hy);
+  CHECK((Hy - H * y).norm() < 1e-10 * (H * y).norm(), "matrix-free product matches the assembled Hessian");
 }
 
 static void test_polyhedron_model()

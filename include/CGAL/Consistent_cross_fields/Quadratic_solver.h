@@ -90,7 +90,8 @@ inline std::vector<int> problem_blocks(const Quadratic_problem& p, int& count)
 /// - the Hermitian part A is factored once in complex arithmetic (`SparseSolverTraits`,
 ///   the floor every method pays: the smoothness system);
 /// - where \f$ b \ne 0 \f$, \f$ H y = b \f$ is solved by conjugate gradients preconditioned
-///   with that factorization, to the relative residual `tolerance` (one exact solve when
+///   with that factorization, to the relative residual `tolerance` (default 1e-6: below it
+///   no cross of the tested meshes turns by more than 0.001 degree; one exact solve when
 ///   there is no consistency term);
 /// - a block of the problem (a connected component) with \f$ b = 0 \f$ would give the zero
 ///   field: it gets the smallest generalized eigenvector \f$ H y = \lambda G y \f$ (G the
@@ -99,7 +100,7 @@ inline std::vector<int> problem_blocks(const Quadratic_problem& p, int& count)
 ///   preconditioned conjugate gradients.
 template <class SparseSolverTraits = Default_sparse_solver_traits>
 Eigen::VectorXd solve_quadratic_power_field(const Quadratic_problem& p, Solve_report& report,
-                                            double tolerance = 1e-8, int max_iterations = 5000)
+                                            double tolerance = 1e-6, int max_iterations = 5000)
 {
   const int nf = static_cast<int>(p.hermitian_part.rows());
   report = Solve_report();

@@ -89,40 +89,35 @@ public:
         t.emplace_back(it.row(), nfs + it.col(), -it.value());
     m_A.resize(target.mesh->number_of_vertices(), nfs + nft);
     m_A.setFromTriplets(t.begin(), t.end());
-    m_A_rows = m_A;
-    m_At_rows = m_A.transpose();
+    m_C_rows = C;
+    m_Ct_rows = C.transpose();
+    m_source_corners = corners(*source.interpolation);
+    m_target_corners = corners(*target.interpolation);
     split_components();
   }
 
-  /// out += gamma H y, matrix-free (appendix B: products with the low-rank factors only):
-  /// per test function, the face values h, then \f$ A^T M A h \f$, then back to y.
+  /// out += gamma H y, matrix-free (appendix B: products with the low-rank factors only).
+  /// With all m test functions at once: the face values \f$ h = \langle y, q_i \rangle \f$
+  /// are scattered to the vertices through the interpolation, mapped by C, weighted by
+  /// the mass, and gathered back; h and \f$ A^T M A h \f$ are never stored per face.
   void apply(double gamma, const Eigen::VectorXd& y, Eigen::VectorXd& out) const
   {
     const int nfs = static_cast<int>(m_Qs.cols() / 2), nft = static_cast<int>(m_Qt.cols() / 2);
-    typedef Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<2> > Strided;
-    const Strided ys0(y.data() + m_source.offset, nfs), ys1(y.data() + m_source.offset + 1, nfs);
-    const Strided yt0(y.data() + m_target.offset, nft), yt1(y.data() + m_target.offset + 1, nft);
-    Row_matrix& h = m_h;
-    h.resize(nfs + nft, m_Qs.rows());
-    h.topRows(nfs) = ys0.asDiagonal() * m_Qs_even + ys1.asDiagonal() * m_Qs_odd;
-    h.bottomRows(nft) = yt0.asDiagonal() * m_Qt_even + yt1.asDiagonal() * m_Qt_odd;
-    m_r.noalias() = m_A_rows * h;
+    const int m = static_cast<int>(m_Qs.rows());
+    if(m == 0) return;
+    std::vector<double> tmp(m);
+    // u = I_s h_s
+    m_u.setZero(m_source.mesh->number_of_vertices(), m);
+    scatter(m_source_corners, m_Qs_even, m_Qs_odd, y.data() + m_source.offset, nfs, 1., m_u, tmp.data());
+    // r = M_t (C u - I_t h_t)
+    m_r.noalias() = m_C_rows * m_u;
+    scatter(m_target_corners, m_Qt_even, m_Qt_odd, y.data() + m_target.offset, nft, -1., m_r, tmp.data());
     m_r = m_target.mass->asDiagonal() * m_r;
-    m_z.noalias() = m_At_rows * m_r;
-    const Row_matrix& z = m_z;
+    // A^T r = [I_s^T C^T r; -I_t^T r], then the inner products with the q's
+    m_u.noalias() = m_Ct_rows * m_r;
     const double g = gamma * m_nu;
-    const Eigen::VectorXd s0 = z.topRows(nfs).cwiseProduct(m_Qs_even).rowwise().sum();
-    const Eigen::VectorXd s1 = z.topRows(nfs).cwiseProduct(m_Qs_odd).rowwise().sum();
-    const Eigen::VectorXd t0 = z.bottomRows(nft).cwiseProduct(m_Qt_even).rowwise().sum();
-    const Eigen::VectorXd t1 = z.bottomRows(nft).cwiseProduct(m_Qt_odd).rowwise().sum();
-    for(int k = 0; k < nfs; ++k) {
-      out(m_source.offset + 2 * k) += g * s0(k);
-      out(m_source.offset + 2 * k + 1) += g * s1(k);
-    }
-    for(int k = 0; k < nft; ++k) {
-      out(m_target.offset + 2 * k) += g * t0(k);
-      out(m_target.offset + 2 * k + 1) += g * t1(k);
-    }
+    gather(m_source_corners, m_Qs_even, m_Qs_odd, m_u, nfs, g, out.data() + m_source.offset, tmp.data());
+    gather(m_target_corners, m_Qt_even, m_Qt_odd, m_r, nft, -g, out.data() + m_target.offset, tmp.data());
   }
 
   /// Adds to `d` (one entry per face of the global unknowns) gamma times the isotropic part
@@ -162,9 +157,10 @@ public:
   void for_each_coupling(F f) const
   {
     const int nfs = static_cast<int>(m_Qs.cols() / 2);
-    for(int v = 0; v < m_A_rows.outerSize(); ++v) {
+    const Eigen::SparseMatrix<double, Eigen::RowMajor> A_rows = m_A;
+    for(int v = 0; v < A_rows.outerSize(); ++v) {
       int first = -1;
-      for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(m_A_rows, v); it; ++it) {
+      for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(A_rows, v); it; ++it) {
         const int c = static_cast<int>(it.col());
         const int face = c < nfs ? m_source.offset / 2 + c : m_target.offset / 2 + (c - nfs);
         if(first < 0) first = face;
@@ -225,6 +221,68 @@ public:
   }
 
 private:
+  typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Row_matrix;
+  struct Corner
+  {
+    int vertex;
+    double weight; // of the face in the interpolation to the vertex (0: unused slot)
+  };
+
+  // the entries of every column (face) of an interpolation matrix, 3 slots per face
+  static std::vector<Corner> corners(const Sparse_matrix& I)
+  {
+    std::vector<Corner> c(3 * I.cols(), Corner{0, 0.});
+    for(int f = 0; f < I.outerSize(); ++f) {
+      int k = 0;
+      for(Sparse_matrix::InnerIterator it(I, f); it && k < 3; ++it, ++k) c[3 * f + k] = Corner{int(it.row()), it.value()};
+    }
+    return c;
+  }
+
+  // x.row(v) += sign * sum_f I(v, f) h_f, h_f = y_f0 Q0.row(f) + y_f1 Q1.row(f)
+  static void scatter(const std::vector<Corner>& c, const Row_matrix& Q0, const Row_matrix& Q1, const double* y, int nf,
+                      double sign, Row_matrix& x, double* h)
+  {
+    const int m = static_cast<int>(Q0.cols());
+    for(int f = 0; f < nf; ++f) {
+      const double a = sign * y[2 * f], b = sign * y[2 * f + 1];
+      const double* q0 = Q0.data() + std::size_t(f) * m;
+      const double* q1 = Q1.data() + std::size_t(f) * m;
+      for(int j = 0; j < m; ++j) h[j] = a * q0[j] + b * q1[j];
+      for(int k = 0; k < 3; ++k) {
+        const Corner& cr = c[3 * f + k];
+        if(cr.weight == 0.) continue;
+        double* xv = x.data() + std::size_t(cr.vertex) * m;
+        for(int j = 0; j < m; ++j) xv[j] += cr.weight * h[j];
+      }
+    }
+  }
+
+  // out_f += scale [<z_f, Q0.row(f)>, <z_f, Q1.row(f)>], z_f = sum_v I(v, f) x.row(v)
+  static void gather(const std::vector<Corner>& c, const Row_matrix& Q0, const Row_matrix& Q1, const Row_matrix& x,
+                     int nf, double scale, double* out, double* z)
+  {
+    const int m = static_cast<int>(Q0.cols());
+    for(int f = 0; f < nf; ++f) {
+      for(int j = 0; j < m; ++j) z[j] = 0.;
+      for(int k = 0; k < 3; ++k) {
+        const Corner& cr = c[3 * f + k];
+        if(cr.weight == 0.) continue;
+        const double* xv = x.data() + std::size_t(cr.vertex) * m;
+        for(int j = 0; j < m; ++j) z[j] += cr.weight * xv[j];
+      }
+      const double* q0 = Q0.data() + std::size_t(f) * m;
+      const double* q1 = Q1.data() + std::size_t(f) * m;
+      double s0 = 0., s1 = 0.;
+      for(int j = 0; j < m; ++j) {
+        s0 += z[j] * q0[j];
+        s1 += z[j] * q1[j];
+      }
+      out[2 * f] += scale * s0;
+      out[2 * f + 1] += scale * s1;
+    }
+  }
+
   // the power gradients per face and component, |F| x m, for vectorized products
   void split_components()
   {
@@ -243,10 +301,11 @@ private:
     }
   }
 
-  typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Row_matrix;
   Row_matrix m_Qs_even, m_Qs_odd, m_Qt_even, m_Qt_odd; // m_Qs, m_Qt split by component
-  mutable Row_matrix m_h, m_r, m_z;                      // scratch buffers of apply()
-  Eigen::SparseMatrix<double, Eigen::RowMajor> m_A_rows, m_At_rows; // A and A^T by rows, for products
+  mutable Row_matrix m_u, m_r; // scratch buffers of apply()
+  // C and C^T by rows, and the interpolation weights by face, for the products of apply()
+  Eigen::SparseMatrix<double, Eigen::RowMajor> m_C_rows, m_Ct_rows;
+  std::vector<Corner> m_source_corners, m_target_corners;
   Consistency_shape m_source, m_target;
   Sparse_matrix m_A;
   Eigen::MatrixXd m_Qs, m_Qt; // rows: test functions; columns: (face, component)
