@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -84,6 +85,23 @@ public:
     // on a unit-area surface), so L - shift M is positive definite and well conditioned.
     if(!solver.smallest_eigenpairs(L, M, k, -1e-3, m_values, m_vectors))
       throw std::runtime_error("the Laplace-Beltrami eigensolver did not converge");
+  }
+
+  /// A basis given by its eigenvalues, eigenfunctions (|V| x k) and the mass they are
+  /// orthonormal for (e.g. read from a file). Throws `std::invalid_argument` if the sizes
+  /// do not agree.
+  Laplace_beltrami_basis(Eigen::VectorXd values, Eigen::MatrixXd vectors, Eigen::VectorXd mass)
+      : m_values(std::move(values)), m_vectors(std::move(vectors)), m_mass(std::move(mass))
+  {
+    if(m_vectors.cols() != m_values.size() || m_vectors.rows() != m_mass.size())
+      throw std::invalid_argument("the eigenvalues, eigenfunctions and mass of a basis do not agree in size");
+  }
+
+  /// The first k eigenpairs of this basis.
+  Laplace_beltrami_basis first(int k) const
+  {
+    if(k < 0 || k > size()) throw std::invalid_argument("the basis has only " + std::to_string(size()) + " functions");
+    return Laplace_beltrami_basis(m_values.head(k), m_vectors.leftCols(k), m_mass);
   }
 
   int size() const { return static_cast<int>(m_values.size()); }

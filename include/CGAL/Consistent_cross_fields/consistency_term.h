@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Sparse>
 
+#include <functional>
 #include <vector>
 
 namespace CGAL {
@@ -24,6 +25,57 @@ struct Consistency_shape
   const Sparse_matrix* interpolation; ///< \f$ I_V^F \f$
   const Eigen::VectorXd* mass;        ///< lumped vertex mass
   int offset;                         ///< index of this shape's first unknown in y
+};
+
+namespace internal {
+
+typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Row_major_matrix;
+
+/// The weighted power gradients \f$ q_i = c_i (\nabla f_i)_p \f$ of the columns of
+/// `functions` (vertex values) in every face, split by component: `even(f, i)` and
+/// `odd(f, i)` are the real and imaginary parts. Returns \f$ \sum_i \sum_f A_f |q_{i,f}|^2 \f$.
+inline double power_gradients(const Triangle_mesh_arrays& mesh, const Face_frames& frames,
+                              const Eigen::MatrixXd& functions, const Eigen::VectorXd& weights,
+                              Row_major_matrix& even, Row_major_matrix& odd)
+{
+  const int nf = mesh.number_of_faces(), m = static_cast<int>(functions.cols());
+  even.resize(nf, m);
+  odd.resize(nf, m);
+  double norm = 0.;
+  for(int i = 0; i < m; ++i) {
+    const std::vector<Complex> g = face_gradients(mesh, frames, functions.col(i));
+    for(int f = 0; f < nf; ++f) {
+      const Complex p = weights(i) * power_vector(g[f]);
+      even(f, i) = p.real();
+      odd(f, i) = p.imag();
+      norm += frames.area(f) * std::norm(p);
+    }
+  }
+  return norm;
+}
+
+} // namespace internal
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// What the solver needs of a consistency term, in the full or a reduced basis: products
+/// with its Hessian H (never formed), the isotropic part of H's diagonal blocks (for the
+/// preconditioner), the faces it couples (for the block structure) and its energy.
+/// Unknowns are indexed globally: 2 reals per face, each shape's faces from its `offset`.
+class Consistency_term
+{
+public:
+  virtual ~Consistency_term() = default;
+  /// out += gamma H y
+  virtual void apply(double gamma, const Eigen::VectorXd& y, Eigen::VectorXd& out) const = 0;
+  /// d(face) += gamma times half the trace of H's 2x2 diagonal block of the face
+  virtual void add_isotropic_diagonal(double gamma, Eigen::VectorXd& d) const = 0;
+  /// calls f(a, b) for pairs of global face indices that H couples, enough to connect them
+  virtual void for_each_coupling(const std::function<void(int, int)>& f) const = 0;
+  /// \f$ E(y) = \frac12 y^T H y \f$
+  virtual double energy(const Eigen::VectorXd& y) const = 0;
+  virtual int number_of_test_functions() const = 0;
+  /// \f$ \nu \f$
+  virtual double normalization() const = 0;
 };
 
 /// \ingroup PkgConsistentCrossFieldsRef
@@ -47,7 +99,7 @@ struct Consistency_shape
 /// is \f$ \|A [h_s; h_t]\|^2_M \f$ with the fixed sparse \f$ A = [C I_s, -I_t] \f$. So the
 /// Hessian is \f$ \sum_i Q_i^T K Q_i \f$, \f$ K = A^T M A \f$: its sparsity is that of K
 /// whatever the number of test functions, and it is assembled in one pass over K.
-class Full_basis_consistency_term
+class Full_basis_consistency_term : public Consistency_term
 {
 public:
   Full_basis_consistency_term(const Consistency_shape& source, const Consistency_shape& target,
@@ -56,27 +108,9 @@ public:
       : m_source(source), m_target(target)
   {
     const int nfs = source.mesh->number_of_faces(), nft = target.mesh->number_of_faces();
-    const int m = static_cast<int>(test_functions.cols());
-    m_Qs.resize(m, 2 * nfs);
-    m_Qt.resize(m, 2 * nft);
-    double norm = 0.;
-    for(int i = 0; i < m; ++i) {
-      const Eigen::VectorXd f = test_functions.col(i);
-      const Eigen::VectorXd Cf = C * f;
-      const std::vector<Complex> gs = face_gradients(*source.mesh, *source.frames, f);
-      const std::vector<Complex> gt = face_gradients(*target.mesh, *target.frames, Cf);
-      for(int k = 0; k < nfs; ++k) {
-        const Complex p = weights(i) * power_vector(gs[k]);
-        m_Qs(i, 2 * k) = p.real();
-        m_Qs(i, 2 * k + 1) = p.imag();
-        norm += source.frames->area(k) * std::norm(p);
-      }
-      for(int k = 0; k < nft; ++k) {
-        const Complex p = weights(i) * power_vector(gt[k]);
-        m_Qt(i, 2 * k) = p.real();
-        m_Qt(i, 2 * k + 1) = p.imag();
-      }
-    }
+    const double norm =
+        internal::power_gradients(*source.mesh, *source.frames, test_functions, weights, m_Qs_even, m_Qs_odd);
+    internal::power_gradients(*target.mesh, *target.frames, C * test_functions, weights, m_Qt_even, m_Qt_odd);
     m_nu = norm > 0. ? strength / norm : 0.;
     // A = [C I_s, -I_t]  (|V_t| x (|F_s| + |F_t|))
     const Sparse_matrix CI = C * (*source.interpolation);
@@ -93,17 +127,16 @@ public:
     m_Ct_rows = C.transpose();
     m_source_corners = corners(*source.interpolation);
     m_target_corners = corners(*target.interpolation);
-    split_components();
   }
 
   /// out += gamma H y, matrix-free (appendix B: products with the low-rank factors only).
   /// With all m test functions at once: the face values \f$ h = \langle y, q_i \rangle \f$
   /// are scattered to the vertices through the interpolation, mapped by C, weighted by
   /// the mass, and gathered back; h and \f$ A^T M A h \f$ are never stored per face.
-  void apply(double gamma, const Eigen::VectorXd& y, Eigen::VectorXd& out) const
+  void apply(double gamma, const Eigen::VectorXd& y, Eigen::VectorXd& out) const override
   {
-    const int nfs = static_cast<int>(m_Qs.cols() / 2), nft = static_cast<int>(m_Qt.cols() / 2);
-    const int m = static_cast<int>(m_Qs.rows());
+    const int nfs = static_cast<int>(m_Qs_even.rows()), nft = static_cast<int>(m_Qt_even.rows());
+    const int m = static_cast<int>(m_Qs_even.cols());
     if(m == 0) return;
     std::vector<double> tmp(m);
     // u = I_s h_s
@@ -123,9 +156,9 @@ public:
   /// Adds to `d` (one entry per face of the global unknowns) gamma times the isotropic part
   /// (half the trace) of the 2x2 diagonal blocks of the Hessian: the part of the
   /// consistency Hessian that the complex preconditioner can hold.
-  void add_isotropic_diagonal(double gamma, Eigen::VectorXd& d) const
+  void add_isotropic_diagonal(double gamma, Eigen::VectorXd& d) const override
   {
-    const int nfs = static_cast<int>(m_Qs.cols() / 2), nft = static_cast<int>(m_Qt.cols() / 2);
+    const int nfs = static_cast<int>(m_Qs_even.rows()), nft = static_cast<int>(m_Qt_even.rows());
     const Eigen::VectorXd& M = *m_target.mass;
     auto column_dot = [&](int r, int c) {
       double s = 0.;
@@ -143,20 +176,20 @@ public:
     };
     const double g = gamma * m_nu;
     for(int k = 0; k < nfs; ++k)
-      d(m_source.offset / 2 + k) += 0.5 * g * column_dot(k, k) * m_Qs.middleCols(2 * k, 2).squaredNorm();
+      d(m_source.offset / 2 + k) += 0.5 * g * column_dot(k, k) * (m_Qs_even.row(k).squaredNorm() + m_Qs_odd.row(k).squaredNorm());
     for(int k = 0; k < nft; ++k)
-      d(m_target.offset / 2 + k) += 0.5 * g * column_dot(nfs + k, nfs + k) * m_Qt.middleCols(2 * k, 2).squaredNorm();
+      d(m_target.offset / 2 + k) +=
+          0.5 * g * column_dot(nfs + k, nfs + k) * (m_Qt_even.row(k).squaredNorm() + m_Qt_odd.row(k).squaredNorm());
     if(m_source.offset == m_target.offset && nfs == nft)
       for(int k = 0; k < nfs; ++k) // cross terms of the same face in both slots
         d(m_source.offset / 2 + k) += g * column_dot(k, nfs + k) *
-                                      (m_Qs.col(2 * k).dot(m_Qt.col(2 * k)) + m_Qs.col(2 * k + 1).dot(m_Qt.col(2 * k + 1)));
+                                      (m_Qs_even.row(k).dot(m_Qt_even.row(k)) + m_Qs_odd.row(k).dot(m_Qt_odd.row(k)));
   }
 
   /// the faces coupled by the term, as pairs (global face indices), for the block structure
-  template <class F>
-  void for_each_coupling(F f) const
+  void for_each_coupling(const std::function<void(int, int)>& f) const override
   {
-    const int nfs = static_cast<int>(m_Qs.cols() / 2);
+    const int nfs = static_cast<int>(m_Qs_even.rows());
     const Eigen::SparseMatrix<double, Eigen::RowMajor> A_rows = m_A;
     for(int v = 0; v < A_rows.outerSize(); ++v) {
       int first = -1;
@@ -169,13 +202,13 @@ public:
     }
   }
 
-  int number_of_test_functions() const { return static_cast<int>(m_Qs.rows()); }
-  double normalization() const { return m_nu; }
+  int number_of_test_functions() const override { return static_cast<int>(m_Qs_even.cols()); }
+  double normalization() const override { return m_nu; }
 
   /// Adds \f$ \gamma \f$ times the Hessian to `triplets` (indices in the global y).
   void add_hessian(double gamma, std::vector<Eigen::Triplet<double> >& triplets) const
   {
-    const int nfs = static_cast<int>(m_Qs.cols() / 2);
+    const int nfs = static_cast<int>(m_Qs_even.rows());
     Sparse_matrix MA = m_A;
     const Eigen::VectorXd& M = *m_target.mass;
     for(int k = 0; k < MA.outerSize(); ++k)
@@ -185,35 +218,37 @@ public:
     const double scale = gamma * m_nu;
     for(int c = 0; c < K.outerSize(); ++c) {
       const bool cs = c < nfs;
-      const Eigen::MatrixXd& Qc = cs ? m_Qs : m_Qt;
+      const Row_matrix& Qc0 = cs ? m_Qs_even : m_Qt_even;
+      const Row_matrix& Qc1 = cs ? m_Qs_odd : m_Qt_odd;
       const int gc = cs ? c : c - nfs;
       const int oc = (cs ? m_source.offset : m_target.offset) + 2 * gc;
       for(Sparse_matrix::InnerIterator it(K, c); it; ++it) {
         const int r = static_cast<int>(it.row());
         const bool rs = r < nfs;
-        const Eigen::MatrixXd& Qr = rs ? m_Qs : m_Qt;
+        const Row_matrix& Qr0 = rs ? m_Qs_even : m_Qt_even;
+        const Row_matrix& Qr1 = rs ? m_Qs_odd : m_Qt_odd;
         const int gr = rs ? r : r - nfs;
         const int orow = (rs ? m_source.offset : m_target.offset) + 2 * gr;
         const double k = scale * it.value();
         for(int a = 0; a < 2; ++a)
           for(int b = 0; b < 2; ++b)
-            triplets.emplace_back(orow + a, oc + b, k * Qr.col(2 * gr + a).dot(Qc.col(2 * gc + b)));
+            triplets.emplace_back(orow + a, oc + b, k * (a ? Qr1 : Qr0).row(gr).dot((b ? Qc1 : Qc0).row(gc)));
       }
     }
   }
 
   /// The energy E of the field y (global indexing), evaluated term by term.
-  double energy(const Eigen::VectorXd& y) const
+  double energy(const Eigen::VectorXd& y) const override
   {
-    const int nfs = static_cast<int>(m_Qs.cols() / 2), nft = static_cast<int>(m_Qt.cols() / 2);
+    const int nfs = static_cast<int>(m_Qs_even.rows()), nft = static_cast<int>(m_Qt_even.rows());
     const Eigen::VectorXd& M = *m_target.mass;
     double e = 0.;
     Eigen::VectorXd h(nfs + nft);
-    for(int i = 0; i < m_Qs.rows(); ++i) {
+    for(int i = 0; i < m_Qs_even.cols(); ++i) {
       for(int k = 0; k < nfs; ++k)
-        h(k) = m_Qs(i, 2 * k) * y(m_source.offset + 2 * k) + m_Qs(i, 2 * k + 1) * y(m_source.offset + 2 * k + 1);
+        h(k) = m_Qs_even(k, i) * y(m_source.offset + 2 * k) + m_Qs_odd(k, i) * y(m_source.offset + 2 * k + 1);
       for(int k = 0; k < nft; ++k)
-        h(nfs + k) = m_Qt(i, 2 * k) * y(m_target.offset + 2 * k) + m_Qt(i, 2 * k + 1) * y(m_target.offset + 2 * k + 1);
+        h(nfs + k) = m_Qt_even(k, i) * y(m_target.offset + 2 * k) + m_Qt_odd(k, i) * y(m_target.offset + 2 * k + 1);
       const Eigen::VectorXd r = m_A * h;
       e += r.cwiseAbs2().dot(M);
     }
@@ -221,7 +256,7 @@ public:
   }
 
 private:
-  typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Row_matrix;
+  typedef internal::Row_major_matrix Row_matrix;
   struct Corner
   {
     int vertex;
@@ -283,32 +318,126 @@ private:
     }
   }
 
-  // the power gradients per face and component, |F| x m, for vectorized products
-  void split_components()
-  {
-    const int m = static_cast<int>(m_Qs.rows());
-    m_Qs_even.resize(m_Qs.cols() / 2, m);
-    m_Qs_odd.resize(m_Qs.cols() / 2, m);
-    m_Qt_even.resize(m_Qt.cols() / 2, m);
-    m_Qt_odd.resize(m_Qt.cols() / 2, m);
-    for(Eigen::Index k = 0; k < m_Qs.cols() / 2; ++k) {
-      m_Qs_even.row(k) = m_Qs.col(2 * k).transpose();
-      m_Qs_odd.row(k) = m_Qs.col(2 * k + 1).transpose();
-    }
-    for(Eigen::Index k = 0; k < m_Qt.cols() / 2; ++k) {
-      m_Qt_even.row(k) = m_Qt.col(2 * k).transpose();
-      m_Qt_odd.row(k) = m_Qt.col(2 * k + 1).transpose();
-    }
-  }
-
-  Row_matrix m_Qs_even, m_Qs_odd, m_Qt_even, m_Qt_odd; // m_Qs, m_Qt split by component
+  // the weighted power gradients per face and component, |F| x m
+  Row_matrix m_Qs_even, m_Qs_odd, m_Qt_even, m_Qt_odd;
   mutable Row_matrix m_u, m_r; // scratch buffers of apply()
   // C and C^T by rows, and the interpolation weights by face, for the products of apply()
   Eigen::SparseMatrix<double, Eigen::RowMajor> m_C_rows, m_Ct_rows;
   std::vector<Corner> m_source_corners, m_target_corners;
   Consistency_shape m_source, m_target;
   Sparse_matrix m_A;
-  Eigen::MatrixXd m_Qs, m_Qt; // rows: test functions; columns: (face, component)
+  double m_nu = 0.;
+};
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// One consistency term in a reduced basis (paper eq. 6 and eq. 10; SPEC 3): with
+/// \f$ B_s, B_t \f$ the first \f$ k_s, k_t \f$ Laplace-Beltrami eigenfunctions of the source
+/// and the target (M-orthonormal), \f$ B^+ = B^T M \f$ and the functional map
+/// \f$ C \in \mathbb{R}^{k_t \times k_s} \f$,
+/// \f[ E = \frac{\nu}{2} \sum_i \| C\, B_s^+ \tilde D_s(B_s f_i)\, y_s - B_t^+ \tilde D_t(B_t C f_i)\, y_t \|^2 \f]
+/// with the same test functions, weights and normalization \f$ \nu \f$ as
+/// `Full_basis_consistency_term` (of which it is the projection: the two agree as the bases
+/// grow to the whole space).
+///
+/// Every \f$ G_i = C D(f_i) - D(C f_i) \f$ is a dense \f$ k_t \times 2|F| \f$ matrix, and the
+/// Hessian \f$ \sum_i G_i^T G_i \f$ is dense: neither is formed. With
+/// \f$ \Psi = I_V^{F\,T} M B \f$ (\f$ |F| \times k \f$) and the face values
+/// \f$ h = \langle y, q_i \rangle \f$ of all test functions at once (\f$ |F| \times m \f$), the
+/// residuals of all test functions are the \f$ k_t \times m \f$ matrix
+/// \f$ R = C \Psi_s^T h_s - \Psi_t^T h_t \f$: a product costs four dense matrix products of
+/// size \f$ k \times |F| \times m \f$ (appendix B).
+class Reduced_basis_consistency_term : public Consistency_term
+{
+public:
+  /// `source_basis` (\f$ |V_s| \times k_s \f$) and `target_basis` (\f$ |V_t| \times k_t \f$) are
+  /// orthonormal for the shapes' masses; `test_functions` are coefficient vectors in the
+  /// source basis (\f$ k_s \times m \f$), with weights \f$ c_i \f$.
+  Reduced_basis_consistency_term(const Consistency_shape& source, const Consistency_shape& target,
+                                 const Eigen::MatrixXd& C, const Eigen::MatrixXd& source_basis,
+                                 const Eigen::MatrixXd& target_basis, const Eigen::MatrixXd& test_functions,
+                                 const Eigen::VectorXd& weights, double strength = 1.)
+      : m_source(source), m_target(target), m_C(C), m_Ct(C.transpose())
+  {
+    const double norm = internal::power_gradients(*source.mesh, *source.frames, source_basis * test_functions,
+                                                  weights, m_Qs_even, m_Qs_odd);
+    internal::power_gradients(*target.mesh, *target.frames, target_basis * (C * test_functions), weights, m_Qt_even,
+                              m_Qt_odd);
+    m_nu = norm > 0. ? strength / norm : 0.;
+    m_Psi_s = Sparse_matrix(source.interpolation->transpose()) * source.mass->asDiagonal() * source_basis;
+    m_Psi_t = Sparse_matrix(target.interpolation->transpose()) * target.mass->asDiagonal() * target_basis;
+  }
+
+  void apply(double gamma, const Eigen::VectorXd& y, Eigen::VectorXd& out) const override
+  {
+    const int nfs = static_cast<int>(m_Qs_even.rows()), nft = static_cast<int>(m_Qt_even.rows());
+    const Eigen::MatrixXd R = residuals(y);
+    const double g = gamma * m_nu;
+    // the adjoint: face values Psi_s C^T R and -Psi_t R, against the q's
+    const Eigen::MatrixXd Zs = m_Psi_s * (m_Ct * R);
+    const Eigen::MatrixXd Zt = m_Psi_t * R;
+    for(int f = 0; f < nfs; ++f) {
+      out(m_source.offset + 2 * f) += g * Zs.row(f).dot(m_Qs_even.row(f));
+      out(m_source.offset + 2 * f + 1) += g * Zs.row(f).dot(m_Qs_odd.row(f));
+    }
+    for(int f = 0; f < nft; ++f) {
+      out(m_target.offset + 2 * f) -= g * Zt.row(f).dot(m_Qt_even.row(f));
+      out(m_target.offset + 2 * f + 1) -= g * Zt.row(f).dot(m_Qt_odd.row(f));
+    }
+  }
+
+  void add_isotropic_diagonal(double gamma, Eigen::VectorXd& d) const override
+  {
+    const int nfs = static_cast<int>(m_Qs_even.rows()), nft = static_cast<int>(m_Qt_even.rows());
+    const double g = gamma * m_nu;
+    // the column of face f (component c) in G_i is C Psi_s(f,:)^T q_{i,f,c} (source slot)
+    // and -Psi_t(f,:)^T q'_{i,f,c} (target slot)
+    const Eigen::MatrixXd P = m_Psi_s * m_Ct; // |F_s| x k_t, rows (C Psi_s(f,:)^T)^T
+    for(int f = 0; f < nfs; ++f)
+      d(m_source.offset / 2 + f) +=
+          0.5 * g * P.row(f).squaredNorm() * (m_Qs_even.row(f).squaredNorm() + m_Qs_odd.row(f).squaredNorm());
+    for(int f = 0; f < nft; ++f)
+      d(m_target.offset / 2 + f) +=
+          0.5 * g * m_Psi_t.row(f).squaredNorm() * (m_Qt_even.row(f).squaredNorm() + m_Qt_odd.row(f).squaredNorm());
+    if(m_source.offset == m_target.offset && nfs == nft)
+      for(int f = 0; f < nfs; ++f) // cross terms of the same face in both slots
+        d(m_source.offset / 2 + f) -= g * P.row(f).dot(m_Psi_t.row(f)) *
+                                      (m_Qs_even.row(f).dot(m_Qt_even.row(f)) + m_Qs_odd.row(f).dot(m_Qt_odd.row(f)));
+  }
+
+  /// the term couples every face of both shapes (its Hessian is dense)
+  void for_each_coupling(const std::function<void(int, int)>& f) const override
+  {
+    const int nfs = static_cast<int>(m_Qs_even.rows()), nft = static_cast<int>(m_Qt_even.rows());
+    const int first = m_source.offset / 2;
+    for(int k = 1; k < nfs; ++k) f(first, first + k);
+    for(int k = 0; k < nft; ++k) f(first, m_target.offset / 2 + k);
+  }
+
+  double energy(const Eigen::VectorXd& y) const override { return 0.5 * m_nu * residuals(y).squaredNorm(); }
+  int number_of_test_functions() const override { return static_cast<int>(m_Qs_even.cols()); }
+  double normalization() const override { return m_nu; }
+
+private:
+  typedef internal::Row_major_matrix Row_matrix;
+
+  // R = C Psi_s^T h_s - Psi_t^T h_t, k_t x m
+  Eigen::MatrixXd residuals(const Eigen::VectorXd& y) const
+  {
+    const int nfs = static_cast<int>(m_Qs_even.rows()), nft = static_cast<int>(m_Qt_even.rows());
+    typedef Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<2> > Strided;
+    const Strided ys0(y.data() + m_source.offset, nfs), ys1(y.data() + m_source.offset + 1, nfs);
+    const Strided yt0(y.data() + m_target.offset, nft), yt1(y.data() + m_target.offset + 1, nft);
+    const Eigen::MatrixXd hs = ys0.asDiagonal() * m_Qs_even + ys1.asDiagonal() * m_Qs_odd;
+    const Eigen::MatrixXd ht = yt0.asDiagonal() * m_Qt_even + yt1.asDiagonal() * m_Qt_odd;
+    Eigen::MatrixXd R = m_C * (m_Psi_s.transpose() * hs);
+    R.noalias() -= m_Psi_t.transpose() * ht;
+    return R;
+  }
+
+  Consistency_shape m_source, m_target;
+  Eigen::MatrixXd m_C, m_Ct;
+  Eigen::MatrixXd m_Psi_s, m_Psi_t;
+  Row_matrix m_Qs_even, m_Qs_odd, m_Qt_even, m_Qt_odd;
   double m_nu = 0.;
 };
 

@@ -5,6 +5,7 @@
 #define CGAL_CONSISTENT_CROSS_FIELDS_DESIGN_CROSS_FIELDS_H
 
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
+#include <CGAL/Consistent_cross_fields/Functional_map.h>
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/Quadratic_solver.h>
 #include <CGAL/Consistent_cross_fields/consistency_term.h>
@@ -12,7 +13,9 @@
 
 #include <CGAL/Real_timer.h>
 
+#include <array>
 #include <functional>
+#include <memory>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -35,6 +38,10 @@ struct Design_options
   /// m: the first m non-constant Laplace-Beltrami eigenfunctions, weighted by
   /// \f$ 1/\lambda_i \f$, are the test functions of the full basis
   int number_of_test_functions = 20;
+  /// 0: the full (hat) basis, the sparse pull-back of pointwise maps; K > 0: the first K
+  /// Laplace-Beltrami eigenfunctions of every shape, the maps reduced to \f$ B^+ C B \f$, and
+  /// the first K - 1 non-constant eigenfunctions as test functions (SPEC 3)
+  int basis_size = 0;
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
 };
@@ -51,7 +58,8 @@ struct Design_report
   double unit_smoothness_energy = 0.; ///< \f$ E_s \f$ of the unit cross field
   double unit_consistency_energy = 0.; ///< \f$ E_c \f$ of the unit cross field
   int number_of_test_functions = 0;
-  int singularities = 0;
+  int singularities = 0;          ///< on all shapes
+  std::vector<int> singularities_per_shape;
 
   double seconds(const std::string& stage) const
   {
@@ -134,90 +142,325 @@ inline Eigen::VectorXd unit_power_field(const std::vector<Complex>& crosses)
 
 } // namespace internal
 
-/// \ingroup PkgConsistentCrossFieldsRef
-/// Designs the cross field of one shape that is smooth, aligned and consistent with a
-/// self-map (paper eq. 7 with the full-basis consistency of eq. 6): assembles
-/// \f$ H = (1-\alpha_l)[(1-\alpha_c) H_s + \alpha_c H_c] + \alpha_l H_l \f$, solves
-/// \f$ H y = \alpha_l H_l w \f$ (or the smallest generalized eigenvector when the right-hand
-/// side vanishes), then takes the unit crosses and the singularities.
-///
-/// With \f$ \alpha_c = 0 \f$ the self-map is not used (independent design).
-/// Throws `std::invalid_argument` if an alpha lies outside [0, 1] or the map does not fit
-/// the mesh, `std::runtime_error` if a solver fails.
-template <class SparseSolverTraits = Default_sparse_solver_traits>
-Cross_field design_symmetric_cross_field(const Cross_field_shape& shape, const Pointwise_map& self_map,
-                                         const Design_options& options, Design_report& report)
+namespace internal {
+
+/// the reduced test functions of SPEC 3: the first min(k_s, k_t) - 1 non-constant
+/// eigenfunctions of the source basis, as coefficient vectors, weights 1/lambda
+inline void reduced_test_functions(const Laplace_beltrami_basis& source, int target_size, Eigen::MatrixXd& F,
+                                   Eigen::VectorXd& w, double& largest_eigenvalue)
 {
-  internal::check_alphas(options);
-  const int nf = shape.number_of_faces(), nv = shape.number_of_vertices();
+  const int m = (std::min)(source.size(), target_size) - 1;
+  std::vector<int> keep;
+  for(int i = 0; i < source.size() && int(keep.size()) < m; ++i)
+    if(source.eigenvalues()(i) > 1e-8) keep.push_back(i);
+  F = Eigen::MatrixXd::Zero(source.size(), keep.size());
+  w.resize(keep.size());
+  for(std::size_t j = 0; j < keep.size(); ++j) {
+    F(keep[j], j) = 1.;
+    w(j) = 1. / source.eigenvalues()(keep[j]);
+  }
+  largest_eigenvalue = keep.empty() ? 0. : source.eigenvalues()(keep.back());
+}
+
+/// One direction of consistency to build: functions on `source` go to functions on
+/// `target` by the pull-back `full` (full basis) or the functional map `reduced`.
+struct Consistency_request
+{
+  int source = 0, target = 0;        ///< indices of the shapes
+  const Sparse_matrix* full = nullptr;
+  const Functional_map* reduced = nullptr;
+};
+
+/// The design of eq. 7 (one shape) or eq. 11 (several) with the given consistency terms:
+/// assembles \f$ H = (1-\alpha_l)[(1-\alpha_c) H_s + \alpha_c H_c] + \alpha_l H_l \f$, solves
+/// \f$ H y = \alpha_l H_l w \f$ (or the smallest generalized eigenvector when the right-hand
+/// side vanishes), then takes the unit crosses and the singularities of every shape.
+template <class SparseSolverTraits>
+std::vector<Cross_field> design(const std::vector<const Cross_field_shape*>& shapes,
+                                const std::vector<Consistency_request>& requests, const Design_options& options,
+                                Design_report& report)
+{
+  check_alphas(options);
   const double ac = options.alpha_consistency, al = options.alpha_alignment;
-  if(ac > 0. && (int(self_map.images.size()) != nv || self_map.number_of_target_vertices != nv))
-    throw std::invalid_argument("the self-map must have one image per vertex of the mesh");
   report = Design_report();
-  internal::Stage_clock clock(report);
+  Stage_clock clock(report);
   auto progress = [&](const std::string& s, double x) {
     if(options.progress) options.progress(s, x);
   };
+  const int ns = static_cast<int>(shapes.size());
+  std::vector<int> face_offset(ns + 1, 0);
+  for(int k = 0; k < ns; ++k) face_offset[k + 1] = face_offset[k] + shapes[k]->number_of_faces();
+  const int nf = face_offset[ns];
 
-  // H = (1-al)[(1-ac) H_s + ac H_c] + al H_l: the Hermitian part holds H_s, H_l and the
-  // isotropic diagonal of H_c; the rest of H_c is applied matrix-free (never formed)
+  // H_s and H_l are block diagonal over the shapes; H_c couples them and is applied
+  // matrix-free, its isotropic diagonal held by the Hermitian part (the preconditioner)
   Quadratic_problem problem;
-  problem.hermitian_part = ((1. - al) * (1. - ac)) * shape.smoothness_matrix();
-  problem.dof_area = shape.unknown_areas();
+  problem.hermitian_part.resize(nf, nf);
+  problem.dof_area.resize(2 * nf);
+  problem.rhs = Eigen::VectorXd::Zero(2 * nf);
+  {
+    std::vector<Eigen::Triplet<Complex> > t;
+    for(int k = 0; k < ns; ++k) {
+      const Complex_sparse_matrix& S = shapes[k]->smoothness_matrix();
+      for(int c = 0; c < S.outerSize(); ++c)
+        for(Complex_sparse_matrix::InnerIterator it(S, c); it; ++it)
+          t.emplace_back(face_offset[k] + int(it.row()), face_offset[k] + int(it.col()),
+                         ((1. - al) * (1. - ac)) * it.value());
+      problem.dof_area.segment(2 * face_offset[k], 2 * shapes[k]->number_of_faces()) = shapes[k]->unknown_areas();
+    }
+    problem.hermitian_part.setFromTriplets(t.begin(), t.end());
+  }
   Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(nf);
-  std::unique_ptr<Full_basis_consistency_term> consistency;
-  if(ac > 0.) {
-    progress("test functions", 0.);
-    Eigen::MatrixXd F;
-    Eigen::VectorXd w;
-    double strength = 0.;
-    internal::test_functions(shape, options.number_of_test_functions, F, w, strength);
-    report.number_of_test_functions = static_cast<int>(F.cols());
-    clock.lap("test functions");
+  std::vector<std::unique_ptr<Consistency_term> > terms;
+  if(ac > 0. && !requests.empty()) {
+    progress("eigenbasis", 0.);
+    // the full-basis test functions of every source shape (the reduced bases come with
+    // their maps)
+    std::vector<Eigen::MatrixXd> F(ns);
+    std::vector<Eigen::VectorXd> w(ns);
+    std::vector<double> strength(ns, 0.);
+    for(const Consistency_request& r : requests)
+      if(r.full && F[r.source].size() == 0)
+        test_functions(*shapes[r.source], options.number_of_test_functions, F[r.source], w[r.source], strength[r.source]);
+    clock.lap("eigenbasis");
     progress("consistency", 0.);
-    const Sparse_matrix C = pull_back_matrix(self_map);
-    const Consistency_shape s{&shape.mesh(), &shape.frames(), &shape.interpolation(), &shape.vertex_mass(), 0};
-    consistency = std::make_unique<Full_basis_consistency_term>(s, s, C, F, w, strength);
+    for(const Consistency_request& r : requests) {
+      const Cross_field_shape& s = *shapes[r.source];
+      const Cross_field_shape& t = *shapes[r.target];
+      const Consistency_shape cs{&s.mesh(), &s.frames(), &s.interpolation(), &s.vertex_mass(), 2 * face_offset[r.source]};
+      const Consistency_shape ct{&t.mesh(), &t.frames(), &t.interpolation(), &t.vertex_mass(), 2 * face_offset[r.target]};
+      if(r.full) {
+        terms.push_back(std::make_unique<Full_basis_consistency_term>(cs, ct, *r.full, F[r.source], w[r.source],
+                                                                      strength[r.source]));
+      } else {
+        Eigen::MatrixXd Fr;
+        Eigen::VectorXd wr;
+        double sr = 0.;
+        reduced_test_functions(*r.reduced->source_basis, r.reduced->target_size(), Fr, wr, sr);
+        terms.push_back(std::make_unique<Reduced_basis_consistency_term>(
+            cs, ct, r.reduced->C, r.reduced->source_basis->eigenfunctions().leftCols(r.reduced->source_size()),
+            r.reduced->target_basis->eigenfunctions().leftCols(r.reduced->target_size()), Fr, wr, sr));
+      }
+      report.number_of_test_functions = (std::max)(report.number_of_test_functions, terms.back()->number_of_test_functions());
+    }
     const double gamma = (1. - al) * ac;
     Eigen::VectorXd d = Eigen::VectorXd::Zero(nf);
-    consistency->add_isotropic_diagonal(gamma, d);
+    for(const auto& term : terms) term->add_isotropic_diagonal(gamma, d);
     diagonal += d;
-    const Full_basis_consistency_term* term = consistency.get();
-    problem.extra_product = [term, gamma, d](const Eigen::VectorXd& y, Eigen::VectorXd& out) {
-      term->apply(gamma, y, out);
+    std::vector<const Consistency_term*> raw;
+    for(const auto& term : terms) raw.push_back(term.get());
+    problem.extra_product = [raw, gamma, d](const Eigen::VectorXd& y, Eigen::VectorXd& out) {
+      for(const Consistency_term* term : raw) term->apply(gamma, y, out);
       for(Eigen::Index f = 0; f < d.size(); ++f) {
         out(2 * f) -= d(f) * y(2 * f);
         out(2 * f + 1) -= d(f) * y(2 * f + 1);
       }
     };
-    problem.extra_couplings = [term](const std::function<void(int, int)>& unite) { term->for_each_coupling(unite); };
+    problem.extra_couplings = [raw](const std::function<void(int, int)>& unite) {
+      for(const Consistency_term* term : raw) term->for_each_coupling(unite);
+    };
     clock.lap("consistency");
   }
-  const Alignment_term& align = shape.alignment();
-  problem.rhs = Eigen::VectorXd::Zero(2 * nf);
-  if(al > 0. && !align.is_zero()) {
-    for(int f = 0; f < nf; ++f) diagonal(f) += al * align.hessian_diagonal(2 * f);
-    problem.rhs = al * align.rhs;
-  }
+  if(al > 0.)
+    for(int k = 0; k < ns; ++k) {
+      const Alignment_term& align = shapes[k]->alignment();
+      if(align.is_zero()) continue;
+      for(int f = 0; f < shapes[k]->number_of_faces(); ++f)
+        diagonal(face_offset[k] + f) += al * align.hessian_diagonal(2 * f);
+      problem.rhs.segment(2 * face_offset[k], 2 * shapes[k]->number_of_faces()) = al * align.rhs;
+    }
   for(int f = 0; f < nf; ++f) problem.hermitian_part.coeffRef(f, f) += diagonal(f);
   clock.lap("assembly");
   progress("solve", 0.);
-  Cross_field field;
-  field.power = solve_quadratic_power_field<SparseSolverTraits>(problem, report.solve);
+  const Eigen::VectorXd y = solve_quadratic_power_field<SparseSolverTraits>(problem, report.solve);
   if(!report.solve.success) throw std::runtime_error(report.solve.message);
   clock.lap("solve");
-  internal::finish_cross_field(shape, field);
-  const Eigen::VectorXd unit = internal::unit_power_field(field.crosses);
-  report.smoothness_energy = shape.smoothness_energy(field.power);
-  report.unit_smoothness_energy = shape.smoothness_energy(unit);
-  report.alignment_energy = align.energy(field.power);
-  if(consistency) {
-    report.consistency_energy = consistency->energy(field.power);
-    report.unit_consistency_energy = consistency->energy(unit);
+
+  std::vector<Cross_field> fields(ns);
+  Eigen::VectorXd unit(2 * nf);
+  for(int k = 0; k < ns; ++k) {
+    const Cross_field_shape& s = *shapes[k];
+    fields[k].power = y.segment(2 * face_offset[k], 2 * s.number_of_faces());
+    finish_cross_field(s, fields[k]);
+    unit.segment(2 * face_offset[k], 2 * s.number_of_faces()) = unit_power_field(fields[k].crosses);
+    report.smoothness_energy += s.smoothness_energy(fields[k].power);
+    report.unit_smoothness_energy += s.smoothness_energy(unit.segment(2 * face_offset[k], 2 * s.number_of_faces()));
+    report.alignment_energy += s.alignment().energy(fields[k].power);
+    int count = 0;
+    for(int i : fields[k].indices) count += (i != 0);
+    report.singularities_per_shape.push_back(count);
+    report.singularities += count;
   }
-  for(int i : field.indices) report.singularities += (i != 0);
+  for(const auto& term : terms) {
+    report.consistency_energy += term->energy(y);
+    report.unit_consistency_energy += term->energy(unit);
+  }
   clock.lap("singularities");
-  return field;
+  return fields;
+}
+
+inline void check_map(const Pointwise_map& phi, const Cross_field_shape& source, const Cross_field_shape& target,
+                      const char* what)
+{
+  if(int(phi.images.size()) != source.number_of_vertices() || phi.number_of_target_vertices != target.number_of_vertices())
+    throw std::invalid_argument(std::string(what) + " must have one image per vertex of its source mesh, in its target mesh");
+}
+
+inline void check_functional_map(const Functional_map& fm, const Cross_field_shape& source,
+                                 const Cross_field_shape& target, const char* what)
+{
+  if(!fm.source_basis || !fm.target_basis ||
+     fm.source_basis->eigenfunctions().rows() != source.number_of_vertices() ||
+     fm.target_basis->eigenfunctions().rows() != target.number_of_vertices() ||
+     fm.source_size() > fm.source_basis->size() || fm.target_size() > fm.target_basis->size())
+    throw std::invalid_argument(std::string(what) + " does not fit the meshes (vertex counts or basis sizes)");
+}
+
+inline std::shared_ptr<const Laplace_beltrami_basis> basis_of(const Cross_field_shape& s, int k)
+{
+  if(k < 1 || k > s.number_of_vertices() - 1)
+    throw std::invalid_argument("the basis size must lie in [1, " + std::to_string(s.number_of_vertices() - 1) + "]");
+  return std::make_shared<const Laplace_beltrami_basis>(s.laplace_beltrami_basis(k).first(k));
+}
+
+} // namespace internal
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// Designs the cross field of one shape that is smooth, aligned and consistent with a
+/// self-map (paper eq. 7 with the consistency of eq. 6): in the full (hat) basis with the
+/// sparse pull-back of `self_map` when `options.basis_size` is 0, else in the basis of the
+/// first `basis_size` Laplace-Beltrami eigenfunctions with the reduced functional map
+/// \f$ B^+ C B \f$. Then the unit crosses and the singularities.
+///
+/// With \f$ \alpha_c = 0 \f$ the self-map is not used (independent design).
+/// Throws `std::invalid_argument` if an alpha lies outside [0, 1], the basis size is out of
+/// range or the map does not fit the mesh, `std::runtime_error` if a solver fails.
+template <class SparseSolverTraits = Default_sparse_solver_traits>
+Cross_field design_symmetric_cross_field(const Cross_field_shape& shape, const Pointwise_map& self_map,
+                                         const Design_options& options, Design_report& report)
+{
+  internal::check_alphas(options);
+  const bool use = options.alpha_consistency > 0.;
+  if(use) internal::check_map(self_map, shape, shape, "the self-map");
+  const Sparse_matrix C = use ? pull_back_matrix(self_map) : Sparse_matrix();
+  Functional_map reduced;
+  std::vector<internal::Consistency_request> requests;
+  double basis_seconds = -1.;
+  if(use) {
+    internal::Consistency_request r;
+    if(options.basis_size > 0) {
+      CGAL::Real_timer t;
+      t.start();
+      const auto B = internal::basis_of(shape, options.basis_size);
+      reduced = reduced_functional_map(C, B, B);
+      basis_seconds = t.time();
+      r.reduced = &reduced;
+    } else {
+      r.full = &C;
+    }
+    requests.push_back(r);
+  }
+  const Cross_field f = internal::design<SparseSolverTraits>({&shape}, requests, options, report)[0];
+  if(basis_seconds >= 0.)
+    report.stage_seconds.insert(report.stage_seconds.begin(), std::make_pair(std::string("reduced basis"), basis_seconds));
+  return f;
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// Designs the cross field of one shape consistent with a self-map given as a functional map
+/// in a reduced basis (`fm.source_basis` and `fm.target_basis` are the shape's).
+template <class SparseSolverTraits = Default_sparse_solver_traits>
+Cross_field design_symmetric_cross_field(const Cross_field_shape& shape, const Functional_map& fm,
+                                         const Design_options& options, Design_report& report)
+{
+  internal::check_alphas(options);
+  std::vector<internal::Consistency_request> requests;
+  if(options.alpha_consistency > 0.) {
+    internal::check_functional_map(fm, shape, shape, "the functional self-map");
+    internal::Consistency_request r;
+    r.reduced = &fm;
+    requests.push_back(r);
+  }
+  return internal::design<SparseSolverTraits>({&shape}, requests, options, report)[0];
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// Designs consistent cross fields on two shapes (paper eq. 11, consistency of eq. 10 in both
+/// directions) from pointwise maps: `map12` sends every vertex of shape 1 into shape 2, and
+/// its pull-back is \f$ C_{21} \f$; `map21` the other way, \f$ C_{12} \f$. The meshes may
+/// differ in connectivity, vertex count and genus. `options.basis_size` 0 uses the full
+/// basis, K the first K eigenfunctions of each shape (reduced maps \f$ B^+ C B \f$).
+/// To derive a missing direction, see `inverse_pointwise_map()`.
+template <class SparseSolverTraits = Default_sparse_solver_traits>
+std::array<Cross_field, 2> design_consistent_cross_fields(const Cross_field_shape& shape1,
+                                                          const Cross_field_shape& shape2,
+                                                          const Pointwise_map& map12, const Pointwise_map& map21,
+                                                          const Design_options& options, Design_report& report)
+{
+  internal::check_alphas(options);
+  const bool use = options.alpha_consistency > 0.;
+  std::vector<internal::Consistency_request> requests;
+  Sparse_matrix C12, C21;
+  Functional_map R12, R21;
+  double basis_seconds = -1.;
+  if(use) {
+    internal::check_map(map12, shape1, shape2, "the map from mesh 1 to mesh 2");
+    internal::check_map(map21, shape2, shape1, "the map from mesh 2 to mesh 1");
+    C21 = pull_back_matrix(map12); // functions on 2 -> functions on 1
+    C12 = pull_back_matrix(map21);
+    internal::Consistency_request a, b;
+    a.source = 0;
+    a.target = 1;
+    b.source = 1;
+    b.target = 0;
+    if(options.basis_size > 0) {
+      CGAL::Real_timer t;
+      t.start();
+      const auto B1 = internal::basis_of(shape1, options.basis_size);
+      const auto B2 = internal::basis_of(shape2, options.basis_size);
+      R12 = reduced_functional_map(C12, B1, B2);
+      R21 = reduced_functional_map(C21, B2, B1);
+      basis_seconds = t.time();
+      a.reduced = &R12;
+      b.reduced = &R21;
+    } else {
+      a.full = &C12;
+      b.full = &C21;
+    }
+    requests = {a, b};
+  }
+  const std::vector<Cross_field> f = internal::design<SparseSolverTraits>({&shape1, &shape2}, requests, options, report);
+  if(basis_seconds >= 0.)
+    report.stage_seconds.insert(report.stage_seconds.begin(), std::make_pair(std::string("reduced basis"), basis_seconds));
+  return {{f[0], f[1]}};
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// Designs consistent cross fields on two shapes from functional maps in reduced bases:
+/// `C12` takes functions on shape 1 to shape 2, `C21` the other way (see
+/// `inverse_functional_map()` for a missing direction).
+template <class SparseSolverTraits = Default_sparse_solver_traits>
+std::array<Cross_field, 2> design_consistent_cross_fields(const Cross_field_shape& shape1,
+                                                          const Cross_field_shape& shape2, const Functional_map& C12,
+                                                          const Functional_map& C21, const Design_options& options,
+                                                          Design_report& report)
+{
+  internal::check_alphas(options);
+  std::vector<internal::Consistency_request> requests;
+  if(options.alpha_consistency > 0.) {
+    internal::check_functional_map(C12, shape1, shape2, "the functional map from mesh 1 to mesh 2");
+    internal::check_functional_map(C21, shape2, shape1, "the functional map from mesh 2 to mesh 1");
+    internal::Consistency_request a, b;
+    a.source = 0;
+    a.target = 1;
+    a.reduced = &C12;
+    b.source = 1;
+    b.target = 0;
+    b.reduced = &C21;
+    requests = {a, b};
+  }
+  const std::vector<Cross_field> f = internal::design<SparseSolverTraits>({&shape1, &shape2}, requests, options, report);
+  return {{f[0], f[1]}};
 }
 
 /// \ingroup PkgConsistentCrossFieldsRef

@@ -1,0 +1,93 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_INVERSE_POINTWISE_MAP_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_INVERSE_POINTWISE_MAP_H
+
+#include <CGAL/Consistent_cross_fields/Pointwise_map.h>
+#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The inverse of a pointwise map \f$ \phi : M_s \to M_t \f$, to derive the missing direction
+/// of a pair: every source face is mapped to the triangle of the images of its corners
+/// (points of the target surface); each target vertex q goes to the point of that image
+/// soup closest to q (CGAL's AABB tree), and its barycentric coordinates in the image
+/// triangle, put on the source face, give \f$ \phi^{-1}(q) \f$. Where \f$ \phi \f$ is a
+/// bijection this is exact up to the piecewise linear interpolation of \f$ \phi \f$; where
+/// it folds or misses parts of the target, the closest image is used. The result maps the
+/// target's vertices into the source.
+inline Pointwise_map inverse_pointwise_map(const internal::Triangle_mesh_arrays& source,
+                                           const internal::Triangle_mesh_arrays& target, const Pointwise_map& phi)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+  typedef K::Triangle_3 Triangle;
+  typedef std::vector<Triangle>::const_iterator Iterator;
+  typedef CGAL::AABB_triangle_primitive<K, Iterator> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
+
+  auto image = [&](int v) {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    const Surface_point& s = phi.images[v];
+    for(int i = 0; i < 3; ++i) p += s.weights[i] * target.points[s.vertices[i]];
+    return K::Point_3(p.x(), p.y(), p.z());
+  };
+  std::vector<Triangle> soup;
+  std::vector<int> face_of;
+  soup.reserve(source.number_of_faces());
+  for(int f = 0; f < source.number_of_faces(); ++f) {
+    const Triangle t(image(source.faces[f][0]), image(source.faces[f][1]), image(source.faces[f][2]));
+    if(t.is_degenerate()) continue; // a face collapsed by the map holds no target point alone
+    soup.push_back(t);
+    face_of.push_back(f);
+  }
+  Pointwise_map inv;
+  inv.number_of_target_vertices = source.number_of_vertices();
+  inv.images.resize(target.number_of_vertices());
+  if(soup.empty()) throw std::invalid_argument("the map collapses every face: it cannot be inverted");
+  Tree tree(soup.begin(), soup.end());
+  tree.accelerate_distance_queries();
+  for(int q = 0; q < target.number_of_vertices(); ++q) {
+    const Eigen::Vector3d& x = target.points[q];
+    const auto pp = tree.closest_point_and_primitive(K::Point_3(x.x(), x.y(), x.z()));
+    const std::size_t i = static_cast<std::size_t>(pp.second - soup.begin());
+    const Triangle& t = soup[i];
+    // barycentric coordinates of the closest point in the image triangle
+    const Eigen::Vector3d a(t[0].x(), t[0].y(), t[0].z()), b(t[1].x(), t[1].y(), t[1].z()),
+        c(t[2].x(), t[2].y(), t[2].z()), p(pp.first.x(), pp.first.y(), pp.first.z());
+    const Eigen::Vector3d e1 = b - a, e2 = c - a, d = p - a;
+    const double aa = e1.dot(e1), ab = e1.dot(e2), bb = e2.dot(e2), pa = d.dot(e1), pb = d.dot(e2);
+    const double det = aa * bb - ab * ab;
+    std::array<double, 3> w = {{1., 0., 0.}};
+    if(det > 0.) {
+      const double l1 = (bb * pa - ab * pb) / det, l2 = (aa * pb - ab * pa) / det;
+      w = {{1. - l1 - l2, l1, l2}};
+    }
+    double sum = 0.;
+    for(double& z : w) sum += (z = (std::max)(0., (std::min)(1., z)));
+    for(double& z : w) z /= sum > 0. ? sum : 1.;
+    const int f = face_of[i];
+    Surface_point s;
+    s.vertices = source.faces[f];
+    s.weights = w;
+    inv.images[q] = s;
+  }
+  return inv;
+}
+
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif
