@@ -23,6 +23,20 @@ add_library(Consistent_cross_fields INTERFACE)
 target_include_directories(Consistent_cross_fields INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(Consistent_cross_fields INTERFACE CGAL::CGAL CGAL::Eigen3_support Spectra::Spectra)
 
+# The reduced-basis consistency products are dense matrix products: AVX2 and FMA make them
+# about twice as fast. On by default where the building machine runs them.
+option(CGAL_CONSISTENT_CROSS_FIELDS_WITH_AVX2 "Compile with -mavx2 -mfma where the host CPU supports them" ON)
+if(CGAL_CONSISTENT_CROSS_FIELDS_WITH_AVX2 AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+                        CGAL_CONSISTENT_CROSS_FIELDS_HOST_HAS_AVX2)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(CGAL_CONSISTENT_CROSS_FIELDS_HOST_HAS_AVX2)
+    target_compile_options(Consistent_cross_fields INTERFACE -mavx2 -mfma)
+  endif()
+endif()
+
 if(CGAL_CONSISTENT_CROSS_FIELDS_WITH_CHOLMOD)
   find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
   find_library(CHOLMOD_LIBRARY cholmod)

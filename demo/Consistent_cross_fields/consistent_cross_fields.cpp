@@ -12,7 +12,9 @@
 // written, and a failed run leaves existing files untouched.
 
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
+#include <CGAL/Consistent_cross_fields/Functional_map.h>
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
+#include <CGAL/Consistent_cross_fields/inverse_pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
@@ -24,6 +26,8 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <array>
+#include <memory>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -126,16 +130,17 @@ std::string lower(std::string s)
 
 struct Options
 {
-  std::string mesh;
+  std::string mesh, mesh2, map12, map21;
   std::string symmetry; // "", "x", "y", "z", "auto"
   std::string self_map;
   std::string basis = "full";
   long long basis_k = 0; // > 0 when an integer K was given
+  bool basis_given = false;
   double alpha_c = CCF::Design_options().alpha_consistency;
   double alpha_l = CCF::Design_options().alpha_alignment;
   bool alpha_c_given = false;
   int test_functions = CCF::Design_options().number_of_test_functions;
-  std::string field, singularities, stats;
+  std::string field, singularities, stats, field2, singularities2;
   bool quiet = false;
 };
 
@@ -145,7 +150,8 @@ void print_help(std::ostream& out)
   out << "Usage: " << program << " --mesh A.off [options]\n"
       << "\n"
       << "Designs a cross field on the triangle mesh A that is smooth, aligned to the principal\n"
-      << "curvature directions and consistent with a self-map (a symmetry) of A.\n"
+      << "curvature directions and consistent with a self-map (a symmetry) of A, or cross fields\n"
+      << "on two meshes A and B consistent with maps between them.\n"
       << "\n"
       << "Input:\n"
       << "  --mesh A            triangle mesh (OFF, OBJ, PLY, STL); vertices and faces keep the\n"
@@ -156,29 +162,41 @@ void print_help(std::ostream& out)
       << "  --self-map MAP      self-map from a file: one line per vertex of A, in order,\n"
       << "                      either 't' (image is vertex t) or 't b0 b1 b2' (image in face t,\n"
       << "                      barycentric weights of its vertices in the order of the file)\n"
-      << "  One of --symmetry and --self-map is required, unless --alpha-c 0 is given.\n"
+      << "  --mesh2 B           a second triangle mesh: design on the pair A, B\n"
+      << "  --map12 MAP         map from A to B: one line per vertex of A, 't' (vertex t of B) or\n"
+      << "                      't b0 b1 b2' (face t of B); or a functional map file (see below)\n"
+      << "  --map21 MAP         map from B to A, the same way. If one direction is missing it is\n"
+      << "                      derived: a pointwise map is inverted by closest point on the\n"
+      << "                      images of the faces, a functional map by its pseudo-inverse\n"
+      << "  A MAP file that starts with 'functional_map' is a functional map with its bases (the\n"
+      << "  pull-back of the map it names, as written by the library's write_functional_map).\n"
+      << "  One of --symmetry and --self-map (one mesh) or --map12/--map21 (two meshes) is\n"
+      << "  required, unless --alpha-c 0 is given.\n"
       << "\n"
       << "Design:\n"
-      << "  --basis full|K      functional basis: 'full' (hat functions, sparse map); reduced\n"
-      << "                      bases of K eigenfunctions are not available yet (default full)\n"
+      << "  --basis full|K      functional basis: 'full' (hat functions, sparse map) or the first\n"
+      << "                      K Laplace-Beltrami eigenfunctions of each mesh, with the first\n"
+      << "                      K-1 non-constant ones as test functions (default full; with\n"
+      << "                      functional map files, their basis size)\n"
       << "  --alpha-c F         weight of consistency against smoothness, in [0, 1] (default "
       << d.alpha_consistency << ")\n"
       << "  --alpha-l F         weight of alignment to principal curvatures, in [0, 1] (default "
       << d.alpha_alignment << ")\n"
       << "  --test-functions M  number of Laplace-Beltrami test functions of the consistency\n"
-      << "                      term, M >= 1 (default " << d.number_of_test_functions << ")\n"
+      << "                      term in the full basis, M >= 1 (default " << d.number_of_test_functions << ")\n"
       << "\n"
       << "Output (each written only if the whole run succeeds):\n"
       << "  --field OUT         one line per face: 'x y z', a unit vector of the cross (world)\n"
       << "  --singularities OUT one line per singular vertex: 'vertex_index index'\n"
+      << "  --field2 OUT        the same for B\n"
+      << "  --singularities2 OUT the same for B\n"
       << "  --stats OUT.json    timings, energies, solver report and counts as JSON\n"
       << "\n"
       << "Other:\n"
       << "  --quiet             no progress messages on stderr\n"
       << "  --help              this message\n"
       << "\n"
-      << "Not available yet (later versions): --mesh2 --map12 --map21 --field2\n"
-      << "  --singularities2 --quads --quads2 --edge-length --unit-length\n";
+      << "Not available yet (later versions): --quads --quads2 --edge-length --unit-length\n";
 }
 
 Options parse_options(int argc, char** argv)
@@ -191,11 +209,11 @@ Options parse_options(int argc, char** argv)
     }
   const std::set<std::string> with_value = {"--mesh", "--symmetry", "--self-map", "--basis",
                                             "--alpha-c", "--alpha-l", "--test-functions",
-                                            "--field", "--singularities", "--stats"};
+                                            "--field", "--singularities", "--stats",
+                                            "--mesh2", "--map12", "--map21", "--field2",
+                                            "--singularities2"};
   const std::set<std::string> flags = {"--quiet"};
-  const std::set<std::string> later_with_value = {"--mesh2", "--map12", "--map21", "--field2",
-                                                  "--singularities2", "--quads", "--quads2",
-                                                  "--edge-length"};
+  const std::set<std::string> later_with_value = {"--quads", "--quads2", "--edge-length"};
   const std::set<std::string> later_flags = {"--unit-length"};
 
   Options o;
@@ -214,8 +232,8 @@ Options parse_options(int argc, char** argv)
       usage_error("unexpected argument " + quote(name) + " (options start with --; see --help)");
     }
     if(later_with_value.count(name) || later_flags.count(name))
-      usage_error(name + ": not available yet (two-shape design, quadrangulation and the "
-                  "unit-length variant come in a later version)");
+      usage_error(name + ": not available yet (quadrangulation and the unit-length variant "
+                  "come in a later version)");
     if(flags.count(name)) {
       if(has_inline_value) usage_error(name + " takes no value");
       o.quiet = true;
@@ -232,6 +250,11 @@ Options parse_options(int argc, char** argv)
     if(!seen.insert(name).second) usage_error(name + " is given more than once");
 
     if(name == "--mesh") o.mesh = value;
+    else if(name == "--mesh2") o.mesh2 = value;
+    else if(name == "--map12") o.map12 = value;
+    else if(name == "--map21") o.map21 = value;
+    else if(name == "--field2") o.field2 = value;
+    else if(name == "--singularities2") o.singularities2 = value;
     else if(name == "--self-map") o.self_map = value;
     else if(name == "--field") o.field = value;
     else if(name == "--singularities") o.singularities = value;
@@ -241,6 +264,7 @@ Options parse_options(int argc, char** argv)
         usage_error("--symmetry: " + quote(value) + " must be x, y, z or auto");
       o.symmetry = value;
     } else if(name == "--basis") {
+      o.basis_given = true;
       long long k = 0;
       if(value == "full") o.basis = value;
       else if(parse_integer(value, k)) {
@@ -268,11 +292,23 @@ Options parse_options(int argc, char** argv)
     }
   }
   if(o.mesh.empty()) usage_error("--mesh is required (see --help)");
-  if(!o.symmetry.empty() && !o.self_map.empty())
-    usage_error("--symmetry and --self-map exclude each other: give one self-map");
-  if(o.symmetry.empty() && o.self_map.empty() && !(o.alpha_c_given && o.alpha_c == 0.))
-    usage_error("a self-map is required: give --symmetry x|y|z|auto or --self-map MAP "
-                "(or --alpha-c 0 for an independent design without consistency)");
+  const bool no_consistency = o.alpha_c_given && o.alpha_c == 0.;
+  if(o.mesh2.empty()) {
+    for(const auto& [opt, v] : {std::make_pair("--map12", o.map12), std::make_pair("--map21", o.map21),
+                                std::make_pair("--field2", o.field2), std::make_pair("--singularities2", o.singularities2)})
+      if(!v.empty()) usage_error(std::string(opt) + " needs a second mesh (--mesh2)");
+    if(!o.symmetry.empty() && !o.self_map.empty())
+      usage_error("--symmetry and --self-map exclude each other: give one self-map");
+    if(o.symmetry.empty() && o.self_map.empty() && !no_consistency)
+      usage_error("a self-map is required: give --symmetry x|y|z|auto or --self-map MAP "
+                  "(or --alpha-c 0 for an independent design without consistency)");
+  } else {
+    if(!o.symmetry.empty()) usage_error("--symmetry is for one mesh: with --mesh2 give --map12 and/or --map21");
+    if(!o.self_map.empty()) usage_error("--self-map is for one mesh: with --mesh2 give --map12 and/or --map21");
+    if(o.map12.empty() && o.map21.empty() && !no_consistency)
+      usage_error("two meshes need a map: give --map12 and/or --map21 "
+                  "(or --alpha-c 0 for independent designs without consistency)");
+  }
   return o;
 }
 
@@ -672,18 +708,45 @@ int boundary_loops(const Mesh& mesh)
 // ---------------------------------------------------------------------------------------
 // map files
 
-CCF::Pointwise_map read_map(const std::string& path, const std::string& mesh_path, const Soup& soup)
+/// whether a map file holds a functional map (its first word is 'functional_map')
+bool is_functional_map_file(const std::string& path)
+{
+  check_readable(path, "map file");
+  std::ifstream in(path);
+  std::string word;
+  in >> word;
+  return word == "functional_map";
+}
+
+/// A functional map file: the pull-back C of the map it names, from `source` (the mesh the
+/// map goes to) to `target` (the mesh the map starts from).
+CCF::Functional_map read_functional_map_file(const std::string& path, const std::string& source_path,
+                                             const CCF::Cross_field_shape& source, const std::string& target_path,
+                                             const CCF::Cross_field_shape& target)
+{
+  std::ifstream in(path);
+  CCF::Functional_map fm;
+  std::string error;
+  if(!CCF::read_functional_map(in, source.vertex_mass(), target.vertex_mass(), fm, error))
+    fail(path + ": " + error + " (functional map from " + quote(source_path) + " to " + quote(target_path) + ")");
+  return fm;
+}
+
+/// A pointwise map file: one line per vertex of the source mesh (`source_vertices` of
+/// them, from `source_path`), images in the target mesh (`soup`, from `mesh_path`).
+CCF::Pointwise_map read_map(const std::string& path, const std::string& mesh_path, const Soup& soup,
+                            std::size_t source_vertices, const std::string& source_path)
 {
   std::vector<std::string> lines = read_lines(path, "map file");
   while(!lines.empty() && split_fields(lines.back()).empty()) lines.pop_back();
   const std::size_t nv = soup.points.size(), nf = soup.faces.size();
-  if(lines.size() != nv)
-    fail(at(path) + "expected " + std::to_string(nv) + " lines (one per vertex of " + quote(mesh_path) +
+  if(lines.size() != source_vertices)
+    fail(at(path) + "expected " + std::to_string(source_vertices) + " lines (one per vertex of " + quote(source_path) +
          "), found " + std::to_string(lines.size()));
   CCF::Pointwise_map phi;
   phi.number_of_target_vertices = static_cast<int>(nv);
-  phi.images.resize(nv);
-  for(std::size_t i = 0; i < nv; ++i) {
+  phi.images.resize(source_vertices);
+  for(std::size_t i = 0; i < source_vertices; ++i) {
     const std::string where = at(path, long(i) + 1);
     const std::vector<std::string> t = split_fields(lines[i]);
     if(t.size() != 1 && t.size() != 4)
@@ -784,6 +847,7 @@ private:
 int run(int argc, char** argv, std::vector<Output>& outputs)
 {
   const Options o = parse_options(argc, argv);
+  const bool pair = !o.mesh2.empty();
   Progress progress(o.quiet);
   std::vector<std::pair<std::string, double> > stages;
   CGAL::Real_timer stage;
@@ -791,9 +855,11 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
   // outputs: checked before anything is computed
   if(!o.field.empty()) outputs.push_back({"--field", o.field, ""});
   if(!o.singularities.empty()) outputs.push_back({"--singularities", o.singularities, ""});
+  if(!o.field2.empty()) outputs.push_back({"--field2", o.field2, ""});
+  if(!o.singularities2.empty()) outputs.push_back({"--singularities2", o.singularities2, ""});
   if(!o.stats.empty()) outputs.push_back({"--stats", o.stats, ""});
   for(std::size_t i = 0; i < outputs.size(); ++i) {
-    check_output(outputs[i], {o.mesh, o.self_map});
+    check_output(outputs[i], {o.mesh, o.mesh2, o.self_map, o.map12, o.map21});
     for(std::size_t j = 0; j < i; ++j) {
       std::error_code ec;
       if(outputs[i].path == outputs[j].path ||
@@ -803,46 +869,31 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     }
   }
 
-  // the mesh
+  // the meshes
+  Mesh mesh, mesh2;
+  Soup soup, soup2;
   progress.say("reading mesh " + o.mesh);
   stage.start();
-  Mesh mesh;
-  Soup soup;
   read_mesh(o.mesh, mesh, soup);
+  if(pair) {
+    progress.say("reading mesh " + o.mesh2);
+    read_mesh(o.mesh2, mesh2, soup2);
+  }
   const long long nv = static_cast<long long>(mesh.number_of_vertices());
   const long long nf = static_cast<long long>(mesh.number_of_faces());
-  if(o.basis_k > 0) {
-    if(o.basis_k > nv - 1)
-      usage_error("--basis " + o.basis + ": K is too large: the mesh " + quote(o.mesh) + " has " +
-                  std::to_string(nv) + " vertices, so K must be at most " + std::to_string(nv - 1));
-    usage_error("--basis " + o.basis + ": reduced bases are not available in this build yet "
-                "(use --basis full)");
-  }
+  const long long nv2 = static_cast<long long>(mesh2.number_of_vertices());
+  if(o.basis_k > 0)
+    for(const auto& [path, n] : {std::make_pair(o.mesh, nv), std::make_pair(o.mesh2, nv2)})
+      if(!path.empty() && o.basis_k > n - 1)
+        usage_error("--basis " + o.basis + ": K is too large: the mesh " + quote(path) + " has " +
+                    std::to_string(n) + " vertices, so K must be at most " + std::to_string(n - 1));
   stages.emplace_back("read mesh", stage.time());
   stage.reset();
 
-  // the self-map
-  CCF::Pointwise_map self_map;
-  CCF::Reflection_plane plane;
-  double mirror_distance = 0.;
-  std::string map_description = "none";
-  if(!o.self_map.empty()) {
-    progress.say("reading map " + o.self_map);
-    self_map = read_map(o.self_map, o.mesh, soup);
-    map_description = "self-map " + o.self_map;
-  } else if(!o.symmetry.empty()) {
-    progress.say("computing the symmetry map (" + o.symmetry + ")");
-    if(o.symmetry == "auto") plane = CCF::best_reflection_plane(mesh);
-    else plane = CCF::axis_reflection_plane(mesh, o.symmetry == "x" ? 0 : o.symmetry == "y" ? 1 : 2);
-    self_map = CCF::reflection_symmetry_map(mesh, plane, CGAL::parameters::default_values(), &mirror_distance);
-    map_description = "symmetry " + o.symmetry;
-  }
-  stages.emplace_back("map", stage.time());
-  stage.reset();
-
-  // the design
   progress.say("preparing the shape (frames, connection, curvatures)");
   const CCF::Cross_field_shape shape(mesh);
+  std::unique_ptr<CCF::Cross_field_shape> shape2;
+  if(pair) shape2 = std::make_unique<CCF::Cross_field_shape>(mesh2);
   stages.emplace_back("shape", stage.time());
   stage.reset();
 
@@ -850,57 +901,168 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
   options.alpha_consistency = o.alpha_c;
   options.alpha_alignment = o.alpha_l;
   options.number_of_test_functions = o.test_functions;
+  options.basis_size = static_cast<int>(o.basis_k);
   options.progress = [&](const std::string& s, double) { progress.say(s); };
+  const bool consistency = o.alpha_c > 0.;
+
+  // the maps: pointwise, or functional with their bases; a missing direction derived
+  CCF::Pointwise_map self_map, map12, map21;
+  CCF::Functional_map functional_self, functional12, functional21; // C_12: functions on A -> on B
+  bool functional = false;
+  CCF::Reflection_plane plane;
+  double mirror_distance = 0.;
+  std::string map_description = "none";
+  auto check_not_full = [&](const std::string& path) {
+    if(o.basis_given && o.basis_k == 0)
+      usage_error("--basis full: " + quote(path) + " is a functional map in a reduced basis; leave --basis out "
+                  "or give its size");
+  };
+  auto check_functional_basis = [&](const CCF::Functional_map& fm, const std::string& path) {
+    if(o.basis_k > 0 && (fm.source_size() != o.basis_k || fm.target_size() != o.basis_k))
+      usage_error("--basis " + o.basis + ": " + quote(path) + " is a functional map between bases of " +
+                  std::to_string(fm.source_size()) + " and " + std::to_string(fm.target_size()) + " functions");
+  };
+  if(!pair && !o.self_map.empty() && consistency) {
+    progress.say("reading map " + o.self_map);
+    if(is_functional_map_file(o.self_map)) {
+      functional = true;
+      check_not_full(o.self_map);
+      functional_self = read_functional_map_file(o.self_map, o.mesh, shape, o.mesh, shape);
+      check_functional_basis(functional_self, o.self_map);
+      map_description = "functional self-map " + o.self_map;
+    } else {
+      self_map = read_map(o.self_map, o.mesh, soup, soup.points.size(), o.mesh);
+      map_description = "self-map " + o.self_map;
+    }
+  } else if(!pair && !o.symmetry.empty()) {
+    progress.say("computing the symmetry map (" + o.symmetry + ")");
+    if(o.symmetry == "auto") plane = CCF::best_reflection_plane(mesh);
+    else plane = CCF::axis_reflection_plane(mesh, o.symmetry == "x" ? 0 : o.symmetry == "y" ? 1 : 2);
+    self_map = CCF::reflection_symmetry_map(mesh, plane, CGAL::parameters::default_values(), &mirror_distance);
+    map_description = "symmetry " + o.symmetry;
+  } else if(pair && consistency) {
+    const bool f12 = !o.map12.empty() && is_functional_map_file(o.map12);
+    const bool f21 = !o.map21.empty() && is_functional_map_file(o.map21);
+    if(!o.map12.empty() && !o.map21.empty() && f12 != f21)
+      usage_error("--map12 and --map21: one is a functional map and the other a pointwise map; give two of a kind");
+    functional = f12 || f21;
+    if(f12) check_not_full(o.map12);
+    if(f21) check_not_full(o.map21);
+    std::string derived;
+    if(!o.map12.empty()) {
+      progress.say("reading map " + o.map12);
+      if(f12) { // the pull-back of A -> B: functions on B -> functions on A, C_21
+        functional21 = read_functional_map_file(o.map12, o.mesh2, *shape2, o.mesh, shape);
+        check_functional_basis(functional21, o.map12);
+      } else
+        map12 = read_map(o.map12, o.mesh2, soup2, soup.points.size(), o.mesh);
+    }
+    if(!o.map21.empty()) {
+      progress.say("reading map " + o.map21);
+      if(f21) {
+        functional12 = read_functional_map_file(o.map21, o.mesh, shape, o.mesh2, *shape2);
+        check_functional_basis(functional12, o.map21);
+      } else
+        map21 = read_map(o.map21, o.mesh, soup, soup2.points.size(), o.mesh2);
+    }
+    if(o.map12.empty()) {
+      progress.say("deriving the map from A to B");
+      derived = "; map12 derived";
+      if(functional) functional21 = CCF::inverse_functional_map(functional12);
+      else map12 = CCF::inverse_pointwise_map(shape2->mesh(), shape.mesh(), map21);
+    } else if(o.map21.empty()) {
+      progress.say("deriving the map from B to A");
+      derived = "; map21 derived";
+      if(functional) functional12 = CCF::inverse_functional_map(functional21);
+      else map21 = CCF::inverse_pointwise_map(shape.mesh(), shape2->mesh(), map12);
+    }
+    map_description = std::string(functional ? "functional" : "pointwise") + " maps" + derived;
+  }
+  stages.emplace_back("map", stage.time());
+  stage.reset();
+
+  // the design
   CCF::Design_report report;
-  const CCF::Cross_field field = CCF::design_symmetric_cross_field(shape, self_map, options, report);
+  std::vector<CCF::Cross_field> fields;
+  if(!pair) {
+    fields.push_back(functional ? CCF::design_symmetric_cross_field(shape, functional_self, options, report)
+                                : CCF::design_symmetric_cross_field(shape, self_map, options, report));
+  } else {
+    const std::array<CCF::Cross_field, 2> f =
+        functional ? CCF::design_consistent_cross_fields(shape, *shape2, functional12, functional21, options, report)
+                   : CCF::design_consistent_cross_fields(shape, *shape2, map12, map21, options, report);
+    fields.assign(f.begin(), f.end());
+  }
   for(const auto& s : report.stage_seconds) stages.push_back(s);
   stage.reset();
+  const int basis_used = functional ? (pair ? functional12.source_size() : functional_self.source_size())
+                                    : static_cast<int>(o.basis_k);
 
   CCF::Angle_error_summary symmetry_error;
   if(!o.symmetry.empty()) {
     progress.say("measuring the symmetry angle error");
-    symmetry_error = CCF::symmetry_angle_error(shape, field.crosses, plane);
+    symmetry_error = CCF::symmetry_angle_error(shape, fields[0].crosses, plane);
     stages.emplace_back("symmetry error", stage.time());
     stage.reset();
   }
 
-  int positive = 0, negative = 0;
-  long long index_sum_quarters = 0;
-  for(int i : field.indices) {
-    positive += (i > 0);
-    negative += (i < 0);
-    index_sum_quarters += i;
-  }
+  struct Counts
+  {
+    int positive = 0, negative = 0;
+    long long index_sum_quarters = 0;
+  };
+  std::vector<Counts> counts(fields.size());
+  for(std::size_t k = 0; k < fields.size(); ++k)
+    for(int i : fields[k].indices) {
+      counts[k].positive += (i > 0);
+      counts[k].negative += (i < 0);
+      counts[k].index_sum_quarters += i;
+    }
 
   // the outputs: all to temporary files first
   progress.say("writing");
-  for(Output& out : outputs) {
-    if(out.option == "--field") {
-      std::string s;
-      s.reserve(std::size_t(nf) * 40);
-      for(int f = 0; f < shape.number_of_faces(); ++f) {
-        Eigen::Vector3d d = shape.frames().to_vector(f, field.crosses[f]);
-        if(d.norm() > 0.) d.normalize();
-        char buf[128];
-        std::snprintf(buf, sizeof(buf), "%.9g %.9g %.9g\n", d.x(), d.y(), d.z());
+  auto field_text = [&](const CCF::Cross_field_shape& sh, const CCF::Cross_field& field) {
+    std::string s;
+    s.reserve(std::size_t(sh.number_of_faces()) * 40);
+    for(int f = 0; f < sh.number_of_faces(); ++f) {
+      Eigen::Vector3d d = sh.frames().to_vector(f, field.crosses[f]);
+      if(d.norm() > 0.) d.normalize();
+      char buf[128];
+      std::snprintf(buf, sizeof(buf), "%.9g %.9g %.9g\n", d.x(), d.y(), d.z());
+      s += buf;
+    }
+    return s;
+  };
+  auto singularity_text = [&](const CCF::Cross_field& field) {
+    std::string s;
+    for(std::size_t v = 0; v < field.indices.size(); ++v)
+      if(field.indices[v] != 0) {
+        char buf[64];
+        std::snprintf(buf, sizeof(buf), "%zu %g\n", v, field.indices[v] / 4.);
         s += buf;
       }
-      write_temporary(out, s);
-    } else if(out.option == "--singularities") {
-      std::string s;
-      for(std::size_t v = 0; v < field.indices.size(); ++v)
-        if(field.indices[v] != 0) {
-          char buf[64];
-          std::snprintf(buf, sizeof(buf), "%zu %g\n", v, field.indices[v] / 4.);
-          s += buf;
-        }
-      write_temporary(out, s);
-    }
+    return s;
+  };
+  for(Output& out : outputs) {
+    if(out.option == "--field") write_temporary(out, field_text(shape, fields[0]));
+    else if(out.option == "--singularities") write_temporary(out, singularity_text(fields[0]));
+    else if(out.option == "--field2") write_temporary(out, field_text(*shape2, fields[1]));
+    else if(out.option == "--singularities2") write_temporary(out, singularity_text(fields[1]));
   }
   for(Output& out : outputs) {
     if(out.option != "--stats") continue;
     stages.emplace_back("write", stage.time());
     std::ostringstream j;
+    auto mesh_json = [&](const std::string& path, const Mesh& m, const Counts& c) {
+      const long long v = static_cast<long long>(m.number_of_vertices()), f = static_cast<long long>(m.number_of_faces());
+      std::ostringstream s;
+      s << "{\"file\": " << json_string(path) << ", \"vertices\": " << v << ", \"faces\": " << f
+        << ", \"euler_characteristic\": " << (v - static_cast<long long>(m.number_of_edges()) + f)
+        << ", \"boundary_loops\": " << boundary_loops(m) << ", \"singularities\": {\"count\": "
+        << (c.positive + c.negative) << ", \"index_sum\": " << json_number(c.index_sum_quarters / 4.)
+        << ", \"positive\": " << c.positive << ", \"negative\": " << c.negative << "}}";
+      return s.str();
+    };
     j << "{\n";
     j << "  \"mesh\": " << json_string(o.mesh) << ",\n";
     j << "  \"vertices\": " << nv << ",\n";
@@ -908,9 +1070,13 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     j << "  \"euler_characteristic\": "
       << (nv - static_cast<long long>(mesh.number_of_edges()) + nf) << ",\n";
     j << "  \"boundary_loops\": " << boundary_loops(mesh) << ",\n";
+    if(pair) {
+      j << "  \"mesh1\": " << mesh_json(o.mesh, mesh, counts[0]) << ",\n";
+      j << "  \"mesh2\": " << mesh_json(o.mesh2, mesh2, counts[1]) << ",\n";
+    }
     j << "  \"alpha_c\": " << json_number(o.alpha_c) << ",\n";
     j << "  \"alpha_l\": " << json_number(o.alpha_l) << ",\n";
-    j << "  \"basis\": " << json_string(o.basis) << ",\n";
+    j << "  \"basis\": " << json_string(basis_used > 0 ? std::to_string(basis_used) : std::string("full")) << ",\n";
     j << "  \"test_functions\": " << o.test_functions << ",\n";
     j << "  \"test_functions_used\": " << report.number_of_test_functions << ",\n";
     j << "  \"map\": " << json_string(map_description) << ",\n";
@@ -929,14 +1095,16 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       << ", \"unit_smoothness\": " << json_number(report.unit_smoothness_energy)
       << ", \"unit_consistency\": " << json_number(report.unit_consistency_energy) << "},\n";
     j << "  \"solver\": {\"residual\": " << json_number(report.solve.residual)
+      << ", \"tolerance\": " << json_number(report.solve.tolerance)
+      << ", \"iterations\": " << report.solve.iterations
       << ", \"blocks\": " << report.solve.blocks
       << ", \"homogeneous_blocks\": " << report.solve.homogeneous_blocks
       << ", \"smallest_eigenvalue\": "
       << (report.solve.homogeneous_blocks > 0 ? json_number(report.solve.smallest_eigenvalue) : "null")
       << "},\n";
-    j << "  \"singularities\": {\"count\": " << (positive + negative)
-      << ", \"index_sum\": " << json_number(index_sum_quarters / 4.) << ", \"positive\": " << positive
-      << ", \"negative\": " << negative << "}";
+    j << "  \"singularities\": {\"count\": " << (counts[0].positive + counts[0].negative)
+      << ", \"index_sum\": " << json_number(counts[0].index_sum_quarters / 4.) << ", \"positive\": " << counts[0].positive
+      << ", \"negative\": " << counts[0].negative << "}";
     if(!o.symmetry.empty())
       j << ",\n  \"symmetry_angle_error\": {\"median_deg\": " << json_number(symmetry_error.median)
         << ", \"mean_deg\": " << json_number(symmetry_error.mean)
@@ -950,9 +1118,13 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       fail(out.option + ": cannot write " + quote(out.path) + ": " + std::strerror(errno));
     out.temporary.clear();
   }
-  if(!o.quiet)
-    std::fprintf(stderr, "[%6.2f s] done: %lld vertices, %lld faces, %d singularities\n", progress.total(),
-                 nv, nf, positive + negative);
+  if(!o.quiet) {
+    std::fprintf(stderr, "[%6.2f s] done: %lld vertices, %lld faces, %d singularities\n", progress.total(), nv, nf,
+                 counts[0].positive + counts[0].negative);
+    if(pair)
+      std::fprintf(stderr, "           mesh 2: %lld vertices, %zu faces, %d singularities\n", nv2,
+                   std::size_t(mesh2.number_of_faces()), counts[1].positive + counts[1].negative);
+  }
   return 0;
 }
 

@@ -122,6 +122,19 @@ printf '0\n1 2\n2\n3\n4\n5\n' > "$IN/two_fields.map"
 printf '0\n1\n2.5\n3\n4\n5\n' > "$IN/non_integer.map"
 printf '0\n1\n2\nthree\n4\n5\n' > "$IN/non_numeric.map"
 
+# maps between the octahedron and the tetrahedron
+printf '0\n1\n2\n3\n0\n1\n' > "$IN/oct_to_tet.map"
+printf '0\n1\n2\n3\n' > "$IN/tet_to_oct.map"
+printf '0\n1\n2\n3\n4\n1\n' > "$IN/oct_to_tet_range.map"
+printf '0\n8 0.5 0.5 0\n2\n3\n' > "$IN/tet_to_oct_face.map"
+# functional maps on the octahedron (bases of 2 functions)
+printf 'functional_map six 2 6 2\n' > "$IN/bad_header.fmap"
+printf 'functional_map 5 2 6 2\n' > "$IN/counts.fmap"
+printf 'functional_map 6 2 6 2\n1 0\n0\n' > "$IN/short_row.fmap"
+printf 'functional_map 6 2 6 2\nnan 0\n0 1\n' > "$IN/nan.fmap"
+{ printf 'functional_map 6 2 6 2\n1 0\n0 1\n0 1\n'; for i in 1 2 3 4 5 6; do echo "1 0"; done
+  printf '0 1\n'; for i in 1 2 3 4 5 6; do echo "1 0"; done; } > "$IN/not_orthonormal.fmap"
+
 PRE_CONTENT="pre-existing output, must stay byte-identical"
 reset_outputs() {
   rm -rf "$OUT"
@@ -162,6 +175,7 @@ run_bad() {
 }
 
 OCT="$IN/oct.off"
+TET="$IN/tet.off"
 
 # ---------------------------------------------------------------------------------------
 # bad meshes
@@ -196,7 +210,6 @@ run_bad "non-numeric alpha-c" "--alpha-c|not a number" --mesh "$OCT" --symmetry 
 run_bad "non-numeric alpha-l" "--alpha-l|not a number" --mesh "$OCT" --symmetry x --alpha-l 0.5x
 run_bad "NaN alpha-l" "--alpha-l" --mesh "$OCT" --symmetry x --alpha-l nan
 run_bad "K larger than the mesh allows" "--basis|too large|at most 5" --mesh "$OCT" --symmetry x --basis 6
-run_bad "reduced basis not available yet" "--basis 3|not available" --mesh "$OCT" --symmetry x --basis 3
 run_bad "bad --basis value" "--basis" --mesh "$OCT" --symmetry x --basis half
 run_bad "bad --symmetry value" "--symmetry" --mesh "$OCT" --symmetry w
 run_bad "no self-map" "--symmetry|--self-map|--alpha-c 0" --mesh "$OCT"
@@ -205,10 +218,28 @@ run_bad "missing --mesh" "--mesh" --symmetry x
 run_bad "unknown option" "--frobnicate" --mesh "$OCT" --symmetry x --frobnicate
 run_bad "option without value" "--alpha-c|missing value" --mesh "$OCT" --symmetry x --alpha-c
 run_bad "bad --test-functions" "--test-functions" --mesh "$OCT" --symmetry x --test-functions 0
-for opt in --mesh2 --map12 --map21 --field2 --singularities2 --quads --quads2 --edge-length; do
+for opt in --quads --quads2 --edge-length; do
   run_bad "$opt not available yet" "$opt|not available yet" --mesh "$OCT" --symmetry x "$opt" foo
 done
 run_bad "--unit-length not available yet" "--unit-length|not available yet" --mesh "$OCT" --symmetry x --unit-length
+# pairs: the octahedron (6 vertices) and the tetrahedron (4 vertices, 4 faces)
+for opt in --map12 --map21 --field2 --singularities2; do
+  run_bad "$opt without --mesh2" "$opt|--mesh2" --mesh "$OCT" --symmetry x "$opt" "$IN/identity.map"
+done
+run_bad "pair without a map" "--map12|--map21" --mesh "$OCT" --mesh2 "$TET"
+run_bad "pair with --symmetry" "--symmetry|--mesh2" --mesh "$OCT" --mesh2 "$TET" --symmetry x --map12 "$IN/oct_to_tet.map"
+run_bad "pair with --self-map" "--self-map|--mesh2" --mesh "$OCT" --mesh2 "$TET" --self-map "$IN/identity.map" --map12 "$IN/oct_to_tet.map"
+run_bad "map12 with the line count of mesh 2" "tet_to_oct.map|expected 6 lines|found 4" --mesh "$OCT" --mesh2 "$TET" --map12 "$IN/tet_to_oct.map"
+run_bad "map12 vertex out of range of mesh 2" "oct_to_tet_range.map|line 5|out of range|has 4 vertices" --mesh "$OCT" --mesh2 "$TET" --map12 "$IN/oct_to_tet_range.map"
+run_bad "map21 face out of range of mesh 1" "tet_to_oct_face.map|line 2|face index 8" --mesh "$OCT" --mesh2 "$TET" --map21 "$IN/tet_to_oct_face.map"
+run_bad "K larger than mesh 2 allows" "--basis 4|too large|tet.off|at most 3" --mesh "$OCT" --mesh2 "$TET" --map12 "$IN/oct_to_tet.map" --basis 4
+run_bad "functional map: bad header" "bad_header.fmap|line 1|functional_map" --mesh "$OCT" --self-map "$IN/bad_header.fmap"
+run_bad "functional map: wrong vertex counts" "counts.fmap|line 1|6 and 6" --mesh "$OCT" --self-map "$IN/counts.fmap"
+run_bad "functional map: short row" "short_row.fmap|line 3|2 finite numbers" --mesh "$OCT" --self-map "$IN/short_row.fmap"
+run_bad "functional map: NaN" "nan.fmap|line 2|finite" --mesh "$OCT" --self-map "$IN/nan.fmap"
+run_bad "functional map: basis of another mesh" "not_orthonormal.fmap|orthonormal" --mesh "$OCT" --self-map "$IN/not_orthonormal.fmap"
+run_bad "functional map with --basis full" "--basis full|functional map" --mesh "$OCT" --self-map "$IN/not_orthonormal.fmap" --basis full
+run_bad "functional and pointwise maps mixed" "--map12|--map21|functional" --mesh "$OCT" --mesh2 "$OCT" --map12 "$IN/identity.map" --map21 "$IN/not_orthonormal.fmap"
 # output paths that cannot be written: the run_bad helper gives its own outputs, so these
 # two are checked by hand
 reset_outputs
@@ -280,6 +311,20 @@ run_good "good run: octahedron --symmetry x" --mesh "$OCT" --symmetry x
 run_good "good run: octahedron --self-map (vertex form)" --mesh "$OCT" --self-map "$IN/mirror_x.map" --quiet
 run_good "good run: octahedron --self-map (face form)" --mesh "$OCT" --self-map "$IN/face_form.map" --quiet
 run_good "good run: octahedron --alpha-c 0 without a map" --mesh "$OCT" --alpha-c 0 --quiet
+run_good "good run: octahedron --symmetry x --basis 3" --mesh "$OCT" --symmetry x --basis 3 --quiet
+run_good "good run: octahedron and tetrahedron, map12 only" --mesh "$OCT" --mesh2 "$TET" --map12 "$IN/oct_to_tet.map" --quiet
+run_good "good run: octahedron pair, both maps, basis 3" --mesh "$OCT" --mesh2 "$OCT" --map12 "$IN/mirror_x.map" --map21 "$IN/identity.map" --basis 3 --quiet
+# the outputs of the second mesh
+reset_outputs
+"$EXE" --mesh "$OCT" --mesh2 "$TET" --map21 "$IN/tet_to_oct.map" --field2 "$OUT/b.field" --singularities2 "$OUT/b.sing" \
+  --stats "$OUT/b.json" --quiet > "$W/stdout" 2> "$W/stderr"
+status=$?
+if [ $status -eq 0 ] && [ "$(wc -l < "$OUT/b.field")" -eq 4 ] &&
+   python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["mesh2"]["vertices"]==4 and abs(d["mesh2"]["singularities"]["index_sum"]-2)<1e-9 and "derived" in d["map"]' "$OUT/b.json"; then
+  pass "good run: --field2, --singularities2 and the stats of mesh 2"
+else
+  fail "good run: --field2, --singularities2 and the stats of mesh 2" "exit $status" "stderr: $(cat "$W/stderr")"
+fi
 
 if "$EXE" --help > "$W/help" 2>&1 && grep -qF -- "--alpha-c" "$W/help"; then
   pass "--help"
