@@ -5,7 +5,7 @@
 // across the x plane through its area centroid), remeshed to the vertex counts of the
 // paper.
 //
-//   benchmark_cross_fields camel.off [V1 V2 ...] [--runs N] [--cache DIR]
+//   benchmark_cross_fields camel.off [V1 V2 ...] [--runs N] [--cache DIR] [--basis-k K]
 //
 // For every target vertex count V (default 5000 11000 20000 27000 50000) the mesh is
 // remeshed with PMP::isotropic_remeshing (target edge length L0 sqrt(V0/V), corrected until
@@ -16,9 +16,15 @@
 //   floor   design_symmetric_cross_field with alpha_consistency = 0 (smoothness and
 //           alignment only: one sparse factorization, the floor of SPEC 7)
 //   design  design_symmetric_cross_field with the default Design_options
-// and prints the medians as a markdown table on stdout, with the per-stage medians of
-// Design_report::stage_seconds, the paper's point-to-point times for the nearest size, and
-// the symmetry angle errors (quality_measures.h). Progress goes to stderr.
+//   reduced the same design with Design_options::basis_size = K (default 100; the first K
+//           Laplace-Beltrami eigenfunctions, computed inside the design and timed with it),
+//           on a second fresh Cross_field_shape so that no cached eigenbasis is reused
+// and prints the medians as markdown tables on stdout: the full-basis table with the
+// per-stage medians of Design_report::stage_seconds, the CG iterations and the paper's
+// point-to-point times for the nearest size; the reduced-basis table (--basis-k 0 skips the
+// reduced design) with the basis, solve and CG iterations, the peak resident memory and the
+// paper's reduced-basis times; and the symmetry angle errors (quality_measures.h) of all
+// fields. Progress goes to stderr.
 //
 // With --cache DIR the remeshed meshes are written to DIR/<input stem>_v<V>.off and reused
 // when present. Exit status: 0 on success, 2 on a usage error, 1 on any other error.
@@ -47,6 +53,10 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
+#endif
 
 namespace {
 
@@ -94,6 +104,26 @@ std::string fixed(double x, int digits = 3)
   return buf;
 }
 
+/// A count's median: an integer, or a half when the number of runs is even.
+std::string count(double x) { return x == std::floor(x) ? fixed(x, 0) : fixed(x, 1); }
+
+/// The peak resident set size of the process so far, in MB (getrusage ru_maxrss: KB on
+/// Linux, bytes on macOS); negative where getrusage is not available.
+double peak_resident_mb()
+{
+#if defined(__unix__) || defined(__APPLE__)
+  struct rusage u;
+  if(getrusage(RUSAGE_SELF, &u) != 0) return -1.;
+#if defined(__APPLE__)
+  return double(u.ru_maxrss) / (1024. * 1024.);
+#else
+  return double(u.ru_maxrss) / 1024.;
+#endif
+#else
+  return -1.;
+#endif
+}
+
 // ---------------------------------------------------------------------------------------
 // options
 
@@ -103,23 +133,28 @@ struct Options
   std::vector<int> sizes;
   int runs = 3;
   std::string cache;
+  int basis_k = 100; // 0: no reduced-basis design
 };
 
 const char* const usage_text =
-    "usage: benchmark_cross_fields camel.off [V1 V2 ...] [--runs N] [--cache DIR]\n"
+    "usage: benchmark_cross_fields camel.off [V1 V2 ...] [--runs N] [--cache DIR] [--basis-k K]\n"
     "  V1 V2 ...    target vertex counts (default 5000 11000 20000 27000 50000)\n"
     "  --runs N     timed runs per size, the median is reported (default 3)\n"
-    "  --cache DIR  write the remeshed meshes to DIR and reuse them when present\n";
+    "  --cache DIR  write the remeshed meshes to DIR and reuse them when present\n"
+    "  --basis-k K  also time the design in the reduced basis of K Laplace-Beltrami\n"
+    "               eigenfunctions (default 100; 0 skips it)\n";
 
-bool parse_positive(const std::string& s, int& x)
+bool parse_integer(const std::string& s, int& x, long smallest)
 {
   if(s.empty()) return false;
   char* end = nullptr;
   const long v = std::strtol(s.c_str(), &end, 10);
-  if(end != s.c_str() + s.size() || v < 1 || v > 100000000) return false;
+  if(end != s.c_str() + s.size() || v < smallest || v > 100000000) return false;
   x = static_cast<int>(v);
   return true;
 }
+
+bool parse_positive(const std::string& s, int& x) { return parse_integer(s, x, 1); }
 
 Options parse_options(int argc, char** argv)
 {
@@ -130,12 +165,15 @@ Options parse_options(int argc, char** argv)
       std::cout << usage_text;
       std::exit(0);
     }
-    if(a == "--runs" || a == "--cache") {
+    if(a == "--runs" || a == "--cache" || a == "--basis-k") {
       if(i + 1 >= argc) throw Usage_error(a + ": missing value");
       const std::string v = argv[++i];
       if(a == "--cache") {
         if(v.empty()) throw Usage_error("--cache: empty directory name");
         o.cache = v;
+      } else if(a == "--basis-k") {
+        if(!parse_integer(v, o.basis_k, 0))
+          throw Usage_error("--basis-k: '" + v + "' must be a non-negative integer");
       } else if(!parse_positive(v, o.runs))
         throw Usage_error("--runs: '" + v + "' must be a positive integer");
       continue;
@@ -228,11 +266,9 @@ Mesh sized_mesh(const Mesh& input, const Options& o, int target)
 // ---------------------------------------------------------------------------------------
 // measurements
 
-struct Size_result
+/// Per design stage, in the order the design ran them: the seconds of every run.
+struct Stage_times
 {
-  int vertices = 0, faces = 0;
-  std::vector<double> shape, map, floor, design;
-  // per design stage, in the order the design ran them: the seconds of every run
   std::vector<std::pair<std::string, std::vector<double> > > stages;
 
   std::vector<double>& stage(const std::string& name)
@@ -248,14 +284,40 @@ struct Size_result
       if(s.first == name) return &s.second;
     return nullptr;
   }
+  void add(const CCF::Design_report& report)
+  {
+    for(const auto& s : report.stage_seconds) stage(s.first).push_back(s.second);
+  }
+  double median_of(const std::string& name) const
+  {
+    const std::vector<double>* x = find_stage(name);
+    return x ? median(*x) : std::numeric_limits<double>::quiet_NaN();
+  }
+};
+
+struct Size_result
+{
+  int vertices = 0, faces = 0;
+  std::vector<double> shape, map, floor, design, design_iterations;
+  Stage_times stages; // of the full-basis design
   CCF::Angle_error_summary design_error, floor_error;
   int design_singularities = 0, floor_singularities = 0;
+
+  // the reduced-basis design (empty when --basis-k 0)
+  std::vector<double> reduced, reduced_iterations;
+  Stage_times reduced_stages;
+  CCF::Angle_error_summary reduced_error;
+  int reduced_singularities = 0;
+  double peak_mb = -1.; // peak resident memory of the process after this size
 };
 
 /// The paper's point-to-point design times (SPEC 7) and the peer library's smoothest field
 /// times, with the sizes they were measured at.
 const std::vector<std::pair<int, double> > paper_point_to_point = {
     {5000, 5.}, {11000, 7.}, {20000, 13.}, {27000, 34.}, {50000, 90.}};
+/// The paper's reduced-basis design times (MATLAB, design alone), same sizes.
+const std::vector<std::pair<int, double> > paper_reduced = {
+    {5000, 10.}, {11000, 18.}, {20000, 68.}, {27000, 90.}, {50000, 169.}};
 const std::vector<std::pair<int, double> > directional_faces = {
     {10000, 0.04}, {22000, 0.10}, {41000, 0.24}, {54000, 0.34}, {99000, 0.77}};
 
@@ -269,7 +331,7 @@ std::pair<int, double> nearest(const std::vector<std::pair<int, double> >& table
 
 std::string thousands(int n) { return std::to_string((n + 500) / 1000) + "k"; }
 
-Size_result measure(const Mesh& mesh, int runs)
+Size_result measure(const Mesh& mesh, int runs, int basis_k)
 {
   Size_result r;
   r.vertices = int(num_vertices(mesh));
@@ -278,64 +340,102 @@ Size_result measure(const Mesh& mesh, int runs)
     const std::string tag = "  run " + std::to_string(run + 1) + "/" + std::to_string(runs) + ": ";
     CGAL::Real_timer t;
 
-    say(tag + "shape");
-    t.start();
-    // a fresh shape every run: it caches the Laplace-Beltrami basis
-    const CCF::Cross_field_shape shape(mesh);
-    r.shape.push_back(t.time());
+    // the map depends on the mesh only: the reduced design below reuses it
+    CCF::Reflection_plane plane;
+    CCF::Pointwise_map self_map;
 
-    say(tag + "map");
-    t.reset();
-    const CCF::Reflection_plane plane = CCF::axis_reflection_plane(mesh, 0);
-    const CCF::Pointwise_map self_map = CCF::reflection_symmetry_map(mesh, plane);
-    r.map.push_back(t.time());
+    { // full basis; its shape is released before the reduced design builds its own
+      say(tag + "shape");
+      t.start();
+      // a fresh shape every run: it caches the Laplace-Beltrami basis
+      const CCF::Cross_field_shape shape(mesh);
+      r.shape.push_back(t.time());
 
-    say(tag + "floor (alpha_c = 0)");
-    CCF::Design_options floor_options;
-    floor_options.alpha_consistency = 0.;
-    CCF::Design_report floor_report;
-    t.reset();
-    const CCF::Cross_field floor_field =
-        CCF::design_symmetric_cross_field(shape, self_map, floor_options, floor_report);
-    r.floor.push_back(t.time());
+      say(tag + "map");
+      t.reset();
+      plane = CCF::axis_reflection_plane(mesh, 0);
+      self_map = CCF::reflection_symmetry_map(mesh, plane);
+      r.map.push_back(t.time());
 
-    say(tag + "design (default options)");
-    CCF::Design_options options;
-    options.progress = [&](const std::string& stage, double) { say(tag + "  design: " + stage); };
-    CCF::Design_report report;
-    t.reset();
-    const CCF::Cross_field field = CCF::design_symmetric_cross_field(shape, self_map, options, report);
-    r.design.push_back(t.time());
-    for(const auto& s : report.stage_seconds) r.stage(s.first).push_back(s.second);
-    say(tag + "floor " + fixed(r.floor.back()) + " s, design " + fixed(r.design.back()) + " s, solver residual " +
-        scientific(report.solve.residual));
+      say(tag + "floor (alpha_c = 0)");
+      CCF::Design_options floor_options;
+      floor_options.alpha_consistency = 0.;
+      CCF::Design_report floor_report;
+      t.reset();
+      const CCF::Cross_field floor_field =
+          CCF::design_symmetric_cross_field(shape, self_map, floor_options, floor_report);
+      r.floor.push_back(t.time());
 
-    if(run + 1 == runs) { // the fields do not change from run to run: measure them once
-      say(tag + "symmetry angle errors");
-      r.design_error = CCF::symmetry_angle_error(shape, field.crosses, plane);
-      r.floor_error = CCF::symmetry_angle_error(shape, floor_field.crosses, plane);
-      r.design_singularities = report.singularities;
-      r.floor_singularities = floor_report.singularities;
+      say(tag + "design (default options)");
+      CCF::Design_options options;
+      options.progress = [&](const std::string& stage, double) { say(tag + "  design: " + stage); };
+      CCF::Design_report report;
+      t.reset();
+      const CCF::Cross_field field = CCF::design_symmetric_cross_field(shape, self_map, options, report);
+      r.design.push_back(t.time());
+      r.stages.add(report);
+      r.design_iterations.push_back(report.solve.iterations);
+      say(tag + "floor " + fixed(r.floor.back()) + " s, design " + fixed(r.design.back()) + " s, " +
+          std::to_string(report.solve.iterations) + " CG iterations, solver residual " +
+          scientific(report.solve.residual));
+
+      if(run + 1 == runs) { // the fields do not change from run to run: measure them once
+        say(tag + "symmetry angle errors");
+        r.design_error = CCF::symmetry_angle_error(shape, field.crosses, plane);
+        r.floor_error = CCF::symmetry_angle_error(shape, floor_field.crosses, plane);
+        r.design_singularities = report.singularities;
+        r.floor_singularities = floor_report.singularities;
+    }
+    }
+
+    if(basis_k > 0) {
+      // a second fresh shape (not timed): the full design above cached a smaller eigenbasis
+      // on its shape, and the reduced design must compute its own K functions, as it would alone
+      say(tag + "shape for the reduced basis");
+      const CCF::Cross_field_shape shape(mesh);
+
+      say(tag + "reduced design (k = " + std::to_string(basis_k) + ")");
+      CCF::Design_options options;
+      options.basis_size = basis_k;
+      options.progress = [&](const std::string& stage, double) { say(tag + "  reduced design: " + stage); };
+      CCF::Design_report report;
+      t.reset();
+      const CCF::Cross_field field = CCF::design_symmetric_cross_field(shape, self_map, options, report);
+      r.reduced.push_back(t.time());
+      r.reduced_stages.add(report);
+      r.reduced_iterations.push_back(report.solve.iterations);
+      say(tag + "reduced design " + fixed(r.reduced.back()) + " s (basis " +
+          fixed(report.seconds("reduced basis")) + " s), " + std::to_string(report.solve.iterations) +
+          " CG iterations, solver residual " + scientific(report.solve.residual));
+
+      if(run + 1 == runs) {
+        say(tag + "symmetry angle errors of the reduced design");
+        r.reduced_error = CCF::symmetry_angle_error(shape, field.crosses, plane);
+        r.reduced_singularities = report.singularities;
+      }
     }
   }
+  r.peak_mb = peak_resident_mb();
   return r;
 }
 
 // ---------------------------------------------------------------------------------------
 // the tables
 
+std::string seconds_or_dash(double x) { return std::isnan(x) ? std::string("-") : fixed(x); }
+
 void print_tables(const std::vector<Size_result>& results, const std::vector<std::string>& stage_order,
-                  int runs)
+                  int runs, int basis_k)
 {
   std::ostream& out = std::cout;
   out << "\n## Field design on the camel (median of " << runs << (runs == 1 ? " run" : " runs")
       << ", seconds)\n\n";
   out << "| vertices | faces | shape s | map s | floor s | design s | design/floor |";
   for(const std::string& s : stage_order) out << " " << s << " s |";
-  out << " paper p2p s | Directional s |\n";
+  out << " CG iterations | paper p2p s | Directional s |\n";
   out << "|---:|---:|---:|---:|---:|---:|---:|";
   for(std::size_t i = 0; i < stage_order.size(); ++i) out << "---:|";
-  out << "---:|---:|\n";
+  out << "---:|---:|---:|\n";
   for(const Size_result& r : results) {
     const double fl = median(r.floor), de = median(r.design);
     const auto paper = nearest(paper_point_to_point, r.vertices);
@@ -343,28 +443,68 @@ void print_tables(const std::vector<Size_result>& results, const std::vector<std
     out << "| " << r.vertices << " | " << r.faces << " | " << fixed(median(r.shape)) << " | "
         << fixed(median(r.map)) << " | " << fixed(fl) << " | " << fixed(de) << " | "
         << (fl > 0. ? fixed(de / fl, 1) : std::string("-")) << " |";
-    for(const std::string& s : stage_order) {
-      const std::vector<double>* x = r.find_stage(s);
-      out << " " << (x ? fixed(median(*x)) : std::string("-")) << " |";
-    }
+    for(const std::string& s : stage_order) out << " " << seconds_or_dash(r.stages.median_of(s)) << " |";
+    out << " " << count(median(r.design_iterations)) << " |";
     out << " " << fixed(paper.second, 0) << " (" << thousands(paper.first) << " V) | " << fixed(peer.second, 2)
         << " (" << thousands(peer.first) << " F) |\n";
   }
   out << "\nfloor: alpha_c = 0 (smoothness and alignment, one sparse factorization); design: default "
          "Design_options (alpha_c = 0.9, alpha_l = 0.01, 20 test functions); stage columns: "
-         "Design_report::stage_seconds of the design. paper p2p: the paper's point-to-point design "
+         "Design_report::stage_seconds of the design; CG iterations: Solve_report::iterations of the "
+         "design. paper p2p: the paper's point-to-point design "
          "time at the nearest size (MATLAB, 3.2 GHz Xeon, SPEC 7); Directional: the peer library's "
          "smoothest field at the nearest face count (SPEC 7), the bar for the floor.\n";
 
+  const bool reduced = basis_k > 0;
+  if(reduced) {
+    out << "\n## Reduced basis (k = " << basis_k << ") (median of " << runs << (runs == 1 ? " run" : " runs")
+        << ", seconds)\n\n";
+    out << "| vertices | faces | floor s | basis s | design s | design/floor | solve s | CG iterations "
+           "| peak memory MB | paper reduced s |\n";
+    out << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for(const Size_result& r : results) {
+      const double fl = median(r.floor), de = median(r.reduced);
+      const auto paper = nearest(paper_reduced, r.vertices);
+      out << "| " << r.vertices << " | " << r.faces << " | " << fixed(fl) << " | "
+          << seconds_or_dash(r.reduced_stages.median_of("reduced basis")) << " | " << fixed(de) << " | "
+          << (fl > 0. ? fixed(de / fl, 1) : std::string("-")) << " | "
+          << seconds_or_dash(r.reduced_stages.median_of("solve")) << " | " << count(median(r.reduced_iterations))
+          << " | " << (r.peak_mb >= 0. ? fixed(r.peak_mb, 0) : std::string("-")) << " | "
+          << fixed(paper.second, 0) << " (" << thousands(paper.first) << " V) |\n";
+    }
+    out << "\nfloor: the floor of the table above, same runs; basis: the \"reduced basis\" stage of "
+           "Design_report::stage_seconds (the first "
+        << basis_k
+        << " Laplace-Beltrami eigenfunctions and the reduced functional map, computed inside the design on a "
+           "fresh Cross_field_shape); design: the whole design_symmetric_cross_field with "
+           "Design_options::basis_size = "
+        << basis_k
+        << ", the basis included, default options otherwise; solve: its \"solve\" stage; CG iterations: "
+           "Solve_report::iterations. peak memory: getrusage ru_maxrss of the process after all runs of "
+           "the size (a high-water mark over the whole program, so it never decreases down the table). "
+           "paper reduced: the paper's reduced-basis design time at the nearest size (MATLAB, design "
+           "alone).\n";
+  }
+
   out << "\n## Symmetry angle error (SPEC 6; x mirror through the area centroid)\n\n";
-  out << "| vertices | design median deg | design area > 10 deg | floor median deg | floor area > 10 deg "
-         "| design singularities | floor singularities |\n";
-  out << "|---:|---:|---:|---:|---:|---:|---:|\n";
-  for(const Size_result& r : results)
+  out << "| vertices | design median deg | design area > 10 deg | floor median deg | floor area > 10 deg |";
+  if(reduced) out << " reduced median deg | reduced area > 10 deg |";
+  out << " design singularities | floor singularities |";
+  if(reduced) out << " reduced singularities |";
+  out << "\n|---:|---:|---:|---:|---:|---:|---:|" << (reduced ? "---:|---:|---:|" : "") << "\n";
+  for(const Size_result& r : results) {
     out << "| " << r.vertices << " | " << fixed(r.design_error.median, 2) << " | "
         << fixed(100. * r.design_error.area_above_10, 1) << "% | " << fixed(r.floor_error.median, 2) << " | "
-        << fixed(100. * r.floor_error.area_above_10, 1) << "% | " << r.design_singularities << " | "
-        << r.floor_singularities << " |\n";
+        << fixed(100. * r.floor_error.area_above_10, 1) << "% |";
+    if(reduced)
+      out << " " << fixed(r.reduced_error.median, 2) << " | " << fixed(100. * r.reduced_error.area_above_10, 1)
+          << "% |";
+    out << " " << r.design_singularities << " | " << r.floor_singularities << " |";
+    if(reduced) out << " " << r.reduced_singularities << " |";
+    out << "\n";
+  }
+  if(reduced)
+    out << "\ndesign: full basis; reduced: the design of the reduced-basis table (k = " << basis_k << ").\n";
   out << std::flush;
 }
 
@@ -383,12 +523,16 @@ int run(int argc, char** argv)
     say("size " + std::to_string(target));
     const Mesh mesh = sized_mesh(input, o, target);
     say("  " + std::to_string(num_vertices(mesh)) + " vertices, " + std::to_string(num_faces(mesh)) + " faces");
-    results.push_back(measure(mesh, o.runs));
+    if(o.basis_k > 0 && o.basis_k > int(num_vertices(mesh)) - 1)
+      throw std::runtime_error("--basis-k " + std::to_string(o.basis_k) + " does not fit the mesh of " +
+                               std::to_string(num_vertices(mesh)) + " vertices (at most " +
+                               std::to_string(int(num_vertices(mesh)) - 1) + ")");
+    results.push_back(measure(mesh, o.runs, o.basis_k));
     // stage names as the design reported them, new ones appended
-    for(const auto& s : results.back().stages)
+    for(const auto& s : results.back().stages.stages)
       if(std::find(stage_order.begin(), stage_order.end(), s.first) == stage_order.end()) stage_order.push_back(s.first);
   }
-  print_tables(results, stage_order, o.runs);
+  print_tables(results, stage_order, o.runs, o.basis_k);
   say("done");
   return 0;
 }

@@ -23,6 +23,13 @@ foreach(case poincare_hopf known_indices frame_invariance rigid_motion_scaling r
   add_test(NAME cross_fields_${case} COMMAND test_cross_fields ${case} ${CCF_TEST_DATA})
 endforeach()
 
+add_executable(test_pairs_and_reduced_bases test_pairs_and_reduced_bases.cpp)
+target_link_libraries(test_pairs_and_reduced_bases PRIVATE Consistent_cross_fields)
+foreach(case conformal_pair genus_one_pair vertex_counts_differ_by_three reduced_basis_convergence noisy_maps
+             functional_maps reduced_term)
+  add_test(NAME pairs_${case} COMMAND test_pairs_and_reduced_bases ${case} ${CCF_TEST_DATA})
+endforeach()
+
 add_test(NAME cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh
                  $<TARGET_FILE:consistent_cross_fields> ${CMAKE_CURRENT_BINARY_DIR}/cli_scratch)

@@ -36,7 +36,8 @@ struct Design_options
   /// \f$ \alpha_l \f$: weight of alignment to the principal curvature directions
   double alpha_alignment = 0.01;
   /// m: the first m non-constant Laplace-Beltrami eigenfunctions, weighted by
-  /// \f$ 1/\lambda_i \f$, are the test functions of the full basis
+  /// \f$ 1/\lambda_i \f$, are the test functions of the full basis; in every basis the
+  /// consistency strength is the eigenvalue of the m-th one
   int number_of_test_functions = 20;
   /// 0: the full (hat) basis, the sparse pull-back of pointwise maps; K > 0: the first K
   /// Laplace-Beltrami eigenfunctions of every shape, the maps reduced to \f$ B^+ C B \f$, and
@@ -237,6 +238,10 @@ std::vector<Cross_field> design(const std::vector<const Cross_field_shape*>& sha
         Eigen::VectorXd wr;
         double sr = 0.;
         reduced_test_functions(*r.reduced->source_basis, r.reduced->target_size(), Fr, wr, sr);
+        // the strength is that of the full basis, the eigenvalue of the M-th test function
+        // (M = number_of_test_functions), whatever k: alpha_c then means the same at every
+        // basis size, and the reduced design tends to the full one as k grows
+        if(Fr.cols() > 0) sr = 1. / wr((std::min)(int(Fr.cols()), options.number_of_test_functions) - 1);
         terms.push_back(std::make_unique<Reduced_basis_consistency_term>(
             cs, ct, r.reduced->C, r.reduced->source_basis->eigenfunctions().leftCols(r.reduced->source_size()),
             r.reduced->target_basis->eigenfunctions().leftCols(r.reduced->target_size()), Fr, wr, sr));

@@ -110,6 +110,25 @@ inline Angle_error_summary symmetry_angle_error(const Cross_field_shape& shape,
   return summarize_angle_errors(error, frames.areas());
 }
 
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The push-forward error of SPEC 6 (paper Fig. 16) for a pair with a known map and
+/// differential: `pushed(g)` is, for face g of the target, the cross of the source at the
+/// preimage of g pushed forward by the map's differential (a world vector, any length);
+/// the error of g is its angle, modulo 90 degrees, to the target's cross `crosses[g]`
+/// after projection on g's plane, and the summary is weighted by the target's face areas.
+template <class PushedCross>
+Angle_error_summary pushforward_angle_error(const Cross_field_shape& target, const std::vector<Complex>& crosses,
+                                           PushedCross pushed)
+{
+  const Face_frames& frames = target.frames();
+  std::vector<double> error(crosses.size());
+  for(std::size_t g = 0; g < crosses.size(); ++g) {
+    const Eigen::Vector3d v = pushed(int(g));
+    error[g] = cross_angle_degrees(frames.to_complex(int(g), v), crosses[g]);
+  }
+  return summarize_angle_errors(error, frames.areas());
+}
+
 } // namespace Consistent_cross_fields
 } // namespace CGAL
 

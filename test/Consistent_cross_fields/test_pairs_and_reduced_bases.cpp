@@ -1,0 +1,503 @@
+// Tests of functional maps in reduced bases and of pairs of shapes (issue 3).
+//
+//   test_pairs_and_reduced_bases <case> <data directory>
+//
+// Pairs are made from one real mesh: remeshed (different connectivity) and deformed by a
+// known conformal map D (a Moebius inversion composed with a mirror), so that the map
+// between the meshes and its differential are known exactly. The cross field of mesh 2 must
+// then match the push-forward of mesh 1's field through dD, much better with consistency on.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+
+#include <CGAL/Consistent_cross_fields/Functional_map.h>
+#include <CGAL/Consistent_cross_fields/design_cross_fields.h>
+#include <CGAL/Consistent_cross_fields/inverse_pointwise_map.h>
+#include <CGAL/Consistent_cross_fields/quality_measures.h>
+#include <CGAL/Consistent_cross_fields/symmetry_map.h>
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <queue>
+#include <random>
+#include <sstream>
+#include <string>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace CCF = CGAL::Consistent_cross_fields;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+static int failures = 0;
+#define CHECK(cond, what)                                                                \
+  do {                                                                                   \
+    if(!(cond)) {                                                                        \
+      ++failures;                                                                        \
+      std::cerr << "FAILED: " << what << " (" #cond ") at line " << __LINE__ << std::endl; \
+    } else {                                                                             \
+      std::cout << "ok: " << what << std::endl;                                          \
+    }                                                                                    \
+  } while(false)
+
+static std::string data_dir;
+
+static Mesh load(const std::string& name)
+{
+  Mesh m;
+  if(!CGAL::IO::read_polygon_mesh(data_dir + "/" + name, m) || num_faces(m) == 0) {
+    std::cerr << "cannot read " << data_dir + "/" + name << std::endl;
+    std::exit(2);
+  }
+  return m;
+}
+
+static Eigen::Vector3d E(const K::Point_3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); }
+
+static double mean_edge_length(const Mesh& m)
+{
+  double s = 0.;
+  for(auto e : edges(m)) s += std::sqrt(CGAL::squared_distance(m.point(source(e, m)), m.point(target(e, m))));
+  return s / num_edges(m);
+}
+
+/// the mesh remeshed to about `factor` times its vertex count (different connectivity)
+static Mesh remeshed(const Mesh& in, double factor)
+{
+  Mesh m = in;
+  PMP::isotropic_remeshing(faces(m), mean_edge_length(in) / std::sqrt(factor), m,
+                           CGAL::parameters::number_of_iterations(3));
+  m.collect_garbage();
+  return m;
+}
+
+/// The known conformal map: a mirror across x = 0 after a Moebius inversion in the sphere
+/// of centre c and radius rho (angles kept, sizes changed by rho^2 / |x - c|^2).
+struct Conformal_map
+{
+  Eigen::Vector3d c;
+  double rho;
+  Eigen::Vector3d operator()(const Eigen::Vector3d& x) const
+  {
+    const Eigen::Vector3d d = x - c;
+    Eigen::Vector3d y = c + rho * rho * d / d.squaredNorm();
+    y.x() = -y.x();
+    return y;
+  }
+  Eigen::Vector3d differential(const Eigen::Vector3d& x, const Eigen::Vector3d& v) const
+  {
+    const Eigen::Vector3d d = x - c;
+    const double r2 = d.squaredNorm();
+    Eigen::Vector3d w = rho * rho / r2 * (v - 2. * d.dot(v) / r2 * d);
+    w.x() = -w.x();
+    return w;
+  }
+};
+
+/// A pair with known maps: mesh 1 is `m1`; mesh 2 is `r` (a remeshing of m1, same surface)
+/// moved by D. The maps are closest points on the undeformed surfaces.
+struct Pair
+{
+  Mesh m1, r, m2;
+  Conformal_map D;
+  CCF::Pointwise_map map12, map21;
+};
+
+static CCF::Pointwise_map closest_point_map(const Mesh& from, const Mesh& onto)
+{
+  CCF::internal::Closest_surface_point<Mesh, Mesh::Property_map<Mesh::Vertex_index, K::Point_3> > cp(onto, onto.points());
+  CCF::Pointwise_map phi;
+  phi.number_of_target_vertices = int(num_vertices(onto));
+  for(auto v : vertices(from)) phi.images.push_back(cp.query(E(from.point(v)), get(boost::vertex_index, onto)));
+  return phi;
+}
+
+static Pair make_pair_of(const Mesh& m1, const Mesh& r)
+{
+  Pair p;
+  p.m1 = m1;
+  p.r = r;
+  // the inversion centre off the bounding box, so that the scale varies about 4x
+  CGAL::Bbox_3 b = PMP::bbox(m1);
+  const Eigen::Vector3d lo(b.xmin(), b.ymin(), b.zmin()), hi(b.xmax(), b.ymax(), b.zmax());
+  const double diag = (hi - lo).norm();
+  p.D.c = 0.5 * (lo + hi) + Eigen::Vector3d(0.3, 0.8, 0.2).normalized() * diag;
+  p.D.rho = diag;
+  p.m2 = r;
+  for(auto v : vertices(p.m2)) {
+    const Eigen::Vector3d y = p.D(E(r.point(v)));
+    p.m2.point(v) = K::Point_3(y.x(), y.y(), y.z());
+  }
+  // the inversion reverses orientation, the mirror restores it: the faces keep their sense
+  p.map12 = closest_point_map(m1, r); // vertices of 1 into the faces of r = faces of 2
+  p.map21 = closest_point_map(r, m1);
+  return p;
+}
+
+/// The push-forward error of SPEC 6 on mesh 2: the cross of mesh 1 at the preimage of each
+/// face of mesh 2, pushed by dD, against the cross of mesh 2.
+static CCF::Angle_error_summary pushforward_error(const Pair& p, const CCF::Cross_field_shape& s1,
+                                                  const CCF::Cross_field& f1, const CCF::Cross_field_shape& s2,
+                                                  const CCF::Cross_field& f2)
+{
+  CCF::internal::Closest_surface_point<Mesh, Mesh::Property_map<Mesh::Vertex_index, K::Point_3> > cp(p.m1, p.m1.points());
+  std::vector<Eigen::Vector3d> pushed(num_faces(p.r));
+  for(auto g : faces(p.r)) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for(auto v : vertices_around_face(halfedge(g, p.r), p.r)) c += E(p.r.point(v)) / 3.;
+    Mesh::Face_index f;
+    cp.query(c, get(boost::vertex_index, p.m1), nullptr, &f);
+    const Eigen::Vector3d u = s1.frames().to_vector(int(f), f1.crosses[int(f)]);
+    pushed[int(g)] = p.D.differential(c, u);
+  }
+  return CCF::pushforward_angle_error(s2, f2.crosses, [&](int g) { return pushed[g]; });
+}
+
+static int index_sum(const CCF::Cross_field& f)
+{
+  int s = 0;
+  for(int i : f.indices) s += i;
+  return s;
+}
+
+static int euler_characteristic(const Mesh& m)
+{
+  return int(num_vertices(m)) - int(num_edges(m)) + int(num_faces(m));
+}
+
+struct Pair_result
+{
+  CCF::Angle_error_summary on, off;
+};
+
+/// designs on the pair with and without consistency, checks Poincare-Hopf on both meshes,
+/// and returns the push-forward errors
+static Pair_result run_pair(const Pair& p, int basis_size, const std::string& name)
+{
+  const CCF::Cross_field_shape s1(p.m1), s2(p.m2);
+  CCF::Design_options on, off;
+  on.basis_size = basis_size;
+  off.alpha_consistency = 0.;
+  CCF::Design_report r_on, r_off;
+  const auto f_on = CCF::design_consistent_cross_fields(s1, s2, p.map12, p.map21, on, r_on);
+  const auto f_off = CCF::design_consistent_cross_fields(s1, s2, p.map12, p.map21, off, r_off);
+  CHECK(index_sum(f_on[0]) == 4 * euler_characteristic(p.m1) && index_sum(f_on[1]) == 4 * euler_characteristic(p.m2),
+        name + ": Poincare-Hopf on both meshes");
+  Pair_result res;
+  res.on = pushforward_error(p, s1, f_on[0], s2, f_on[1]);
+  res.off = pushforward_error(p, s1, f_off[0], s2, f_off[1]);
+  std::cout << name << " (" << num_vertices(p.m1) << " and " << num_vertices(p.m2) << " vertices, basis "
+            << (basis_size ? std::to_string(basis_size) : std::string("full")) << "): push-forward median "
+            << res.on.median << " vs " << res.off.median << " deg with alpha_c = 0; above 10 deg " << res.on.area_above_10
+            << " vs " << res.off.area_above_10 << "; " << r_on.solve.iterations << " CG iterations" << std::endl;
+  return res;
+}
+
+// ---------------------------------------------------------------------------------------
+
+static void test_conformal_pair()
+{
+  const Mesh m1 = load("cow.off");
+  const Pair p = make_pair_of(m1, remeshed(m1, 1.));
+  const Pair_result r = run_pair(p, 0, "cow pair");
+  CHECK(r.on.median < 0.5 * r.off.median, "consistency halves the median push-forward error at least");
+  CHECK(r.on.area_above_10 < 0.5 * r.off.area_above_10, "consistency halves the area above 10 degrees at least");
+  // in a reduced basis the gain rests on the eigenfunctions corresponding, which a map that
+  // changes sizes 4x only partly keeps
+  const Pair_result q = run_pair(p, 100, "cow pair");
+  CHECK(q.on.median < 0.8 * q.off.median, "reduced basis: consistency lowers the median push-forward error");
+}
+
+static void test_genus_one_pair()
+{
+  const Mesh m1 = load("knot1.off");
+  const Pair p = make_pair_of(m1, remeshed(m1, 1.));
+  const Pair_result r = run_pair(p, 0, "knot pair (genus 1)");
+  CHECK(r.on.median < 0.7 * r.off.median, "genus 1: consistency lowers the median push-forward error by 30% at least");
+  CHECK(r.on.area_above_10 <= r.off.area_above_10, "genus 1: no more area above 10 degrees");
+}
+
+static void test_vertex_counts_differ_by_three()
+{
+  const Mesh m1 = load("cow.off");
+  const Pair p = make_pair_of(m1, remeshed(m1, 3.));
+  CHECK(num_vertices(p.m2) > 2.5 * num_vertices(p.m1), "mesh 2 has about three times the vertices of mesh 1");
+  const Pair_result r = run_pair(p, 0, "cow pair 1:3");
+  CHECK(r.on.median < 0.5 * r.off.median, "1:3: consistency halves the median push-forward error at least");
+}
+
+/// the cow, mirror-symmetric across z, with the faces of one side remeshed finer
+static Mesh asymmetric_cow()
+{
+  Mesh m = load("cow.off");
+  double zc = 0.;
+  for(auto v : vertices(m)) zc += m.point(v).z() / num_vertices(m);
+  std::vector<Mesh::Face_index> side;
+  for(auto f : faces(m)) {
+    double z = 0.;
+    for(auto v : vertices_around_face(halfedge(f, m), m)) z += m.point(v).z() / 3.;
+    if(z > zc) side.push_back(f);
+  }
+  PMP::isotropic_remeshing(side, 0.6 * mean_edge_length(m), m, CGAL::parameters::number_of_iterations(3));
+  m.collect_garbage();
+  return m;
+}
+
+/// The reduced basis approaches the full basis as it grows (the paper's Fig. 14): the
+/// symmetry error of the cow with one side remeshed finer, k = 10, 50, 100, 200.
+static void test_reduced_basis_convergence()
+{
+  const Mesh m = asymmetric_cow();
+  const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m, 2);
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, plane);
+  const CCF::Cross_field_shape s(m);
+  auto error = [&](double ac, int k) {
+    CCF::Design_options o;
+    o.alpha_consistency = ac;
+    o.basis_size = k;
+    CCF::Design_report r;
+    const CCF::Cross_field f = CCF::design_symmetric_cross_field(s, phi, o, r);
+    const CCF::Angle_error_summary e = CCF::symmetry_angle_error(s, f.crosses, plane);
+    std::cout << "cow (" << num_vertices(m) << " vertices), basis " << (k ? std::to_string(k) : std::string("full"))
+              << ", alpha_c " << ac << ": median " << e.median << " deg, above 10 deg " << e.area_above_10 << ", "
+              << r.solve.iterations << " CG iterations, residual " << r.solve.residual << std::endl;
+    return e.median;
+  };
+  const double off = error(0., 0), full = error(0.9, 0);
+  std::vector<double> e;
+  for(int k : {10, 50, 100, 200}) e.push_back(error(0.9, k));
+  CHECK(e[0] < off, "k = 10 already beats alpha_c = 0");
+  for(std::size_t i = 1; i < e.size(); ++i) CHECK(e[i] < e[i - 1] * 1.05, "the error does not grow with k");
+  CHECK(e.back() < 0.75 * e.front(), "k = 200 is well below k = 10");
+  CHECK(std::abs(e.back() - full) < 0.35 * (off - full), "k = 200 is close to the full basis");
+}
+
+/// vertices within r rings of v, and their ring distances
+static std::vector<int> ring(const std::vector<std::vector<int> >& adj, int v, int r, std::vector<double>* distance)
+{
+  std::vector<int> out{v};
+  std::map<int, int> depth{{v, 0}};
+  std::queue<int> q;
+  q.push(v);
+  while(!q.empty()) {
+    const int a = q.front();
+    q.pop();
+    if(depth[a] == r) continue;
+    for(int b : adj[a])
+      if(!depth.count(b)) {
+        depth[b] = depth[a] + 1;
+        out.push_back(b);
+        q.push(b);
+      }
+  }
+  distance->clear();
+  for(int x : out) distance->push_back(depth[x]);
+  return out;
+}
+
+/// Noisy symmetry maps (the paper's Fig. 15): every vertex goes to a random vertex within
+/// 2 or 4 rings of its true image (Gaussian weights in the ring distance). The reduced
+/// basis keeps much of the gain of the exact map where the full basis, which trusts every
+/// vertex, loses it.
+static void test_noisy_maps()
+{
+  const Mesh m = asymmetric_cow();
+  const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m, 2);
+  const CCF::Pointwise_map exact = CCF::reflection_symmetry_map(m, plane);
+  std::vector<std::vector<int> > adj(num_vertices(m));
+  for(auto e : edges(m)) {
+    const int a = int(source(e, m)), b = int(target(e, m));
+    adj[a].push_back(b);
+    adj[b].push_back(a);
+  }
+  std::mt19937 rng(7);
+  auto noisy = [&](int rings) {
+    CCF::Pointwise_map phi;
+    phi.number_of_target_vertices = exact.number_of_target_vertices;
+    for(const CCF::Surface_point& s : exact.images) {
+      // the true image's nearest vertex, then a random vertex of its rings
+      int best = 0;
+      for(int i = 1; i < 3; ++i)
+        if(s.weights[i] > s.weights[best]) best = i;
+      std::vector<double> weight;
+      const std::vector<int> r = ring(adj, s.vertices[best], rings, &weight);
+      for(double& x : weight) x = std::exp(-x * x / (0.5 * rings * rings)); // sigma = rings / 2
+      phi.images.push_back(CCF::Surface_point::at_vertex(r[std::discrete_distribution<int>(weight.begin(), weight.end())(rng)]));
+    }
+    return phi;
+  };
+  const CCF::Cross_field_shape s(m);
+  auto error = [&](const CCF::Pointwise_map& phi, double ac, int k, const std::string& name) {
+    CCF::Design_options o;
+    o.alpha_consistency = ac;
+    o.basis_size = k;
+    CCF::Design_report r;
+    const CCF::Angle_error_summary e =
+        CCF::symmetry_angle_error(s, CCF::design_symmetric_cross_field(s, phi, o, r).crosses, plane);
+    std::cout << name << ", basis " << (k ? std::to_string(k) : std::string("full")) << ", alpha_c " << ac << ": median "
+              << e.median << " deg, above 10 deg " << e.area_above_10 << std::endl;
+    return e;
+  };
+  const int k = 100;
+  const CCF::Pointwise_map n2 = noisy(2), n4 = noisy(4);
+  const CCF::Angle_error_summary off = error(exact, 0., 0, "no map");
+  const CCF::Angle_error_summary e0 = error(exact, 0.9, k, "exact map");
+  const CCF::Angle_error_summary e2 = error(n2, 0.9, k, "2-ring noise");
+  const CCF::Angle_error_summary e4 = error(n4, 0.9, k, "4-ring noise");
+  const CCF::Angle_error_summary f4 = error(n4, 0.9, 0, "4-ring noise");
+  CHECK(e0.median < off.median, "the exact map gains in the reduced basis");
+  CHECK(e2.median < e0.median + 0.6 * (off.median - e0.median), "2-ring noise keeps 40% of the gain (reduced basis)");
+  CHECK(e2.median < off.median, "2-ring noise still beats alpha_c = 0 (reduced basis)");
+  CHECK(e4.median < 0.5 * f4.median, "with 4-ring noise the reduced basis halves the error of the full basis");
+}
+
+/// Functional maps: the reduction of the identity is the identity, the file round trip
+/// keeps the map and its bases, the spectral nearest neighbour recovers the identity, and
+/// the inverse pointwise map of the identity is the identity.
+static void test_functional_maps()
+{
+  const Mesh m = load("cow.off");
+  const CCF::Cross_field_shape s(m);
+  const int n = int(num_vertices(m)), k = 30;
+  CCF::Pointwise_map id;
+  id.number_of_target_vertices = n;
+  for(int v = 0; v < n; ++v) id.images.push_back(CCF::Surface_point::at_vertex(v));
+  const auto B = std::make_shared<const CCF::Laplace_beltrami_basis>(s.laplace_beltrami_basis(k).first(k));
+  const CCF::Functional_map fm = CCF::reduced_functional_map(CCF::pull_back_matrix(id), B, B);
+  CHECK((fm.C - Eigen::MatrixXd::Identity(k, k)).cwiseAbs().maxCoeff() < 1e-8, "the identity reduces to the identity");
+  std::stringstream io;
+  CCF::write_functional_map(io, fm);
+  CCF::Functional_map back;
+  std::string error;
+  CHECK(CCF::read_functional_map(io, s.vertex_mass(), s.vertex_mass(), back, error), "the file reads back: " + error);
+  CHECK((back.C - fm.C).norm() < 1e-12 && (back.source_basis->eigenfunctions() - B->eigenfunctions()).norm() < 1e-10,
+        "the file keeps the map and the basis");
+  std::stringstream broken(io.str().substr(0, io.str().size() / 2));
+  CHECK(!CCF::read_functional_map(broken, s.vertex_mass(), s.vertex_mass(), back, error) &&
+            error.find("line") != std::string::npos,
+        "a truncated file is refused with its line: " + error);
+  const CCF::Pointwise_map nn = CCF::pointwise_map_from_functional_map(fm);
+  int same = 0;
+  for(int v = 0; v < n; ++v) same += (nn.images[v].vertices[0] == v);
+  CHECK(same > 0.95 * n, "the spectral nearest neighbour of the identity is the identity (" + std::to_string(same) +
+                             " of " + std::to_string(n) + ")");
+  const CCF::Pointwise_map inv = CCF::inverse_pointwise_map(s.mesh(), s.mesh(), id);
+  double worst = 0.;
+  for(int v = 0; v < n; ++v) {
+    Eigen::Vector3d x = Eigen::Vector3d::Zero();
+    for(int i = 0; i < 3; ++i) x += inv.images[v].weights[i] * s.mesh().points[inv.images[v].vertices[i]];
+    worst = (std::max)(worst, (x - s.mesh().points[v]).norm());
+  }
+  CHECK(worst < 1e-9, "the inverse of the identity is the identity");
+  // the pseudo-inverse of an orthogonal map is its transpose
+  CCF::Functional_map rot = fm;
+  rot.C = Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(k, k)).householderQ();
+  CHECK((CCF::inverse_functional_map(rot).C - rot.C.transpose()).norm() < 1e-10, "inverse of an orthogonal map");
+}
+
+/// The reduced term on a pair: its matrix-free product is symmetric and gives its energy;
+/// the homogeneous problem (alpha_l = 0) gives a nonzero field with the right index sum.
+static void test_reduced_term()
+{
+  const Mesh m1 = load("eight.off");
+  const Pair p = make_pair_of(m1, remeshed(m1, 2.));
+  const CCF::Cross_field_shape s1(p.m1), s2(p.m2);
+  const int k = 20;
+  const auto B1 = std::make_shared<const CCF::Laplace_beltrami_basis>(s1.laplace_beltrami_basis(k).first(k));
+  const auto B2 = std::make_shared<const CCF::Laplace_beltrami_basis>(s2.laplace_beltrami_basis(k).first(k));
+  const CCF::Functional_map C12 = CCF::reduced_functional_map(CCF::pull_back_matrix(p.map21), B1, B2);
+  Eigen::MatrixXd F;
+  Eigen::VectorXd w;
+  double strength;
+  CCF::internal::reduced_test_functions(*B1, k, F, w, strength);
+  const int n1 = s1.number_of_faces(), n2 = s2.number_of_faces();
+  const CCF::Consistency_shape c1{&s1.mesh(), &s1.frames(), &s1.interpolation(), &s1.vertex_mass(), 0};
+  const CCF::Consistency_shape c2{&s2.mesh(), &s2.frames(), &s2.interpolation(), &s2.vertex_mass(), 2 * n1};
+  const CCF::Reduced_basis_consistency_term term(c1, c2, C12.C, B1->eigenfunctions(), B2->eigenfunctions(), F, w, strength);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g;
+  Eigen::VectorXd x(2 * (n1 + n2)), y(2 * (n1 + n2));
+  for(int i = 0; i < x.size(); ++i) {
+    x(i) = g(rng);
+    y(i) = g(rng);
+  }
+  Eigen::VectorXd Hx = Eigen::VectorXd::Zero(x.size()), Hy = Eigen::VectorXd::Zero(x.size());
+  term.apply(1., x, Hx);
+  term.apply(1., y, Hy);
+  CHECK(std::abs(y.dot(Hx) - x.dot(Hy)) < 1e-9 * std::abs(y.dot(Hx)), "the reduced Hessian product is symmetric");
+  CHECK(std::abs(0.5 * x.dot(Hx) - term.energy(x)) < 1e-9 * term.energy(x), "the reduced product gives the energy");
+  // the isotropic diagonal is half the trace of the diagonal blocks: check one face
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(n1 + n2);
+  term.add_isotropic_diagonal(1., d);
+  for(int f : {0, n1 / 2, n1 + 3}) {
+    double trace = 0.;
+    for(int c = 0; c < 2; ++c) {
+      Eigen::VectorXd e = Eigen::VectorXd::Zero(x.size()), He = Eigen::VectorXd::Zero(x.size());
+      e(2 * f + c) = 1.;
+      term.apply(1., e, He);
+      trace += He(2 * f + c);
+    }
+    CHECK(std::abs(0.5 * trace - d(f)) < 1e-9 * std::abs(trace), "isotropic diagonal of face " + std::to_string(f));
+  }
+  // with (almost) the whole basis the reduced energy is the full one, for the same test
+  // functions: eight.off has 315 vertices, the basis keeps 314 of the 315 eigenfunctions
+  {
+    const int n = s1.number_of_vertices(), kk = n - 1, mt = 10;
+    const auto Bk = std::make_shared<const CCF::Laplace_beltrami_basis>(s1.laplace_beltrami_basis(kk).first(kk));
+    const CCF::Pointwise_map mirror = CCF::reflection_symmetry_map(p.m1, CCF::axis_reflection_plane(p.m1, 0));
+    const CCF::Sparse_matrix Cf = CCF::pull_back_matrix(mirror);
+    const CCF::Functional_map Cr = CCF::reduced_functional_map(Cf, Bk, Bk);
+    Eigen::MatrixXd Ff = Bk->eigenfunctions().middleCols(1, mt), Fr = Eigen::MatrixXd::Zero(kk, mt);
+    Eigen::VectorXd wt(mt);
+    for(int i = 0; i < mt; ++i) {
+      Fr(i + 1, i) = 1.;
+      wt(i) = 1. / Bk->eigenvalues()(i + 1);
+    }
+    const CCF::Consistency_shape c0{&s1.mesh(), &s1.frames(), &s1.interpolation(), &s1.vertex_mass(), 0};
+    const CCF::Full_basis_consistency_term full(c0, c0, Cf, Ff, wt, 1.);
+    const CCF::Reduced_basis_consistency_term reduced(c0, c0, Cr.C, Bk->eigenfunctions(), Bk->eigenfunctions(), Fr, wt, 1.);
+    Eigen::VectorXd z(2 * n1);
+    for(int i = 0; i < z.size(); ++i) z(i) = g(rng);
+    const double ef = full.energy(z), er = reduced.energy(z);
+    std::cout << "full energy " << ef << ", reduced energy with " << kk << " of " << n << " functions " << er << std::endl;
+    CHECK(std::abs(ef - er) < 0.02 * ef, "the reduced energy tends to the full energy as the basis grows");
+  }
+  CCF::Design_options o;
+  o.alpha_alignment = 0.;
+  o.basis_size = k;
+  CCF::Design_report r;
+  const auto f = CCF::design_consistent_cross_fields(s1, s2, p.map12, p.map21, o, r);
+  CHECK(r.solve.homogeneous_blocks == 1 && f[0].power.norm() > 0. && f[1].power.norm() > 0.,
+        "alpha_l = 0: the smallest eigenvector on the pair, not the zero field");
+  CHECK(index_sum(f[0]) == 4 * euler_characteristic(p.m1) && index_sum(f[1]) == 4 * euler_characteristic(p.m2),
+        "alpha_l = 0: Poincare-Hopf on both meshes (genus 2)");
+}
+
+int main(int argc, char** argv)
+{
+  if(argc < 3) {
+    std::cerr << "usage: test_pairs_and_reduced_bases <case> <data directory>" << std::endl;
+    return 2;
+  }
+  data_dir = argv[2];
+  const std::map<std::string, std::function<void()> > cases = {
+      {"conformal_pair", test_conformal_pair},
+      {"genus_one_pair", test_genus_one_pair},
+      {"vertex_counts_differ_by_three", test_vertex_counts_differ_by_three},
+      {"reduced_basis_convergence", test_reduced_basis_convergence},
+      {"noisy_maps", test_noisy_maps},
+      {"functional_maps", test_functional_maps},
+      {"reduced_term", test_reduced_term}};
+  const auto it = cases.find(argv[1]);
+  if(it == cases.end()) {
+    std::cerr << "unknown case " << argv[1] << std::endl;
+    return 2;
+  }
+  it->second();
+  std::cout << (failures ? "FAILED" : "PASSED") << std::endl;
+  return failures ? 1 : 0;
+}
