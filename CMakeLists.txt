@@ -21,7 +21,8 @@ find_package(spectra CONFIG REQUIRED PATHS /usr/share/spectra/cmake)
 # The header-only package as an interface target.
 add_library(Consistent_cross_fields INTERFACE)
 target_include_directories(Consistent_cross_fields INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(Consistent_cross_fields INTERFACE CGAL::CGAL CGAL::Eigen3_support Spectra::Spectra)
+find_package(Threads REQUIRED)
+target_link_libraries(Consistent_cross_fields INTERFACE CGAL::CGAL CGAL::Eigen3_support Spectra::Spectra Threads::Threads)
 
 # The reduced-basis consistency products are dense matrix products: AVX2 and FMA make them
 # about twice as fast. On by default where the building machine runs them.

@@ -17,6 +17,8 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 
+#include "test_support.h"
+
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
@@ -28,38 +30,9 @@
 #include <random>
 #include <string>
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace CCF = CGAL::Consistent_cross_fields;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-static int failures = 0;
-#define CHECK(cond, what)                                                                \
-  do {                                                                                   \
-    if(!(cond)) {                                                                        \
-      ++failures;                                                                        \
-      std::cerr << "FAILED: " << what << " (" #cond ") at line " << __LINE__ << std::endl; \
-    } else {                                                                             \
-      std::cout << "ok: " << what << std::endl;                                          \
-    }                                                                                    \
-  } while(false)
-
-static std::string data_dir;
-
-static Mesh load(const std::string& name)
-{
-  Mesh m;
-  if(!CGAL::IO::read_polygon_mesh(data_dir + "/" + name, m) || num_faces(m) == 0) {
-    std::cerr << "cannot read " << data_dir + "/" + name << std::endl;
-    std::exit(2);
-  }
-  return m;
-}
-
-static int euler_characteristic(const Mesh& m)
-{
-  return int(num_vertices(m)) - int(num_edges(m)) + int(num_faces(m));
-}
 
 static CCF::Cross_field design(const Mesh& m, const CCF::Pointwise_map& phi, double ac, double al,
                                CCF::Design_report& r)
@@ -350,22 +323,10 @@ static void test_symmetric_gain()
 
 int main(int argc, char** argv)
 {
-  if(argc < 3) {
-    std::cerr << "usage: test_cross_fields <case> <data directory>" << std::endl;
-    return 2;
-  }
-  data_dir = argv[2];
   const std::map<std::string, std::function<void()> > cases = {
       {"poincare_hopf", test_poincare_hopf},       {"known_indices", test_known_indices},
       {"frame_invariance", test_frame_invariance}, {"rigid_motion_scaling", test_rigid_motion_and_scaling},
       {"refinement", test_refinement},             {"consistency_hessian", test_consistency_hessian},
       {"polyhedron_model", test_polyhedron_model}, {"symmetric_gain", test_symmetric_gain}};
-  const auto it = cases.find(argv[1]);
-  if(it == cases.end()) {
-    std::cerr << "unknown case " << argv[1] << std::endl;
-    return 2;
-  }
-  it->second();
-  std::cout << (failures ? "FAILED" : "PASSED") << std::endl;
-  return failures ? 1 : 0;
+  return run_test_case(argc, argv, cases);
 }

@@ -14,6 +14,8 @@
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 
 #include <CGAL/Consistent_cross_fields/Functional_map.h>
+#include "test_support.h"
+
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/inverse_pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
@@ -28,33 +30,8 @@
 #include <sstream>
 #include <string>
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace CCF = CGAL::Consistent_cross_fields;
 namespace PMP = CGAL::Polygon_mesh_processing;
-
-static int failures = 0;
-#define CHECK(cond, what)                                                                \
-  do {                                                                                   \
-    if(!(cond)) {                                                                        \
-      ++failures;                                                                        \
-      std::cerr << "FAILED: " << what << " (" #cond ") at line " << __LINE__ << std::endl; \
-    } else {                                                                             \
-      std::cout << "ok: " << what << std::endl;                                          \
-    }                                                                                    \
-  } while(false)
-
-static std::string data_dir;
-
-static Mesh load(const std::string& name)
-{
-  Mesh m;
-  if(!CGAL::IO::read_polygon_mesh(data_dir + "/" + name, m) || num_faces(m) == 0) {
-    std::cerr << "cannot read " << data_dir + "/" + name << std::endl;
-    std::exit(2);
-  }
-  return m;
-}
 
 static Eigen::Vector3d E(const K::Point_3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); }
 
@@ -164,10 +141,6 @@ static int index_sum(const CCF::Cross_field& f)
   return s;
 }
 
-static int euler_characteristic(const Mesh& m)
-{
-  return int(num_vertices(m)) - int(num_edges(m)) + int(num_faces(m));
-}
 
 struct Pair_result
 {
@@ -479,11 +452,6 @@ static void test_reduced_term()
 
 int main(int argc, char** argv)
 {
-  if(argc < 3) {
-    std::cerr << "usage: test_pairs_and_reduced_bases <case> <data directory>" << std::endl;
-    return 2;
-  }
-  data_dir = argv[2];
   const std::map<std::string, std::function<void()> > cases = {
       {"conformal_pair", test_conformal_pair},
       {"genus_one_pair", test_genus_one_pair},
@@ -492,12 +460,5 @@ int main(int argc, char** argv)
       {"noisy_maps", test_noisy_maps},
       {"functional_maps", test_functional_maps},
       {"reduced_term", test_reduced_term}};
-  const auto it = cases.find(argv[1]);
-  if(it == cases.end()) {
-    std::cerr << "unknown case " << argv[1] << std::endl;
-    return 2;
-  }
-  it->second();
-  std::cout << (failures ? "FAILED" : "PASSED") << std::endl;
-  return failures ? 1 : 0;
+  return run_test_case(argc, argv, cases);
 }

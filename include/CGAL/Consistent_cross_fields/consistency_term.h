@@ -9,7 +9,9 @@
 #include <Eigen/Core>
 #include <Eigen/Sparse>
 
+#include <algorithm>
 #include <functional>
+#include <thread>
 #include <vector>
 
 namespace CGAL {
@@ -369,20 +371,11 @@ public:
 
   void apply(double gamma, const Eigen::VectorXd& y, Eigen::VectorXd& out) const override
   {
-    const int nfs = static_cast<int>(m_Qs_even.rows()), nft = static_cast<int>(m_Qt_even.rows());
     const Eigen::MatrixXd R = residuals(y);
     const double g = gamma * m_nu;
-    // the adjoint: face values Psi_s C^T R and -Psi_t R, against the q's
-    const Eigen::MatrixXd Zs = m_Psi_s * (m_Ct * R);
-    const Eigen::MatrixXd Zt = m_Psi_t * R;
-    for(int f = 0; f < nfs; ++f) {
-      out(m_source.offset + 2 * f) += g * Zs.row(f).dot(m_Qs_even.row(f));
-      out(m_source.offset + 2 * f + 1) += g * Zs.row(f).dot(m_Qs_odd.row(f));
-    }
-    for(int f = 0; f < nft; ++f) {
-      out(m_target.offset + 2 * f) -= g * Zt.row(f).dot(m_Qt_even.row(f));
-      out(m_target.offset + 2 * f + 1) -= g * Zt.row(f).dot(m_Qt_odd.row(f));
-    }
+    // the adjoint: face values Psi_s C^T R and -Psi_t R, against the q's, chunk by chunk
+    adjoint(m_Psi_s, m_Ct * R, m_Qs_even, m_Qs_odd, g, out.data() + m_source.offset);
+    adjoint(m_Psi_t, R, m_Qt_even, m_Qt_odd, -g, out.data() + m_target.offset);
   }
 
   void add_isotropic_diagonal(double gamma, Eigen::VectorXd& d) const override
@@ -423,15 +416,57 @@ private:
   // R = C Psi_s^T h_s - Psi_t^T h_t, k_t x m
   Eigen::MatrixXd residuals(const Eigen::VectorXd& y) const
   {
-    const int nfs = static_cast<int>(m_Qs_even.rows()), nft = static_cast<int>(m_Qt_even.rows());
-    typedef Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<2> > Strided;
-    const Strided ys0(y.data() + m_source.offset, nfs), ys1(y.data() + m_source.offset + 1, nfs);
-    const Strided yt0(y.data() + m_target.offset, nft), yt1(y.data() + m_target.offset + 1, nft);
-    const Eigen::MatrixXd hs = ys0.asDiagonal() * m_Qs_even + ys1.asDiagonal() * m_Qs_odd;
-    const Eigen::MatrixXd ht = yt0.asDiagonal() * m_Qt_even + yt1.asDiagonal() * m_Qt_odd;
-    Eigen::MatrixXd R = m_C * (m_Psi_s.transpose() * hs);
-    R.noalias() -= m_Psi_t.transpose() * ht;
+    Eigen::MatrixXd R = m_C * project(m_Psi_s, m_Qs_even, m_Qs_odd, y.data() + m_source.offset);
+    R.noalias() -= project(m_Psi_t, m_Qt_even, m_Qt_odd, y.data() + m_target.offset);
     return R;
+  }
+
+  // The products run over chunks of faces small enough for the cache, on the hardware
+  // threads (at most 8), each thread with its own chunks: h is never stored whole.
+  static const int chunk = 2048;
+  template <class Work>
+  static void for_each_chunk(int n, const Work& work)
+  {
+    const int chunks = (n + chunk - 1) / chunk;
+    const int threads = (std::max)(1, (std::min)({int(std::thread::hardware_concurrency()), 8, chunks}));
+    if(threads == 1) {
+      for(int c = 0; c < chunks; ++c) work(0, c * chunk, (std::min)(n, (c + 1) * chunk));
+      return;
+    }
+    std::vector<std::thread> pool;
+    for(int t = 0; t < threads; ++t)
+      pool.emplace_back([&, t]() {
+        for(int c = t; c < chunks; c += threads) work(t, c * chunk, (std::min)(n, (c + 1) * chunk));
+      });
+    for(std::thread& th : pool) th.join();
+  }
+
+  // Psi^T h, h_f = y_f0 Q0.row(f) + y_f1 Q1.row(f): k x m
+  static Eigen::MatrixXd project(const Eigen::MatrixXd& Psi, const Row_matrix& Q0, const Row_matrix& Q1, const double* y)
+  {
+    const int n = static_cast<int>(Q0.rows()), m = static_cast<int>(Q0.cols());
+    const int threads = (std::max)(1, (std::min)(int(std::thread::hardware_concurrency()), 8));
+    std::vector<Eigen::MatrixXd> partial(threads, Eigen::MatrixXd::Zero(Psi.cols(), m));
+    for_each_chunk(n, [&](int t, int a, int b) {
+      Row_matrix h(b - a, m);
+      for(int f = a; f < b; ++f) h.row(f - a) = y[2 * f] * Q0.row(f) + y[2 * f + 1] * Q1.row(f);
+      partial[t].noalias() += Psi.middleRows(a, b - a).transpose() * h;
+    });
+    for(int t = 1; t < threads; ++t) partial[0] += partial[t];
+    return partial[0];
+  }
+
+  // out_f += scale [<z_f, Q0.row(f)>, <z_f, Q1.row(f)>] with z = Psi X (|F| x m)
+  static void adjoint(const Eigen::MatrixXd& Psi, const Eigen::MatrixXd& X, const Row_matrix& Q0, const Row_matrix& Q1,
+                      double scale, double* out)
+  {
+    for_each_chunk(static_cast<int>(Q0.rows()), [&](int, int a, int b) {
+      const Row_matrix z = Psi.middleRows(a, b - a) * X;
+      for(int f = a; f < b; ++f) {
+        out[2 * f] += scale * z.row(f - a).dot(Q0.row(f));
+        out[2 * f + 1] += scale * z.row(f - a).dot(Q1.row(f));
+      }
+    });
   }
 
   Consistency_shape m_source, m_target;
