@@ -119,6 +119,7 @@ static void test_frame_invariance()
   Mesh m = load("cow.off");
   const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 2));
   CCF::Design_options o;
+  o.solver_tolerance = 1e-11; // Proposition 1 is about the minimizer, not about where CG stops
   CCF::Design_report r1, r2;
   const CCF::Cross_field_shape s1(m);
   const CCF::Cross_field f1 = CCF::design_symmetric_cross_field(s1, phi, o, r1);
@@ -144,6 +145,7 @@ static void test_rigid_motion_and_scaling()
   const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m, 2);
   const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, plane);
   CCF::Design_options o;
+  o.solver_tolerance = 1e-11; // the invariance is of the minimizer, not of where CG stops
   CCF::Design_report r1, r2;
   const CCF::Cross_field_shape s1(m);
   const CCF::Cross_field f1 = CCF::design_symmetric_cross_field(s1, phi, o, r1);

@@ -18,10 +18,11 @@ namespace Consistent_cross_fields {
 /// the length of `z`, and is the same for `z`, `iz`, `-z` and `-iz`. Zero maps to zero.
 inline Complex power_vector(const Complex& z)
 {
-  const double r = std::abs(z);
-  if(r == 0.) return Complex(0., 0.);
-  const Complex u = z / r;
-  return r * (u * u) * (u * u);
+  // in real arithmetic: std::complex products check for infinities and NaNs at every call
+  const double n = z.real() * z.real() + z.imag() * z.imag();
+  if(!(n > 0.)) return Complex(0., 0.);
+  const double x2 = (z.real() * z.real() - z.imag() * z.imag()) / n, y2 = 2. * z.real() * z.imag() / n; // u^2
+  return std::sqrt(n) * Complex(x2 * x2 - y2 * y2, 2. * x2 * y2);
 }
 
 /// \ingroup PkgConsistentCrossFieldsRef

@@ -10,6 +10,7 @@
 #include <Eigen/Sparse>
 
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <thread>
 #include <vector>
@@ -41,17 +42,23 @@ inline double power_gradients(const Triangle_mesh_arrays& mesh, const Face_frame
                               Row_major_matrix& even, Row_major_matrix& odd)
 {
   const int nf = mesh.number_of_faces(), m = static_cast<int>(functions.cols());
+  const std::vector<std::array<Complex, 3> > w = gradient_coefficients(mesh, frames);
+  const Row_major_matrix F = functions; // the values of one vertex together
   even.resize(nf, m);
   odd.resize(nf, m);
   double norm = 0.;
-  for(int i = 0; i < m; ++i) {
-    const std::vector<Complex> g = face_gradients(mesh, frames, functions.col(i));
-    for(int f = 0; f < nf; ++f) {
-      const Complex p = weights(i) * power_vector(g[f]);
+  for(int f = 0; f < nf; ++f) {
+    const double* a = F.data() + std::size_t(mesh.faces[f][0]) * m;
+    const double* b = F.data() + std::size_t(mesh.faces[f][1]) * m;
+    const double* c = F.data() + std::size_t(mesh.faces[f][2]) * m;
+    double n = 0.;
+    for(int i = 0; i < m; ++i) {
+      const Complex p = weights(i) * power_vector(a[i] * w[f][0] + b[i] * w[f][1] + c[i] * w[f][2]);
       even(f, i) = p.real();
       odd(f, i) = p.imag();
-      norm += frames.area(f) * std::norm(p);
+      n += std::norm(p);
     }
+    norm += frames.area(f) * n;
   }
   return norm;
 }
@@ -365,8 +372,8 @@ public:
     internal::power_gradients(*target.mesh, *target.frames, target_basis * (C * test_functions), weights, m_Qt_even,
                               m_Qt_odd);
     m_nu = norm > 0. ? strength / norm : 0.;
-    m_Psi_s = Sparse_matrix(source.interpolation->transpose()) * source.mass->asDiagonal() * source_basis;
-    m_Psi_t = Sparse_matrix(target.interpolation->transpose()) * target.mass->asDiagonal() * target_basis;
+    m_Psi_s = mass_weighted_face_values(*source.interpolation, *source.mass, source_basis);
+    m_Psi_t = mass_weighted_face_values(*target.interpolation, *target.mass, target_basis);
   }
 
   void apply(double gamma, const Eigen::VectorXd& y, Eigen::VectorXd& out) const override
@@ -412,6 +419,15 @@ public:
 
 private:
   typedef internal::Row_major_matrix Row_matrix;
+
+  // Psi = I^T M B, column by column
+  static Eigen::MatrixXd mass_weighted_face_values(const Sparse_matrix& I, const Eigen::VectorXd& M, const Eigen::MatrixXd& B)
+  {
+    const Eigen::SparseMatrix<double, Eigen::RowMajor> It = I.transpose();
+    Eigen::MatrixXd Psi(It.rows(), B.cols());
+    for(Eigen::Index j = 0; j < B.cols(); ++j) Psi.col(j) = It * M.cwiseProduct(B.col(j));
+    return Psi;
+  }
 
   // R = C Psi_s^T h_s - Psi_t^T h_t, k_t x m
   Eigen::MatrixXd residuals(const Eigen::VectorXd& y) const

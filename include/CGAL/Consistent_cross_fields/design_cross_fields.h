@@ -43,6 +43,9 @@ struct Design_options
   /// Laplace-Beltrami eigenfunctions of every shape, the maps reduced to \f$ B^+ C B \f$, and
   /// the first K - 1 non-constant eigenfunctions as test functions (SPEC 3)
   int basis_size = 0;
+  /// the relative residual the conjugate gradients stop at (below 1e-6 no cross of the
+  /// tested meshes turns by more than 0.001 degree)
+  double solver_tolerance = 1e-6;
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
 };
@@ -277,7 +280,7 @@ std::vector<Cross_field> design(const std::vector<const Cross_field_shape*>& sha
   for(int f = 0; f < nf; ++f) problem.hermitian_part.coeffRef(f, f) += diagonal(f);
   clock.lap("assembly");
   progress("solve", 0.);
-  const Eigen::VectorXd y = solve_quadratic_power_field<SparseSolverTraits>(problem, report.solve);
+  const Eigen::VectorXd y = solve_quadratic_power_field<SparseSolverTraits>(problem, report.solve, options.solver_tolerance);
   if(!report.solve.success) throw std::runtime_error(report.solve.message);
   clock.lap("solve");
 

@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <Eigen/Sparse>
 
+#include <array>
 #include <vector>
 
 namespace CGAL {
@@ -134,27 +135,36 @@ inline Sparse_matrix face_to_vertex_interpolation(const internal::Triangle_mesh_
   return I;
 }
 
+namespace internal {
+
+/// Per face, the gradients of the three hat functions of its corners, in the face frame:
+/// the gradient of a piecewise linear f in face t is \f$ \sum_i f(v_i) w_{t,i} \f$
+/// (zero on a face of zero area).
+inline std::vector<std::array<Complex, 3> > gradient_coefficients(const Triangle_mesh_arrays& m, const Face_frames& frames)
+{
+  std::vector<std::array<Complex, 3> > w(m.number_of_faces());
+  for(int t = 0; t < m.number_of_faces(); ++t) {
+    const double a2 = 2. * frames.area(t);
+    for(int i = 0; i < 3; ++i) {
+      // edge opposite to corner i, in the face's orientation, turned by 90 degrees
+      w[t][i] = a2 > 0. ? frames.to_complex(t, frames.normal(t).cross(m.edge(t, (i + 1) % 3)) / a2) : Complex(0.);
+    }
+  }
+  return w;
+}
+
+} // namespace internal
+
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The gradient of the piecewise linear function `f` (values at the vertices) in every face,
 /// as complex numbers in the face frames.
 inline std::vector<Complex> face_gradients(const internal::Triangle_mesh_arrays& m,
                                            const Face_frames& frames, const Eigen::VectorXd& f)
 {
+  const std::vector<std::array<Complex, 3> > w = internal::gradient_coefficients(m, frames);
   std::vector<Complex> g(m.number_of_faces());
-  for(int t = 0; t < m.number_of_faces(); ++t) {
-    const double a2 = 2. * frames.area(t);
-    if(!(a2 > 0.)) {
-      g[t] = Complex(0., 0.);
-      continue;
-    }
-    Eigen::Vector3d grad = Eigen::Vector3d::Zero();
-    for(int i = 0; i < 3; ++i) {
-      // edge opposite to corner i, in the face's orientation
-      const Eigen::Vector3d e = m.edge(t, (i + 1) % 3);
-      grad += f(m.faces[t][i]) * frames.normal(t).cross(e);
-    }
-    g[t] = frames.to_complex(t, grad / a2);
-  }
+  for(int t = 0; t < m.number_of_faces(); ++t)
+    g[t] = f(m.faces[t][0]) * w[t][0] + f(m.faces[t][1]) * w[t][1] + f(m.faces[t][2]) * w[t][2];
   return g;
 }
 
