@@ -385,7 +385,7 @@ Size_result measure(const Mesh& mesh, int runs, int basis_k)
         r.floor_error = CCF::symmetry_angle_error(shape, floor_field.crosses, plane);
         r.design_singularities = report.singularities;
         r.floor_singularities = floor_report.singularities;
-    }
+      }
     }
 
     if(basis_k > 0) {
