@@ -284,27 +284,9 @@ static void test_polyhedron_model()
   CHECK(std::abs(sum - 0.) < 1e-9, "Polyhedron_3: genus-1 index sum 0");
 }
 
-// the cow (mirror-symmetric across z) with the faces of one side remeshed finer
-static Mesh asymmetric_cow()
-{
-  Mesh m = load("cow.off");
-  double c = 0.;
-  for(auto v : vertices(m)) c += m.point(v).z();
-  c /= num_vertices(m);
-  std::vector<Mesh::Face_index> side;
-  for(auto f : faces(m)) {
-    double z = 0.;
-    for(auto v : vertices_around_face(halfedge(f, m), m)) z += m.point(v).z();
-    if(z / 3. > c) side.push_back(f);
-  }
-  PMP::isotropic_remeshing(side, 0.012, m, CGAL::parameters::number_of_iterations(3));
-  m.collect_garbage();
-  return m;
-}
-
 static void test_symmetric_gain()
 {
-  const Mesh m = asymmetric_cow();
+  const Mesh m = asymmetric_cow(0.012);
   const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m, 2);
   const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, plane);
   CCF::Cross_field_shape s(m);

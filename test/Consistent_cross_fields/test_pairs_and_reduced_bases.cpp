@@ -203,28 +203,11 @@ static void test_vertex_counts_differ_by_three()
   CHECK(r.on.median < 0.5 * r.off.median, "1:3: consistency halves the median push-forward error at least");
 }
 
-/// the cow, mirror-symmetric across z, with the faces of one side remeshed finer
-static Mesh asymmetric_cow()
-{
-  Mesh m = load("cow.off");
-  double zc = 0.;
-  for(auto v : vertices(m)) zc += m.point(v).z() / num_vertices(m);
-  std::vector<Mesh::Face_index> side;
-  for(auto f : faces(m)) {
-    double z = 0.;
-    for(auto v : vertices_around_face(halfedge(f, m), m)) z += m.point(v).z() / 3.;
-    if(z > zc) side.push_back(f);
-  }
-  PMP::isotropic_remeshing(side, 0.6 * mean_edge_length(m), m, CGAL::parameters::number_of_iterations(3));
-  m.collect_garbage();
-  return m;
-}
-
 /// The reduced basis approaches the full basis as it grows (the paper's Fig. 14): the
 /// symmetry error of the cow with one side remeshed finer, k = 10, 50, 100, 200.
 static void test_reduced_basis_convergence()
 {
-  const Mesh m = asymmetric_cow();
+  const Mesh m = asymmetric_cow(0.6 * mean_edge_length(load("cow.off")));
   const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m, 2);
   const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, plane);
   const CCF::Cross_field_shape s(m);
@@ -278,7 +261,7 @@ static std::vector<int> ring(const std::vector<std::vector<int> >& adj, int v, i
 /// vertex, loses it.
 static void test_noisy_maps()
 {
-  const Mesh m = asymmetric_cow();
+  const Mesh m = asymmetric_cow(0.6 * mean_edge_length(load("cow.off")));
   const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m, 2);
   const CCF::Pointwise_map exact = CCF::reflection_symmetry_map(m, plane);
   std::vector<std::vector<int> > adj(num_vertices(m));

@@ -6,6 +6,9 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+
+#include <vector>
 
 #include <cstdlib>
 #include <functional>
@@ -42,6 +45,26 @@ static Mesh load(const std::string& name)
 static int euler_characteristic(const Mesh& m)
 {
   return int(num_vertices(m)) - int(num_edges(m)) + int(num_faces(m));
+}
+
+/// The cow of libcgal-demo's data, mirror-symmetric across z, with the faces on one side
+/// of its vertex centroid remeshed to `edge_length`: a symmetric surface whose
+/// triangulation is not.
+static Mesh asymmetric_cow(double edge_length)
+{
+  Mesh m = load("cow.off");
+  double c = 0.;
+  for(auto v : vertices(m)) c += m.point(v).z();
+  c /= num_vertices(m);
+  std::vector<Mesh::Face_index> side;
+  for(auto f : faces(m)) {
+    double z = 0.;
+    for(auto v : vertices_around_face(halfedge(f, m), m)) z += m.point(v).z();
+    if(z / 3. > c) side.push_back(f);
+  }
+  CGAL::Polygon_mesh_processing::isotropic_remeshing(side, edge_length, m, CGAL::parameters::number_of_iterations(3));
+  m.collect_garbage();
+  return m;
 }
 
 /// runs the case named by argv[1] with the data directory argv[2]

@@ -6,6 +6,9 @@
 
 #include <CGAL/Consistent_cross_fields/Sparse_solver_traits.h>
 
+#include <Eigen/Core>
+
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -31,6 +34,31 @@ struct Pointwise_map
   std::vector<Surface_point> images;
   int number_of_target_vertices = 0;
 };
+
+namespace internal {
+
+/// The barycentric coordinates of x (a point on or near the plane of the triangle c) in
+/// the triangle, clamped to [0, 1] and renormalized: a convex combination of the corners.
+inline std::array<double, 3> clamped_barycentric(const std::array<Eigen::Vector3d, 3>& c, const Eigen::Vector3d& x)
+{
+  const Eigen::Vector3d e1 = c[1] - c[0], e2 = c[2] - c[0], d = x - c[0];
+  const double a = e1.dot(e1), b = e1.dot(e2), cc = e2.dot(e2), p = d.dot(e1), q = d.dot(e2);
+  const double det = a * cc - b * b;
+  std::array<double, 3> w = {{1., 0., 0.}};
+  if(det > 1e-300) {
+    const double l1 = (cc * p - b * q) / det, l2 = (a * q - b * p) / det;
+    w = {{1. - l1 - l2, l1, l2}};
+  }
+  double s = 0.;
+  for(double& x_ : w) {
+    x_ = (std::max)(0., (std::min)(1., x_));
+    s += x_;
+  }
+  for(double& x_ : w) x_ /= (s > 0. ? s : 1.);
+  return w;
+}
+
+} // namespace internal
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The functional map of \f$ \phi \f$ in the full (hat) basis: the pull-back

@@ -59,25 +59,14 @@ inline Pointwise_map inverse_pointwise_map(const internal::Triangle_mesh_arrays&
   if(soup.empty()) throw std::invalid_argument("the map collapses every face: it cannot be inverted");
   Tree tree(soup.begin(), soup.end());
   tree.accelerate_distance_queries();
+  auto E = [](const K::Point_3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); };
   for(int q = 0; q < target.number_of_vertices(); ++q) {
     const Eigen::Vector3d& x = target.points[q];
     const auto pp = tree.closest_point_and_primitive(K::Point_3(x.x(), x.y(), x.z()));
     const std::size_t i = static_cast<std::size_t>(pp.second - soup.begin());
     const Triangle& t = soup[i];
-    // barycentric coordinates of the closest point in the image triangle
-    const Eigen::Vector3d a(t[0].x(), t[0].y(), t[0].z()), b(t[1].x(), t[1].y(), t[1].z()),
-        c(t[2].x(), t[2].y(), t[2].z()), p(pp.first.x(), pp.first.y(), pp.first.z());
-    const Eigen::Vector3d e1 = b - a, e2 = c - a, d = p - a;
-    const double aa = e1.dot(e1), ab = e1.dot(e2), bb = e2.dot(e2), pa = d.dot(e1), pb = d.dot(e2);
-    const double det = aa * bb - ab * ab;
-    std::array<double, 3> w = {{1., 0., 0.}};
-    if(det > 0.) {
-      const double l1 = (bb * pa - ab * pb) / det, l2 = (aa * pb - ab * pa) / det;
-      w = {{1. - l1 - l2, l1, l2}};
-    }
-    double sum = 0.;
-    for(double& z : w) sum += (z = (std::max)(0., (std::min)(1., z)));
-    for(double& z : w) z /= sum > 0. ? sum : 1.;
+    const std::array<double, 3> w =
+        internal::clamped_barycentric({{E(t[0]), E(t[1]), E(t[2])}}, E(pp.first)); // in the image triangle
     const int f = face_of[i];
     Surface_point s;
     s.vertices = source.faces[f];

@@ -79,33 +79,13 @@ public:
     }
     const Eigen::Vector3d x(CGAL::to_double(pp.first.x()), CGAL::to_double(pp.first.y()),
                             CGAL::to_double(pp.first.z()));
-    s.weights = barycentric(c, x);
+    s.weights = clamped_barycentric(c, x);
     if(squared_distance) *squared_distance = (x - p).squaredNorm();
     if(face_out) *face_out = f;
     return s;
   }
 
 private:
-  static std::array<double, 3> barycentric(const std::array<Eigen::Vector3d, 3>& c,
-                                           const Eigen::Vector3d& x)
-  {
-    const Eigen::Vector3d e1 = c[1] - c[0], e2 = c[2] - c[0], d = x - c[0];
-    const double a = e1.dot(e1), b = e1.dot(e2), cc = e2.dot(e2), p = d.dot(e1), q = d.dot(e2);
-    const double det = a * cc - b * b;
-    std::array<double, 3> w = {{1., 0., 0.}};
-    if(det > 1e-300) {
-      const double l1 = (cc * p - b * q) / det, l2 = (a * q - b * p) / det;
-      w = {{1. - l1 - l2, l1, l2}};
-    }
-    double s = 0.;
-    for(double& x_ : w) {
-      x_ = std::max(0., std::min(1., x_));
-      s += x_;
-    }
-    for(double& x_ : w) x_ /= (s > 0. ? s : 1.);
-    return w;
-  }
-
   const TriangleMesh& m_tm;
   VertexPointMap m_vpm;
   Tree m_tree;
