@@ -3,8 +3,8 @@
 //
 // consistent_cross_fields: the command-line program of the package (SPEC 8), a thin layer
 // over the library. It reads one triangle mesh with a self-map (a given MAP file or a mirror
-// symmetry), designs the consistent cross field and writes the field, its singularities and
-// a JSON report.
+// symmetry), designs the consistent cross field and writes the field, its singularities, the
+// quad mesh of the field (SPEC 5) and a JSON report.
 //
 // Every check (options, input files, map) happens before the computation, and the output
 // files are written only after the whole computation succeeded, each to a temporary file
@@ -16,6 +16,7 @@
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/inverse_pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
+#include <CGAL/Consistent_cross_fields/quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
@@ -141,6 +142,8 @@ struct Options
   bool alpha_c_given = false;
   int test_functions = CCF::Design_options().number_of_test_functions;
   std::string field, singularities, stats, field2, singularities2;
+  std::string quads, quads2;  // quad meshes, .obj or .off
+  double edge_length = 0.;    // target edge length of the quads in mesh units; 0: the default
   bool quiet = false;
 };
 
@@ -190,13 +193,26 @@ void print_help(std::ostream& out)
       << "  --singularities OUT one line per singular vertex: 'vertex_index index'\n"
       << "  --field2 OUT        the same for B\n"
       << "  --singularities2 OUT the same for B\n"
+      << "  --quads OUT.obj     the quad mesh of the field (SPEC 5): a seamless integer-grid\n"
+      << "                      parametrization and its integer iso-lines, as .obj or .off\n"
+      << "                      (chosen by the extension). If it is not a valid all-quad mesh of\n"
+      << "                      the whole surface, the quads that could be built are written\n"
+      << "                      anyway, with a warning on stderr and \"valid\": false in the stats\n"
+      << "  --quads2 OUT.obj    the same for B\n"
       << "  --stats OUT.json    timings, energies, solver report and counts as JSON\n"
       << "\n"
+      << "Quadrangulation:\n"
+      << "  --edge-length F     target edge length of the quads, in the units of the mesh, F > 0,\n"
+      << "                      for both meshes (default "
+      << CCF::Quad_mesh_options::default_edge_length_fraction
+      << " times the diagonal of each mesh's\n"
+      << "                      bounding box); needs --quads or --quads2\n"
+      << "\n"
       << "Other:\n"
-      << "  --quiet             no progress messages on stderr\n"
+      << "  --quiet             no progress messages on stderr (warnings are still printed)\n"
       << "  --help              this message\n"
       << "\n"
-      << "Not available yet (later versions): --quads --quads2 --edge-length --unit-length\n";
+      << "Not available yet (later versions): --unit-length\n";
 }
 
 Options parse_options(int argc, char** argv)
@@ -211,9 +227,9 @@ Options parse_options(int argc, char** argv)
                                             "--alpha-c", "--alpha-l", "--test-functions",
                                             "--field", "--singularities", "--stats",
                                             "--mesh2", "--map12", "--map21", "--field2",
-                                            "--singularities2"};
+                                            "--singularities2", "--quads", "--quads2",
+                                            "--edge-length"};
   const std::set<std::string> flags = {"--quiet"};
-  const std::set<std::string> later_with_value = {"--quads", "--quads2", "--edge-length"};
   const std::set<std::string> later_flags = {"--unit-length"};
 
   Options o;
@@ -231,9 +247,8 @@ Options parse_options(int argc, char** argv)
     } else {
       usage_error("unexpected argument " + quote(name) + " (options start with --; see --help)");
     }
-    if(later_with_value.count(name) || later_flags.count(name))
-      usage_error(name + ": not available yet (quadrangulation and the unit-length variant "
-                  "come in a later version)");
+    if(later_flags.count(name))
+      usage_error(name + ": not available yet (the unit-length variant comes in a later version)");
     if(flags.count(name)) {
       if(has_inline_value) usage_error(name + " takes no value");
       o.quiet = true;
@@ -259,6 +274,22 @@ Options parse_options(int argc, char** argv)
     else if(name == "--field") o.field = value;
     else if(name == "--singularities") o.singularities = value;
     else if(name == "--stats") o.stats = value;
+    else if(name == "--quads" || name == "--quads2") {
+      const std::string ext = lower(fs::path(value).extension().string());
+      if(ext != ".obj" && ext != ".off")
+        usage_error(name + ": " + quote(value) + ": unsupported quad mesh format " +
+                    quote(ext.empty() ? std::string("(no extension)") : ext) + " (use .obj or .off)");
+      (name == "--quads" ? o.quads : o.quads2) = value;
+    } else if(name == "--edge-length") {
+      double x = 0.;
+      if(!parse_double(value, x) || std::isnan(x))
+        usage_error("--edge-length: " + quote(value) + " is not a number (expected a positive length "
+                    "in the units of the mesh)");
+      if(!(x > 0.) || !std::isfinite(x))
+        usage_error("--edge-length: " + value + " must be positive and finite (a length in the units "
+                    "of the mesh)");
+      o.edge_length = x;
+    }
     else if(name == "--symmetry") {
       if(value != "x" && value != "y" && value != "z" && value != "auto")
         usage_error("--symmetry: " + quote(value) + " must be x, y, z or auto");
@@ -292,10 +323,13 @@ Options parse_options(int argc, char** argv)
     }
   }
   if(o.mesh.empty()) usage_error("--mesh is required (see --help)");
+  if(seen.count("--edge-length") && o.quads.empty() && o.quads2.empty())
+    usage_error("--edge-length is the edge length of the quad meshes: give --quads (or --quads2) too");
   const bool no_consistency = o.alpha_c_given && o.alpha_c == 0.;
   if(o.mesh2.empty()) {
     for(const auto& [opt, v] : {std::make_pair("--map12", o.map12), std::make_pair("--map21", o.map21),
-                                std::make_pair("--field2", o.field2), std::make_pair("--singularities2", o.singularities2)})
+                                std::make_pair("--field2", o.field2), std::make_pair("--singularities2", o.singularities2),
+                                std::make_pair("--quads2", o.quads2)})
       if(!v.empty()) usage_error(std::string(opt) + " needs a second mesh (--mesh2)");
     if(!o.symmetry.empty() && !o.self_map.empty())
       usage_error("--symmetry and --self-map exclude each other: give one self-map");
@@ -826,6 +860,70 @@ std::string json_vector(const Eigen::Vector3d& v)
 }
 
 // ---------------------------------------------------------------------------------------
+// quad meshes
+
+double bounding_box_diagonal(const Mesh& m)
+{
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for(Mesh::Vertex_index v : m.vertices()) {
+    const Point_3& p = m.point(v);
+    for(int i = 0; i < 3; ++i) {
+      lo[i] = (std::min)(lo[i], p[i]);
+      hi[i] = (std::max)(hi[i], p[i]);
+    }
+  }
+  double d2 = 0.;
+  for(int i = 0; i < 3; ++i) d2 += (hi[i] - lo[i]) * (hi[i] - lo[i]);
+  return std::sqrt(d2);
+}
+
+double surface_area(const Mesh& m)
+{
+  double a = 0.;
+  for(Mesh::Face_index f : m.faces()) {
+    const Mesh::Halfedge_index h = m.halfedge(f);
+    const Point_3& p = m.point(m.source(h));
+    const Point_3& q = m.point(m.target(h));
+    const Point_3& r = m.point(m.target(m.next(h)));
+    a += 0.5 * std::sqrt(CGAL::cross_product(q - p, r - p).squared_length());
+  }
+  return a;
+}
+
+/// A polygon mesh as OBJ or OFF text, coordinates with 17 significant digits (exact round
+/// trip of the doubles), vertices numbered in the order of the mesh.
+std::string polygon_mesh_text(const Mesh& m, bool obj)
+{
+  std::map<Mesh::Vertex_index, std::size_t> id;
+  std::string s;
+  char buf[128];
+  if(obj) s += "# quad mesh written by consistent_cross_fields\n";
+  else {
+    std::snprintf(buf, sizeof(buf), "OFF\n%zu %zu 0\n", std::size_t(m.number_of_vertices()),
+                  std::size_t(m.number_of_faces()));
+    s += buf;
+  }
+  for(Mesh::Vertex_index v : m.vertices()) {
+    const std::size_t i = id.size();
+    id[v] = i;
+    const Point_3& p = m.point(v);
+    std::snprintf(buf, sizeof(buf), "%s%.17g %.17g %.17g\n", obj ? "v " : "", p.x(), p.y(), p.z());
+    s += buf;
+  }
+  for(Mesh::Face_index f : m.faces()) {
+    std::vector<std::size_t> vs;
+    for(Mesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(f), m)) vs.push_back(id.at(v));
+    s += obj ? "f" : std::to_string(vs.size());
+    for(std::size_t i : vs) s += " " + std::to_string(obj ? i + 1 : i);
+    s += "\n";
+  }
+  return s;
+}
+
+/// more quads than this (estimated from the surface area and the edge length) is refused
+const double max_estimated_quads = 2e7;
+
+// ---------------------------------------------------------------------------------------
 
 class Progress
 {
@@ -857,6 +955,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
   if(!o.singularities.empty()) outputs.push_back({"--singularities", o.singularities, ""});
   if(!o.field2.empty()) outputs.push_back({"--field2", o.field2, ""});
   if(!o.singularities2.empty()) outputs.push_back({"--singularities2", o.singularities2, ""});
+  if(!o.quads.empty()) outputs.push_back({"--quads", o.quads, ""});
+  if(!o.quads2.empty()) outputs.push_back({"--quads2", o.quads2, ""});
   if(!o.stats.empty()) outputs.push_back({"--stats", o.stats, ""});
   for(std::size_t i = 0; i < outputs.size(); ++i) {
     check_output(outputs[i], {o.mesh, o.mesh2, o.self_map, o.map12, o.map21});
@@ -887,6 +987,24 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       if(!path.empty() && o.basis_k > n - 1)
         usage_error("--basis " + o.basis + ": K is too large: the mesh " + quote(path) + " has " +
                     std::to_string(n) + " vertices, so K must be at most " + std::to_string(n - 1));
+  // the target edge lengths of the quad meshes, and a bound on their size
+  const std::array<bool, 2> want_quads = {!o.quads.empty(), !o.quads2.empty()};
+  std::array<double, 2> edge_length = {0., 0.};
+  for(int k = 0; k < 2; ++k) {
+    if(!want_quads[k]) continue;
+    const Mesh& m = k == 0 ? mesh : mesh2;
+    const std::string& path = k == 0 ? o.mesh : o.mesh2;
+    edge_length[k] = o.edge_length > 0. ? o.edge_length
+                                        : CCF::Quad_mesh_options::default_edge_length_fraction * bounding_box_diagonal(m);
+    const double estimate = surface_area(m) / (edge_length[k] * edge_length[k]);
+    if(!(estimate <= max_estimated_quads))
+      usage_error(std::string(o.edge_length > 0. ? "--edge-length " + format_double(o.edge_length, "%g")
+                                                 : std::string("the default edge length ") +
+                                                       format_double(edge_length[k], "%g")) +
+                  ": the quad mesh of " + quote(path) + " would have about " + format_double(estimate, "%.3g") +
+                  " quads (surface area " + format_double(surface_area(m), "%g") + "), more than the " +
+                  format_double(max_estimated_quads, "%g") + " this program makes; give a larger --edge-length");
+  }
   stages.emplace_back("read mesh", stage.time());
   stage.reset();
 
@@ -1019,6 +1137,51 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       counts[k].index_sum_quarters += i;
     }
 
+  // the quad meshes: best effort, reported; an exception ends the run
+  struct Quads
+  {
+    Mesh mesh;
+    CCF::Quad_mesh_report report;
+    bool valid = false;
+    std::string message;
+  };
+  std::array<Quads, 2> quads;
+  for(int k = 0; k < 2; ++k) {
+    if(!want_quads[k]) continue;
+    Quads& q = quads[k];
+    const std::string what = "mesh " + std::to_string(k + 1) + " " + quote(k == 0 ? o.mesh : o.mesh2);
+    progress.say("quadrangulating " + what + " (target edge length " + format_double(edge_length[k], "%.6g") + ")");
+    CCF::Quad_mesh_options qo;
+    qo.edge_length = o.edge_length; // 0: the library's default, the one computed above
+    std::string last;
+    qo.progress = [&](const std::string& s, double) {
+      if(s != last) progress.say(s);
+      last = s;
+    };
+    try {
+      q.report = CCF::quad_mesh(k == 0 ? shape : *shape2, fields[std::size_t(k)], q.mesh, qo);
+    } catch(const std::bad_alloc&) {
+      throw;
+    } catch(const std::exception& e) {
+      fail("quadrangulating " + what + " failed: " + e.what());
+    }
+    for(const auto& s : q.report.stage_seconds) stages.emplace_back((k == 0 ? "quads " : "quads2 ") + s.first, s.second);
+    stage.reset();
+    q.valid = q.report.valid() && q.mesh.number_of_faces() > 0;
+    q.message = q.report.message();
+    if(q.mesh.number_of_faces() == 0)
+      q.message = "no quad could be built" + (q.message.empty() ? std::string(" (is the edge length larger than the "
+                                                                              "mesh?)")
+                                                                 : "; " + q.message);
+    if(!q.valid) {
+      const std::size_t n = q.mesh.number_of_faces();
+      const std::string written = n == 0 ? std::string("writing an empty quad mesh")
+                                         : "writing the " + std::to_string(n) + " quads that could be built";
+      std::fprintf(stderr, "%s: warning: the quad mesh of %s is not valid: %s; %s\n", program, what.c_str(),
+                   q.message.c_str(), written.c_str());
+    }
+  }
+
   // the outputs: all to temporary files first
   progress.say("writing");
   auto field_text = [&](const CCF::Cross_field_shape& sh, const CCF::Cross_field& field) {
@@ -1048,19 +1211,44 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     else if(out.option == "--singularities") write_temporary(out, singularity_text(fields[0]));
     else if(out.option == "--field2") write_temporary(out, field_text(*shape2, fields[1]));
     else if(out.option == "--singularities2") write_temporary(out, singularity_text(fields[1]));
+    else if(out.option == "--quads" || out.option == "--quads2")
+      write_temporary(out, polygon_mesh_text(quads[out.option == "--quads" ? 0 : 1].mesh,
+                                             lower(fs::path(out.path).extension().string()) == ".obj"));
   }
   for(Output& out : outputs) {
     if(out.option != "--stats") continue;
     stages.emplace_back("write", stage.time());
     std::ostringstream j;
-    auto mesh_json = [&](const std::string& path, const Mesh& m, const Counts& c) {
+    auto quads_json = [&](const Quads& q) {
+      const CCF::Quad_mesh_report& r = q.report;
+      const Mesh& m = q.mesh;
+      const long long v = static_cast<long long>(m.number_of_vertices()), f = static_cast<long long>(m.number_of_faces());
+      const int loops = boundary_loops(m);
+      std::ostringstream s;
+      s << "{\"edge_length\": " << json_number(r.edge_length) << ", \"quads\": " << f << ", \"vertices\": " << v
+        << ", \"irregular_vertices\": " << r.extraction.irregular_vertices
+        << ", \"flipped_triangles\": " << r.parametrization.flipped_triangles
+        << ", \"failed_traces\": " << r.extraction.failed_traces
+        << ", \"dropped_faces\": " << r.extraction.dropped_faces
+        << ", \"singularities\": " << r.parametrization.singularities
+        << ", \"irregular_vertices_off_singularities\": " << r.irregular_vertices_off_singularities
+        << ", \"singularities_without_irregular_vertex\": " << r.singularities_without_irregular_vertex
+        << ", \"seam_mismatches\": " << r.parametrization.seam_mismatches
+        << ", \"valid\": " << (q.valid ? "true" : "false") << ", \"message\": " << json_string(q.message)
+        << ", \"closed\": " << (loops == 0 ? "true" : "false") << ", \"boundary_loops\": " << loops
+        << ", \"euler_characteristic\": " << (v - static_cast<long long>(m.number_of_edges()) + f) << "}";
+      return s.str();
+    };
+    auto mesh_json = [&](const std::string& path, const Mesh& m, const Counts& c, int k) {
       const long long v = static_cast<long long>(m.number_of_vertices()), f = static_cast<long long>(m.number_of_faces());
       std::ostringstream s;
       s << "{\"file\": " << json_string(path) << ", \"vertices\": " << v << ", \"faces\": " << f
         << ", \"euler_characteristic\": " << (v - static_cast<long long>(m.number_of_edges()) + f)
         << ", \"boundary_loops\": " << boundary_loops(m) << ", \"singularities\": {\"count\": "
         << (c.positive + c.negative) << ", \"index_sum\": " << json_number(c.index_sum_quarters / 4.)
-        << ", \"positive\": " << c.positive << ", \"negative\": " << c.negative << "}}";
+        << ", \"positive\": " << c.positive << ", \"negative\": " << c.negative << "}";
+      if(want_quads[std::size_t(k)]) s << ", \"quads\": " << quads_json(quads[std::size_t(k)]);
+      s << "}";
       return s.str();
     };
     j << "{\n";
@@ -1071,8 +1259,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       << (nv - static_cast<long long>(mesh.number_of_edges()) + nf) << ",\n";
     j << "  \"boundary_loops\": " << boundary_loops(mesh) << ",\n";
     if(pair) {
-      j << "  \"mesh1\": " << mesh_json(o.mesh, mesh, counts[0]) << ",\n";
-      j << "  \"mesh2\": " << mesh_json(o.mesh2, mesh2, counts[1]) << ",\n";
+      j << "  \"mesh1\": " << mesh_json(o.mesh, mesh, counts[0], 0) << ",\n";
+      j << "  \"mesh2\": " << mesh_json(o.mesh2, mesh2, counts[1], 1) << ",\n";
     }
     j << "  \"alpha_c\": " << json_number(o.alpha_c) << ",\n";
     j << "  \"alpha_l\": " << json_number(o.alpha_l) << ",\n";
@@ -1105,6 +1293,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     j << "  \"singularities\": {\"count\": " << (counts[0].positive + counts[0].negative)
       << ", \"index_sum\": " << json_number(counts[0].index_sum_quarters / 4.) << ", \"positive\": " << counts[0].positive
       << ", \"negative\": " << counts[0].negative << "}";
+    if(want_quads[0]) j << ",\n  \"quads\": " << quads_json(quads[0]);
     if(!o.symmetry.empty())
       j << ",\n  \"symmetry_angle_error\": {\"median_deg\": " << json_number(symmetry_error.median)
         << ", \"mean_deg\": " << json_number(symmetry_error.mean)
@@ -1121,9 +1310,16 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
   if(!o.quiet) {
     std::fprintf(stderr, "[%6.2f s] done: %lld vertices, %lld faces, %d singularities\n", progress.total(), nv, nf,
                  counts[0].positive + counts[0].negative);
+    if(want_quads[0])
+      std::fprintf(stderr, "           quad mesh: %zu quads, %zu vertices%s\n", std::size_t(quads[0].mesh.number_of_faces()),
+                   std::size_t(quads[0].mesh.number_of_vertices()), quads[0].valid ? "" : " (not valid, see the warning)");
     if(pair)
       std::fprintf(stderr, "           mesh 2: %lld vertices, %zu faces, %d singularities\n", nv2,
                    std::size_t(mesh2.number_of_faces()), counts[1].positive + counts[1].negative);
+    if(want_quads[1])
+      std::fprintf(stderr, "           quad mesh 2: %zu quads, %zu vertices%s\n",
+                   std::size_t(quads[1].mesh.number_of_faces()), std::size_t(quads[1].mesh.number_of_vertices()),
+                   quads[1].valid ? "" : " (not valid, see the warning)");
   }
   return 0;
 }

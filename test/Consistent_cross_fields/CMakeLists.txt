@@ -1,7 +1,8 @@
 # Test data: real meshes from libcgal-demo's data, unpacked at configure time.
 set(CCF_DATA_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz)
 set(CCF_TEST_DATA ${CMAKE_BINARY_DIR}/test_data)
-set(CCF_TEST_MESHES cow.off sphere966.off knot1.off eight.off femur.off mesh_with_border.off camel.off elephant.off)
+set(CCF_TEST_MESHES cow.off sphere966.off knot1.off eight.off femur.off mesh_with_border.off camel.off elephant.off
+                    ellipsoid.off mushroom.off cylinder.off fandisk.off joint.off)
 if(NOT EXISTS ${CCF_DATA_ARCHIVE})
   message(FATAL_ERROR "${CCF_DATA_ARCHIVE} is missing: install the Debian package libcgal-demo")
 endif()
@@ -28,6 +29,18 @@ target_link_libraries(test_pairs_and_reduced_bases PRIVATE Consistent_cross_fiel
 foreach(case conformal_pair genus_one_pair vertex_counts_differ_by_three reduced_basis_convergence noisy_maps
              functional_maps reduced_term)
   add_test(NAME pairs_${case} COMMAND test_pairs_and_reduced_bases ${case} ${CCF_TEST_DATA})
+endforeach()
+
+add_executable(test_quad_extraction test_quad_extraction.cpp)
+target_link_libraries(test_quad_extraction PRIVATE Consistent_cross_fields)
+foreach(case quad_plane quad_torus quad_cube quad_flip quad_aligned quad_cone quad_fuzz quad_large)
+  add_test(NAME extraction_${case} COMMAND test_quad_extraction ${case} ${CCF_TEST_DATA})
+endforeach()
+
+add_executable(test_quad_meshes test_quad_meshes.cpp)
+target_link_libraries(test_quad_meshes PRIVATE Consistent_cross_fields)
+foreach(case quads_closed quads_boundary quads_symmetric quads_pair quads_invariance quads_bad_input)
+  add_test(NAME quads_${case} COMMAND test_quad_meshes ${case} ${CCF_TEST_DATA})
 endforeach()
 
 add_test(NAME cli_bad_input

@@ -4,7 +4,8 @@
 #
 # Bad input of the command-line program (SPEC 8): every bad input must end with a message
 # on stderr that names the file and line or the option, a non-zero exit status, and no
-# output file written or overwritten. Also one good run that must write all three outputs.
+# output file written or overwritten. Also good runs that must write their outputs, among
+# them the quad meshes (--quads, --quads2) of a generated icosphere.
 #
 # usage: cli_bad_input_test.sh PATH/TO/consistent_cross_fields SCRATCH_DIRECTORY
 
@@ -135,12 +136,50 @@ printf 'functional_map 6 2 6 2\nnan 0\n0 1\n' > "$IN/nan.fmap"
 { printf 'functional_map 6 2 6 2\n1 0\n0 1\n0 1\n'; for i in 1 2 3 4 5 6; do echo "1 0"; done
   printf '0 1\n'; for i in 1 2 3 4 5 6; do echo "1 0"; done; } > "$IN/not_orthonormal.fmap"
 
+# a closed genus-0 mesh with the three mirror planes x = 0, y = 0, z = 0: the icosahedron
+# subdivided twice, on the unit sphere (162 vertices, 320 faces)
+python3 - > "$IN/ico2.off" <<'EOF'
+import math
+t = (1 + 5 ** 0.5) / 2
+V = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t), (0, -1, -t), (0, 1, -t),
+     (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]
+F = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2),
+     (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5), (2, 4, 11),
+     (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+def unit(p):
+    n = math.sqrt(sum(x * x for x in p))
+    return tuple(x / n for x in p)
+V = [unit(v) for v in V]
+for _ in range(2):
+    mid = {}
+    def m(a, b):
+        k = (min(a, b), max(a, b))
+        if k not in mid:
+            V.append(unit([(V[a][i] + V[b][i]) / 2 for i in range(3)]))
+            mid[k] = len(V) - 1
+        return mid[k]
+    G = []
+    for a, b, c in F:
+        ab, bc, ca = m(a, b), m(b, c), m(c, a)
+        G += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+    F = G
+print("OFF")
+print(len(V), len(F), 0)
+for v in V: print("%.17g %.17g %.17g" % v)
+for f in F: print("3 %d %d %d" % f)
+EOF
+[ "$(wc -l < "$IN/ico2.off")" -eq 484 ] || { echo "$0: could not generate ico2.off (python3?)" >&2; exit 2; }
+
 PRE_CONTENT="pre-existing output, must stay byte-identical"
+# two pre-existing files: pre.field (given to every run as --field) and pre_quads.obj (given
+# as --quads by the runs that say so); a failed run must leave both byte-identical
 reset_outputs() {
   rm -rf "$OUT"
   mkdir -p "$OUT"
   printf '%s\n' "$PRE_CONTENT" > "$OUT/pre.field"
   cp "$OUT/pre.field" "$W/pre.field.reference"
+  printf '# %s\n' "$PRE_CONTENT" > "$OUT/pre_quads.obj"
+  cp "$OUT/pre_quads.obj" "$W/pre_quads.obj.reference"
 }
 
 # run_bad NAME "SUBSTRING1|SUBSTRING2|..." ARGS...
@@ -162,10 +201,11 @@ run_bad() {
   done
   unset IFS
   cmp -s "$OUT/pre.field" "$W/pre.field.reference" || problems+=("the pre-existing --field file changed")
+  cmp -s "$OUT/pre_quads.obj" "$W/pre_quads.obj.reference" || problems+=("the pre-existing quad mesh file changed")
   [ ! -e "$OUT/new.sing" ] || problems+=("a --singularities file was written")
   [ ! -e "$OUT/new.json" ] || problems+=("a --stats file was written")
   local extra
-  extra=$(ls -A "$OUT" | grep -v '^pre\.field$')
+  extra=$(ls -A "$OUT" | grep -v -e '^pre\.field$' -e '^pre_quads\.obj$')
   [ -z "$extra" ] || problems+=("stray files in the output directory: $extra")
   if [ ${#problems[@]} -eq 0 ]; then
     pass "$name (exit $status)"
@@ -218,10 +258,21 @@ run_bad "missing --mesh" "--mesh" --symmetry x
 run_bad "unknown option" "--frobnicate" --mesh "$OCT" --symmetry x --frobnicate
 run_bad "option without value" "--alpha-c|missing value" --mesh "$OCT" --symmetry x --alpha-c
 run_bad "bad --test-functions" "--test-functions" --mesh "$OCT" --symmetry x --test-functions 0
-for opt in --quads --quads2 --edge-length; do
-  run_bad "$opt not available yet" "$opt|not available yet" --mesh "$OCT" --symmetry x "$opt" foo
-done
 run_bad "--unit-length not available yet" "--unit-length|not available yet" --mesh "$OCT" --symmetry x --unit-length
+# quad meshes
+run_bad "--quads with an unsupported format" "--quads|new.ply|.obj or .off" --mesh "$OCT" --symmetry x --quads "$OUT/new.ply"
+run_bad "--quads without an extension" "--quads|new_quads" --mesh "$OCT" --symmetry x --quads "$OUT/new_quads"
+run_bad "--quads2 with an unsupported format" "--quads2|new.stl" --mesh "$OCT" --mesh2 "$TET" --map12 "$IN/oct_to_tet.map" --quads2 "$OUT/new.stl"
+for v in 0 -1 -0.5 nan abc inf 1e999 2x; do
+  run_bad "--edge-length $v" "--edge-length|$v" --mesh "$OCT" --symmetry x --quads "$OUT/new.obj" --edge-length "$v"
+done
+run_bad "--edge-length without --quads" "--edge-length|--quads" --mesh "$OCT" --symmetry x --edge-length 0.1
+run_bad "--edge-length so small the quad mesh would be huge" "--edge-length|oct.off|quads" --mesh "$OCT" --symmetry x --quads "$OUT/pre_quads.obj" --edge-length 1e-5
+run_bad "--quads2 without --mesh2" "--quads2|--mesh2" --mesh "$OCT" --symmetry x --quads2 "$OUT/new2.obj"
+run_bad "--quads and --quads2 on the same file" "--quads|--quads2|same file" --mesh "$OCT" --mesh2 "$TET" --map12 "$IN/oct_to_tet.map" --quads "$OUT/new.obj" --quads2 "$OUT/new.obj"
+run_bad "--quads is an input file" "--quads|input file" --mesh "$IN/ico2.off" --alpha-c 0 --quads "$IN/ico2.off"
+run_bad "bad map with a pre-existing --quads file" "short.map|expected 6 lines" --mesh "$OCT" --self-map "$IN/short.map" --quads "$OUT/pre_quads.obj"
+run_bad "bad map12 with pre-existing --quads and a new --quads2" "oct_to_tet_range.map|line 5" --mesh "$OCT" --mesh2 "$TET" --map12 "$IN/oct_to_tet_range.map" --quads "$OUT/pre_quads.obj" --quads2 "$OUT/new2.off"
 # pairs: the octahedron (6 vertices) and the tetrahedron (4 vertices, 4 faces)
 for opt in --map12 --map21 --field2 --singularities2; do
   run_bad "$opt without --mesh2" "$opt|--mesh2" --mesh "$OCT" --symmetry x "$opt" "$IN/identity.map"
@@ -298,7 +349,7 @@ run_good() {
     problems+=("no stats file")
   fi
   local extra
-  extra=$(ls -A "$OUT" | grep -v -e '^pre\.field$' -e '^new\.sing$' -e '^new\.json$')
+  extra=$(ls -A "$OUT" | grep -v -e '^pre\.field$' -e '^pre_quads\.obj$' -e '^new\.sing$' -e '^new\.json$')
   [ -z "$extra" ] || problems+=("stray files in the output directory: $extra")
   if [ ${#problems[@]} -eq 0 ]; then
     pass "$name"
@@ -326,7 +377,96 @@ else
   fail "good run: --field2, --singularities2 and the stats of mesh 2" "exit $status" "stderr: $(cat "$W/stderr")"
 fi
 
-if "$EXE" --help > "$W/help" 2>&1 && grep -qF -- "--alpha-c" "$W/help"; then
+# the quad meshes
+# check_quads NAME STATUS FILE FORMAT(obj|off) STATS_JSON KEY: the run succeeded, the quad
+# mesh file holds only quads, and the stats entry KEY ("quads" or "mesh2.quads") matches it
+check_quads() {
+  local name=$1 status=$2 file=$3 format=$4 json=$5 key=$6
+  local problems=()
+  [ "$status" -eq 0 ] || problems+=("exit status $status")
+  if [ ! -f "$file" ]; then
+    problems+=("no quad mesh file")
+  else
+    local counts
+    if [ "$format" = obj ]; then
+      # v lines, f lines, f lines without 4 indices, lines of another kind
+      counts=$(awk '$1 == "v" { v++ } $1 == "f" { f++; if (NF != 5) bad++ }
+                    $1 != "v" && $1 != "f" && $1 !~ /^#/ && NF > 0 { other++ }
+                    END { print v + 0, f + 0, bad + 0, other + 0 }' "$file")
+    else
+      counts=$(awk 'NR == 1 { if ($1 != "OFF") other++; next } NR == 2 { nv = $1; nf = $2; next }
+                    NR <= 2 + nv { if (NF == 3) v++; else other++; next }
+                    NF > 0 { f++; if ($1 != 4 || NF != 5) bad++ }
+                    END { if (v != nv || f != nf) other++; print v + 0, f + 0, bad + 0, other + 0 }' "$file")
+    fi
+    set -- $counts
+    [ "$2" -gt 0 ] || problems+=("the quad mesh has no faces")
+    [ "$3" -eq 0 ] || problems+=("$3 faces are not quads")
+    [ "$4" -eq 0 ] || problems+=("$4 malformed lines")
+    if [ -f "$json" ]; then
+      python3 - "$json" "$key" "$1" "$2" <<'EOF' 2> "$W/json_err" || problems+=("stats: $(tail -1 "$W/json_err")")
+import json, sys
+d = json.load(open(sys.argv[1]))
+for k in sys.argv[2].split("."):
+    d = d[k]
+v, f = int(sys.argv[3]), int(sys.argv[4])
+assert d["quads"] == f and d["vertices"] == v, "counts %d %d against the file's %d %d" % (d["quads"], d["vertices"], f, v)
+assert isinstance(d["valid"], bool) and isinstance(d["closed"], bool) and isinstance(d["message"], str)
+assert d["edge_length"] > 0
+for k in ("irregular_vertices", "flipped_triangles", "failed_traces", "dropped_faces", "singularities",
+          "irregular_vertices_off_singularities", "singularities_without_irregular_vertex", "seam_mismatches",
+          "euler_characteristic"):
+    assert isinstance(d[k], int), k
+assert d["valid"] == (d["message"] == ""), "valid and message disagree"
+if d["valid"] and d["closed"]:
+    assert d["euler_characteristic"] == 2, "a valid closed quad mesh of a sphere with Euler characteristic %d" % d["euler_characteristic"]
+EOF
+    else
+      problems+=("no stats file")
+    fi
+  fi
+  if [ ${#problems[@]} -eq 0 ]; then
+    pass "$name"
+  else
+    fail "$name" "${problems[@]}" "stderr: $(cat "$W/stderr")"
+  fi
+}
+
+ICO="$IN/ico2.off"
+reset_outputs
+"$EXE" --mesh "$ICO" --symmetry x --quads "$OUT/pre_quads.obj" --stats "$OUT/q.json" > "$W/stdout" 2> "$W/stderr"
+status=$?
+check_quads "good run: --quads (obj) of an icosphere, replacing a pre-existing file" $status "$OUT/pre_quads.obj" obj "$OUT/q.json" quads
+if python3 -c 'import json,sys; s=json.load(open(sys.argv[1]))["stages"]; assert "quads rounding" in s and "quads extraction" in s' "$OUT/q.json" 2> /dev/null &&
+   grep -qF "quadrangulating mesh 1" "$W/stderr"; then
+  pass "good run: --quads stages in the stats and progress on stderr"
+else
+  fail "good run: --quads stages in the stats and progress on stderr" "stderr: $(cat "$W/stderr")"
+fi
+extra=$(ls -A "$OUT" | grep -v -e '^pre\.field$' -e '^pre_quads\.obj$' -e '^q\.json$')
+if [ -z "$extra" ]; then pass "good run: --quads leaves no stray files"; else fail "good run: --quads leaves no stray files" "$extra"; fi
+
+reset_outputs
+"$EXE" --mesh "$ICO" --symmetry y --quads "$OUT/q.off" --edge-length 0.1 --stats "$OUT/q.json" --quiet > "$W/stdout" 2> "$W/stderr"
+status=$?
+check_quads "good run: --quads (off) with --edge-length" $status "$OUT/q.off" off "$OUT/q.json" quads
+if python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["quads"]["edge_length"] == 0.1' "$OUT/q.json" 2> /dev/null; then
+  pass "good run: --edge-length in the stats"
+else
+  fail "good run: --edge-length in the stats" "$(cat "$OUT/q.json" 2>&1)"
+fi
+
+reset_outputs
+"$EXE" --mesh "$OCT" --mesh2 "$ICO" --alpha-c 0 --quads2 "$OUT/b_quads.obj" --stats "$OUT/q.json" --quiet > "$W/stdout" 2> "$W/stderr"
+status=$?
+check_quads "good run: --quads2 of the second mesh" $status "$OUT/b_quads.obj" obj "$OUT/q.json" mesh2.quads
+if python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert "quads" not in d and "quads" not in d["mesh1"] and "quads2 extraction" in d["stages"]' "$OUT/q.json" 2> /dev/null; then
+  pass "good run: --quads2 only: no quad stats for mesh 1"
+else
+  fail "good run: --quads2 only: no quad stats for mesh 1" "$(cat "$OUT/q.json" 2>&1)"
+fi
+
+if "$EXE" --help > "$W/help" 2>&1 && grep -qF -- "--alpha-c" "$W/help" && grep -qF -- "--edge-length" "$W/help"; then
   pass "--help"
 else
   fail "--help" "$(cat "$W/help")"

@@ -15,6 +15,7 @@
 #include <CGAL/property_map.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
 #include <cmath>

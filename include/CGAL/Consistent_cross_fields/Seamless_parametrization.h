@@ -1,0 +1,64 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_SEAMLESS_PARAMETRIZATION_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_SEAMLESS_PARAMETRIZATION_H
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// A seamless integer-grid parametrization of a triangle mesh, face by face (SPEC 5).
+///
+/// Every face has its own chart: `uv[f][i]` is the parameter of corner `i` of face `f`.
+/// Across edge `i` of `f` (from corner `i` to corner `i+1`; the neighbor and its edge index
+/// are those of `internal::Triangle_mesh_arrays`) the chart of the neighbor g is
+/// \f$ x_g = R^{r} x_f + t \f$, with \f$ R(u, v) = (-v, u) \f$ the rotation by 90 degrees,
+/// \f$ r = \f$ `edge_rotation[f][i]` in {0, 1, 2, 3} and t an integer translation: a grid
+/// automorphism. One unit of the parameter is one target edge length.
+///
+/// The values are exact in this sense: every coordinate is a multiple of
+/// \f$ 2^{-\mathrm{fraction\_bits}} \f$ of magnitude below \f$ 2^{52-\mathrm{fraction\_bits}} \f$,
+/// so that the transitions hold exactly in floating point (negation, swap and the addition
+/// of an integer are exact on such values), and every corner at a singular vertex or at a
+/// corner of the boundary is an integer point. Orientation predicates on these values (for
+/// instance `CGAL::Epick::Orientation_2`) are exact.
+struct Seamless_parametrization
+{
+  static constexpr int fraction_bits = 24;
+
+  std::vector<std::array<std::array<double, 2>, 3> > uv; ///< per face, per corner
+  std::vector<std::array<int, 3> > edge_rotation;        ///< per face and edge; 0 on the boundary
+  std::vector<char> vertex_is_singular;                  ///< per vertex: index != 0
+
+  int number_of_faces() const { return static_cast<int>(uv.size()); }
+
+  /// twice the signed area of face f in its chart
+  double doubled_parameter_area(int f) const
+  {
+    const auto& a = uv[f][0];
+    const auto& b = uv[f][1];
+    const auto& c = uv[f][2];
+    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  }
+
+  /// \f$ R^r x \f$
+  static std::array<double, 2> rotate(const std::array<double, 2>& x, int r)
+  {
+    switch(((r % 4) + 4) % 4) {
+    case 0: return x;
+    case 1: return {-x[1], x[0]};
+    case 2: return {-x[0], -x[1]};
+    default: return {x[1], -x[0]};
+    }
+  }
+};
+
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,159 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_QUAD_MESH_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_QUAD_MESH_H
+
+#include <CGAL/Consistent_cross_fields/design_cross_fields.h>
+#include <CGAL/Consistent_cross_fields/integer_grid_parametrization.h>
+#include <CGAL/Consistent_cross_fields/quad_extraction.h>
+
+#include <CGAL/Real_timer.h>
+
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The parameters of `quad_mesh()`.
+struct Quad_mesh_options
+{
+  /// the target edge length used when `edge_length` is 0, as a fraction of the diagonal of
+  /// the bounding box of the mesh
+  static constexpr double default_edge_length_fraction = 0.02;
+  /// target edge length of the quads in the units of the mesh; 0 for the default
+  double edge_length = 0.;
+  /// see `Parametrization_options`
+  int stiffening_iterations = 8;
+  /// told of the progress of long stages
+  std::function<void(const std::string&, double)> progress;
+};
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// What `quad_mesh()` did: the parametrization's and the extraction's reports, and how the
+/// irregular vertices of the quad mesh match the singularities of the field.
+struct Quad_mesh_report
+{
+  double edge_length = 0.;                 ///< the target edge length used, in mesh units
+  Parametrization_report parametrization;
+  Quad_extraction_report extraction;
+  /// irregular interior vertices of the quad mesh that do not sit on a singular vertex
+  int irregular_vertices_off_singularities = 0;
+  /// singular vertices of the field with no irregular quad vertex on them
+  int singularities_without_irregular_vertex = 0;
+  std::vector<std::pair<std::string, double> > stage_seconds; ///< in the order they ran
+
+  /// an all-quad mesh of the whole surface, with irregular vertices at the singularities
+  bool valid() const
+  {
+    return extraction.valid() && parametrization.flipped_triangles == 0 && parametrization.seam_mismatches == 0 &&
+           irregular_vertices_off_singularities == 0 && singularities_without_irregular_vertex == 0;
+  }
+  /// what went wrong, in one line (empty if `valid()`)
+  std::string message() const
+  {
+    std::ostringstream s;
+    const char* sep = "";
+    if(parametrization.flipped_triangles > 0) {
+      s << sep << parametrization.flipped_triangles << " triangle(s) fold over in the parametrization";
+      sep = "; ";
+    }
+    if(parametrization.seam_mismatches > 0) {
+      s << sep << parametrization.seam_mismatches << " seam transition(s) inexact";
+      sep = "; ";
+    }
+    if(!extraction.valid() && !extraction.message().empty()) {
+      s << sep << "extraction: " << extraction.message();
+      sep = "; ";
+    }
+    if(irregular_vertices_off_singularities > 0) {
+      s << sep << irregular_vertices_off_singularities << " irregular vertex(es) away from the singularities";
+      sep = "; ";
+    }
+    if(singularities_without_irregular_vertex > 0)
+      s << sep << singularities_without_irregular_vertex << " singularity(ies) without an irregular vertex";
+    return s.str();
+  }
+  double seconds(const std::string& stage) const
+  {
+    for(const auto& x : stage_seconds)
+      if(x.first == stage) return x.second;
+    return 0.;
+  }
+};
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The quad mesh of a cross field (SPEC 5): the seamless integer-grid parametrization of
+/// `integer_grid_parametrization()`, then the extraction of its integer iso-lines by
+/// `extract_quad_mesh()`. The quads are written to `quads` (cleared first) in the
+/// coordinates of the input mesh; `source_vertex`, if given, receives for every quad
+/// vertex the input vertex it sits on, or -1.
+///
+/// Nothing fails silently: flipped triangles, inexact seams, traces that do not close and
+/// irregular vertices off the singularities are counted in the report (`valid()`,
+/// `message()`), and the mesh written is a valid manifold polygon mesh of the quads that
+/// could be built.
+///
+/// \tparam PolygonMesh a model of `MutableFaceGraph` with points in its vertex point map,
+///         e.g. `CGAL::Surface_mesh`
+template <class PolygonMesh, class EigenSolver = Default_parametrization_solver>
+Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& field, PolygonMesh& quads,
+                           const Quad_mesh_options& options = Quad_mesh_options(),
+                           std::vector<int>* source_vertex = nullptr)
+{
+  Quad_mesh_report report;
+  CGAL::Real_timer timer;
+  timer.start();
+  const internal::Triangle_mesh_arrays& m = shape.mesh();
+  double edge_length = options.edge_length;
+  if(edge_length == 0.) {
+    Eigen::Vector3d lo = m.points.front(), hi = m.points.front();
+    for(const Eigen::Vector3d& p : m.points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    edge_length = Quad_mesh_options::default_edge_length_fraction * (hi - lo).norm() / m.scale;
+  }
+  if(!(edge_length > 0.) || !std::isfinite(edge_length))
+    throw std::invalid_argument("the edge length must be positive");
+  report.edge_length = edge_length;
+
+  Parametrization_options po;
+  po.edge_length = edge_length;
+  po.stiffening_iterations = options.stiffening_iterations;
+  po.progress = options.progress;
+  const Seamless_parametrization p =
+      integer_grid_parametrization<EigenSolver>(shape, field.crosses, field.indices, po, report.parametrization);
+  for(const auto& s : report.parametrization.stage_seconds) report.stage_seconds.push_back(s);
+  timer.reset();
+
+  if(options.progress) options.progress("extracting the quads", 0.);
+  std::vector<int> source;
+  report.extraction = extract_quad_mesh(m, p, quads, &source);
+  report.stage_seconds.emplace_back("extraction", timer.time());
+
+  // irregular vertices against singularities
+  std::vector<char> singular_seen(m.number_of_vertices(), 0);
+  std::size_t i = 0;
+  for(auto v : vertices(quads)) {
+    const int s = source[i++];
+    if(is_border(v, quads)) continue;
+    const bool irregular = degree(v, quads) != 4;
+    const bool singular = s >= 0 && p.vertex_is_singular[s];
+    if(irregular && !singular) ++report.irregular_vertices_off_singularities;
+    if(irregular && singular) singular_seen[s] = 1;
+  }
+  for(int v = 0; v < m.number_of_vertices(); ++v)
+    if(p.vertex_is_singular[v] && !singular_seen[v]) ++report.singularities_without_irregular_vertex;
+  if(source_vertex) source_vertex->swap(source);
+  return report;
+}
+
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif

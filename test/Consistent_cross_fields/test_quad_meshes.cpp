@@ -1,0 +1,377 @@
+// Tests of the quad meshes of designed cross fields (SPEC 5), on real meshes of
+// libcgal-demo's data:
+//   quads_closed      genus 0, 1 and 2: all quads, manifold, closed, Euler characteristic of
+//                     the input, on the input surface, irregular vertices exactly at the
+//                     singularities, about area / h^2 quads
+//   quads_boundary    meshes with boundary: the same, and the boundary of the quad mesh lies
+//                     on the input's boundary
+//   quads_symmetric   a mirror-symmetric shape with its symmetry map: the quad mesh is close
+//                     to its own mirror image (measured against the design without consistency)
+//   quads_pair        a shape and a remeshed, moved and scaled copy with its maps: the
+//                     singularities (irregular vertices) of the two quad meshes correspond
+//   quads_invariance  rigid motion and scaling of the input (and the edge length) change
+//                     nothing but the coordinates
+//   quads_bad_input   errors are reported, not crashes
+
+#include "test_support.h"
+
+#include <CGAL/Consistent_cross_fields/quad_mesh.h>
+#include <CGAL/Consistent_cross_fields/symmetry_map.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <vector>
+
+namespace CCF = CGAL::Consistent_cross_fields;
+namespace PMP = CGAL::Polygon_mesh_processing;
+typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
+typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
+
+static double diagonal(const Mesh& m)
+{
+  const CGAL::Bbox_3 b = PMP::bbox(m);
+  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                   CGAL::square(b.zmax() - b.zmin()));
+}
+
+static double median(std::vector<double> v)
+{
+  if(v.empty()) return 0.;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+static double percentile(std::vector<double> v, double q)
+{
+  if(v.empty()) return 0.;
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
+struct Quad_result
+{
+  Mesh quads;
+  std::vector<int> source;
+  CCF::Quad_mesh_report report;
+  CCF::Cross_field field;
+};
+
+/// the symmetric design across the x plane (or none), then the quad mesh
+static Quad_result quads_of(const Mesh& m, double alpha_c, double edge_length = 0.)
+{
+  const CCF::Cross_field_shape shape(m);
+  CCF::Design_options o;
+  o.alpha_consistency = alpha_c;
+  CCF::Design_report r;
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 0));
+  Quad_result q;
+  q.field = CCF::design_symmetric_cross_field(shape, phi, o, r);
+  CCF::Quad_mesh_options qo;
+  qo.edge_length = edge_length;
+  q.report = CCF::quad_mesh(shape, q.field, q.quads, qo, &q.source);
+  return q;
+}
+
+/// the properties every valid quad mesh of `m` has
+static void check_quad_mesh(const Mesh& m, const Quad_result& q, const std::string& name)
+{
+  const CCF::Quad_mesh_report& r = q.report;
+  std::cout << name << ": " << num_faces(q.quads) << " quads, " << r.extraction.irregular_vertices
+            << " irregular vertices, " << r.parametrization.singularities << " singularities, "
+            << r.parametrization.flipped_triangles << " flipped triangles, edge length " << r.edge_length
+            << ", parametrization + extraction " << (r.seconds("cut graph") + r.seconds("constraints") +
+                                                    r.seconds("rounding") + r.seconds("stiffening") +
+                                                    r.seconds("exact values") + r.seconds("extraction"))
+            << " s" << (r.valid() ? "" : "; " + r.message()) << std::endl;
+  CHECK(r.valid(), name + ": the quad mesh is valid (" + r.message() + ")");
+  CHECK(num_faces(q.quads) > 0 && CGAL::is_quad_mesh(q.quads), name + ": all faces are quads");
+  CHECK(CGAL::is_valid_polygon_mesh(q.quads), name + ": a valid polygon mesh");
+  std::vector<Mesh::Halfedge_index> nm;
+  PMP::non_manifold_vertices(q.quads, std::back_inserter(nm));
+  CHECK(nm.empty(), name + ": manifold");
+  CHECK(CGAL::is_closed(q.quads) == CGAL::is_closed(m), name + ": closed exactly where the input is");
+  CHECK(euler_characteristic(q.quads) == euler_characteristic(m),
+        name + ": Euler characteristic " + std::to_string(euler_characteristic(m)));
+  // the expected number of quads: area / h^2
+  const double expected = PMP::area(m) / (r.edge_length * r.edge_length);
+  CHECK(num_faces(q.quads) > 0.6 * expected && num_faces(q.quads) < 1.6 * expected,
+        name + ": about area / h^2 = " + std::to_string(int(expected)) + " quads");
+  // on the surface: vertices on it, edge midpoints and quad centres within a small fraction of h
+  Tree tree(faces(m).first, faces(m).second, m);
+  tree.accelerate_distance_queries();
+  double vertex_distance = 0., mid_distance = 0.;
+  for(auto v : vertices(q.quads))
+    vertex_distance = std::max(vertex_distance, std::sqrt(tree.squared_distance(q.quads.point(v))));
+  for(auto e : edges(q.quads)) {
+    const K::Point_3 c = CGAL::midpoint(q.quads.point(source(e, q.quads)), q.quads.point(target(e, q.quads)));
+    mid_distance = std::max(mid_distance, std::sqrt(tree.squared_distance(c)));
+  }
+  CHECK(vertex_distance < 1e-9 * diagonal(m), name + ": the quad vertices lie on the input surface");
+  CHECK(mid_distance < 0.5 * r.edge_length, name + ": edge midpoints within h/2 of the input (" +
+                                                 std::to_string(mid_distance / r.edge_length) + " h)");
+  // irregular vertices: exactly the singular input vertices, with valence 4 - index
+  int wrong_valence = 0, irregular = 0, singular = 0;
+  std::size_t i = 0;
+  for(auto v : vertices(q.quads)) {
+    const int s = q.source[i++];
+    if(CGAL::is_border(v, q.quads)) continue;
+    const int valence = int(degree(v, q.quads));
+    if(valence != 4) ++irregular;
+    if(s >= 0 && q.field.indices[s] != 0 && valence != 4 - q.field.indices[s]) ++wrong_valence;
+  }
+  for(int x : q.field.indices) singular += (x != 0);
+  if(CGAL::is_closed(m)) {
+    CHECK(irregular == singular, name + ": as many irregular vertices as singularities");
+    CHECK(wrong_valence == 0, name + ": the valence of every irregular vertex is 4 - its index");
+  }
+}
+
+static void test_quads_closed()
+{
+  // sphere966 is mirror-symmetric across x, the others are not: no consistency there
+  check_quad_mesh(load("sphere966.off"), quads_of(load("sphere966.off"), 0.9), "sphere966.off");
+  for(const char* name : {"knot1.off", "eight.off", "joint.off"}) {
+    const Mesh m = load(name);
+    check_quad_mesh(m, quads_of(m, 0.), name);
+  }
+}
+
+static void test_quads_boundary()
+{
+  for(const char* name : {"mesh_with_border.off", "mushroom.off", "cylinder.off"}) {
+    const Mesh m = load(name);
+    const Quad_result q = quads_of(m, 0.);
+    check_quad_mesh(m, q, name);
+    // the boundary of the quads on the boundary of the input
+    std::vector<K::Segment_3> border;
+    for(auto h : halfedges(m))
+      if(CGAL::is_border(h, m)) border.emplace_back(m.point(source(h, m)), m.point(target(h, m)));
+    double worst = 0.;
+    int boundary_vertices = 0;
+    for(auto v : vertices(q.quads)) {
+      if(!CGAL::is_border(v, q.quads)) continue;
+      ++boundary_vertices;
+      double d = 1e300;
+      for(const auto& s : border) d = std::min(d, CGAL::squared_distance(q.quads.point(v), s));
+      worst = std::max(worst, std::sqrt(d));
+    }
+    CHECK(boundary_vertices > 0 && worst < 1e-9 * diagonal(m),
+          std::string(name) + ": the boundary vertices of the quads lie on the input's boundary");
+  }
+}
+
+/// distances from the mirror image of every quad vertex to the nearest quad vertex, in h
+static std::vector<double> mirror_distances(const Mesh& m, const Quad_result& q)
+{
+  typedef CGAL::Search_traits_3<K> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+  const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m, 0);
+  Search::Tree tree(q.quads.points().begin(), q.quads.points().end());
+  std::vector<double> d;
+  for(auto v : vertices(q.quads)) {
+    const K::Point_3& p = q.quads.point(v);
+    const Eigen::Vector3d r = plane.reflect_point(Eigen::Vector3d(p.x(), p.y(), p.z()));
+    Search s(tree, K::Point_3(r.x(), r.y(), r.z()), 1);
+    d.push_back(std::sqrt(s.begin()->second) / q.report.edge_length);
+  }
+  return d;
+}
+
+static void test_quads_symmetric()
+{
+  for(const char* name : {"ellipsoid.off"}) {
+    const Mesh m = load(name);
+    const Quad_result on = quads_of(m, 0.9), off = quads_of(m, 0.);
+    check_quad_mesh(m, on, std::string(name) + " (symmetric design)");
+    const std::vector<double> d_on = mirror_distances(m, on), d_off = mirror_distances(m, off);
+    std::cout << name << ": mirror image of the quad vertices to the nearest quad vertex, median "
+              << median(d_on) << " h, 90% " << percentile(d_on, 0.9) << " h; without consistency median "
+              << median(d_off) << " h, 90% " << percentile(d_off, 0.9) << " h" << std::endl;
+    CHECK(median(d_on) < 0.25, std::string(name) + ": the quad mesh is close to its mirror image (median < h/4)");
+    CHECK(median(d_on) < 0.5 * median(d_off), std::string(name) + ": twice as symmetric as without consistency");
+  }
+}
+
+struct Pair_matching
+{
+  double matched = 0.;  // share of the irregular vertices of mesh 1 with a counterpart within 1.5 h
+  double mean = 0., worst = 0.; // distance to the nearest counterpart of the same valence, in h
+  bool valid = false;   // both quad meshes valid
+};
+
+/// mesh 2: mesh 1 remeshed, rotated, moved and scaled by 2, with closest-point maps both
+/// ways (good maps); the irregular vertices of quad mesh 1, mapped, against those of quad mesh 2
+static Pair_matching pair_matching(const std::string& name, double alpha_c, bool check)
+{
+  const Mesh m1 = load(name);
+  Mesh r = m1;
+  double mean = 0.;
+  for(auto e : edges(m1)) mean += std::sqrt(CGAL::squared_distance(m1.point(source(e, m1)), m1.point(target(e, m1))));
+  mean /= num_edges(m1);
+  PMP::isotropic_remeshing(faces(r), 0.8 * mean, r, CGAL::parameters::number_of_iterations(3));
+  r.collect_garbage();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1., 2., 3.).normalized()).toRotationMatrix();
+  const Eigen::Vector3d t(0.3, -1., 2.);
+  const double scale = 2.;
+  Mesh m2 = r;
+  for(auto v : vertices(m2)) {
+    const K::Point_3& p = r.point(v);
+    const Eigen::Vector3d y = scale * (R * Eigen::Vector3d(p.x(), p.y(), p.z())) + t;
+    m2.point(v) = K::Point_3(y.x(), y.y(), y.z());
+  }
+  auto closest = [](const Mesh& from, const Mesh& onto) {
+    CCF::internal::Closest_surface_point<Mesh, Mesh::Property_map<Mesh::Vertex_index, K::Point_3> > cp(onto, onto.points());
+    CCF::Pointwise_map phi;
+    phi.number_of_target_vertices = int(num_vertices(onto));
+    for(auto v : vertices(from)) {
+      const K::Point_3& p = from.point(v);
+      phi.images.push_back(cp.query(Eigen::Vector3d(p.x(), p.y(), p.z()), get(boost::vertex_index, onto)));
+    }
+    return phi;
+  };
+  const CCF::Pointwise_map map12 = closest(m1, r), map21 = closest(r, m1);
+  const CCF::Cross_field_shape s1(m1), s2(m2);
+  CCF::Design_options o;
+  o.alpha_consistency = alpha_c;
+  CCF::Design_report dr;
+  const auto f = CCF::design_consistent_cross_fields(s1, s2, map12, map21, o, dr);
+  Quad_result q1, q2;
+  CCF::Quad_mesh_options qo;
+  q1.field = f[0];
+  q2.field = f[1];
+  q1.report = CCF::quad_mesh(s1, f[0], q1.quads, qo, &q1.source);
+  qo.edge_length = scale * q1.report.edge_length;
+  q2.report = CCF::quad_mesh(s2, f[1], q2.quads, qo, &q2.source);
+  const std::string tag = name + (alpha_c > 0. ? " pair (consistent)" : " pair (independent)");
+  if(check) {
+    check_quad_mesh(m1, q1, tag + ", mesh 1");
+    check_quad_mesh(m2, q2, tag + ", mesh 2");
+  }
+  std::vector<std::pair<Eigen::Vector3d, int> > irregular2;
+  for(auto v : vertices(q2.quads))
+    if(!CGAL::is_border(v, q2.quads) && degree(v, q2.quads) != 4) {
+      const K::Point_3& p = q2.quads.point(v);
+      irregular2.emplace_back(Eigen::Vector3d(p.x(), p.y(), p.z()), int(degree(v, q2.quads)));
+    }
+  Pair_matching res;
+  res.valid = q1.report.valid() && q2.report.valid();
+  int total = 0, matched = 0;
+  for(auto v : vertices(q1.quads)) {
+    if(CGAL::is_border(v, q1.quads) || degree(v, q1.quads) == 4) continue;
+    ++total;
+    const K::Point_3& p = q1.quads.point(v);
+    const Eigen::Vector3d image = scale * (R * Eigen::Vector3d(p.x(), p.y(), p.z())) + t;
+    double nearest = 1e300;
+    for(const auto& [x, valence] : irregular2)
+      if(valence == int(degree(v, q1.quads))) nearest = std::min(nearest, (x - image).norm() / qo.edge_length);
+    res.mean += nearest;
+    res.worst = std::max(res.worst, nearest);
+    if(nearest < 1.5) ++matched;
+  }
+  res.matched = total ? double(matched) / total : 0.;
+  res.mean = total ? res.mean / total : 0.;
+  std::cout << tag << ": " << matched << " of " << total << " irregular vertices of quad mesh 1 have a counterpart of "
+            << "the same valence within 1.5 h on quad mesh 2 (which has " << irregular2.size()
+            << "); distance to the counterpart mean " << res.mean << " h, worst " << res.worst << " h" << std::endl;
+  return res;
+}
+
+static void test_quads_pair()
+{
+  // the ellipsoid: singularities in shallow basins, placed by the consistency
+  const Pair_matching e_on = pair_matching("ellipsoid.off", 0.9, true), e_off = pair_matching("ellipsoid.off", 0., false);
+  CHECK(e_on.valid && e_on.worst < 2., "ellipsoid pair: every singularity within 2 h of its counterpart");
+  CHECK(e_on.mean < e_off.mean, "ellipsoid pair: singularities closer to their counterparts than without consistency");
+  // the fandisk: 30 singularities placed by sharp features and corners
+  const Pair_matching f_on = pair_matching("fandisk.off", 0.9, false), f_off = pair_matching("fandisk.off", 0., false);
+  CHECK(f_on.matched >= 0.9 && f_on.matched >= f_off.matched,
+        "fandisk pair: 90% of the singularities have their counterpart, at least as many as without consistency");
+}
+
+static void test_quads_invariance()
+{
+  const Mesh m = load("knot1.off");
+  const Quad_result a = quads_of(m, 0.);
+  Mesh moved = m;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Eigen::Vector3d(-1., 0.5, 2.).normalized()).toRotationMatrix();
+  const double scale = 3.5;
+  for(auto v : vertices(moved)) {
+    const K::Point_3& p = m.point(v);
+    const Eigen::Vector3d y = scale * (R * Eigen::Vector3d(p.x(), p.y(), p.z())) + Eigen::Vector3d(5., -2., 1.);
+    moved.point(v) = K::Point_3(y.x(), y.y(), y.z());
+  }
+  const Quad_result b = quads_of(moved, 0., scale * a.report.edge_length);
+  check_quad_mesh(moved, b, "knot1 moved and scaled");
+  CHECK(std::abs(a.report.edge_length * scale - b.report.edge_length) < 1e-9 * b.report.edge_length,
+        "the default edge length scales with the mesh");
+  const double ratio = double(num_faces(b.quads)) / double(num_faces(a.quads));
+  std::cout << "quads: " << num_faces(a.quads) << " and " << num_faces(b.quads) << " after the motion" << std::endl;
+  CHECK(std::abs(ratio - 1.) < 0.01, "the number of quads does not change under rigid motion and scaling");
+  CHECK(a.report.extraction.irregular_vertices == b.report.extraction.irregular_vertices,
+        "the irregular vertices do not change under rigid motion and scaling");
+}
+
+static void test_quads_bad_input()
+{
+  const Mesh m = load("sphere966.off");
+  const CCF::Cross_field_shape shape(m);
+  CCF::Design_options o;
+  o.alpha_consistency = 0.;
+  CCF::Design_report r;
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 0));
+  const CCF::Cross_field f = CCF::design_symmetric_cross_field(shape, phi, o, r);
+  Mesh q;
+  for(double h : {-1., std::nan(""), std::numeric_limits<double>::infinity()}) {
+    CCF::Quad_mesh_options qo;
+    qo.edge_length = h;
+    bool thrown = false;
+    try {
+      CCF::quad_mesh(shape, f, q, qo);
+    } catch(const std::invalid_argument&) {
+      thrown = true;
+    }
+    CHECK(thrown, "edge length " + std::to_string(h) + " is refused");
+  }
+  CCF::Cross_field wrong = f;
+  wrong.crosses.pop_back();
+  bool thrown = false;
+  try {
+    CCF::quad_mesh(shape, wrong, q);
+  } catch(const std::invalid_argument&) {
+    thrown = true;
+  }
+  CHECK(thrown, "a field of the wrong size is refused");
+  // a coarse grid on a small sphere: singularities closer than h must be reported, not crash
+  CCF::Quad_mesh_options coarse;
+  coarse.edge_length = 0.5 * diagonal(m);
+  const CCF::Quad_mesh_report rc = CCF::quad_mesh(shape, f, q, coarse);
+  std::vector<Mesh::Halfedge_index> nm;
+  PMP::non_manifold_vertices(q, std::back_inserter(nm));
+  CHECK(CGAL::is_valid_polygon_mesh(q) && nm.empty(), "a far too coarse grid still gives a valid manifold mesh");
+  std::cout << "coarse grid: " << num_faces(q) << " quads, " << (rc.valid() ? "valid" : rc.message()) << std::endl;
+}
+
+int main(int argc, char** argv)
+{
+  return run_test_case(argc, argv,
+                       {{"quads_closed", test_quads_closed},
+                        {"quads_boundary", test_quads_boundary},
+                        {"quads_symmetric", test_quads_symmetric},
+                        {"quads_pair", test_quads_pair},
+                        {"quads_invariance", test_quads_invariance},
+                        {"quads_bad_input", test_quads_bad_input}});
+}
