@@ -6,6 +6,7 @@
 // paper.
 //
 //   benchmark_cross_fields camel.off [V1 V2 ...] [--runs N] [--cache DIR] [--basis-k K]
+//                          [--quads [--quad-edge-fraction F]]
 //
 // For every target vertex count V (default 5000 11000 20000 27000 50000) the mesh is
 // remeshed with PMP::isotropic_remeshing (target edge length L0 sqrt(V0/V), corrected until
@@ -19,18 +20,25 @@
 //   reduced the same design with Design_options::basis_size = K (default 100; the first K
 //           Laplace-Beltrami eigenfunctions, computed inside the design and timed with it),
 //           on a second fresh Cross_field_shape so that no cached eigenbasis is reused
+//   quads   with --quads only: quad_mesh() on the field of `design`, on its shape, with the
+//           default Quad_mesh_options (edge length 2% of the bounding-box diagonal) or, with
+//           --quad-edge-fraction F, the edge length F times that diagonal
 // and prints the medians as markdown tables on stdout: the full-basis table with the
 // per-stage medians of Design_report::stage_seconds, the CG iterations and the paper's
 // point-to-point times for the nearest size; the reduced-basis table (--basis-k 0 skips the
 // reduced design) with the basis, solve and CG iterations, the peak resident memory and the
 // paper's reduced-basis times; and the symmetry angle errors (quality_measures.h) of all
-// fields. Progress goes to stderr.
+// fields; with --quads, the quadrangulation table (quad_mesh() time and its stages, their
+// shares, the ratio to the floor, flipped triangles, irregular vertices, singularities and
+// Quad_mesh_report::valid()). Progress goes to stderr.
 //
 // With --cache DIR the remeshed meshes are written to DIR/<input stem>_v<V>.off and reused
-// when present. Exit status: 0 on success, 2 on a usage error, 1 on any other error.
+// when present. Exit status: 0 on success, 2 on a usage error, 1 on any other error (also
+// when a quad_mesh() run threw: the tables are printed first, the failure in its row).
 
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
+#include <CGAL/Consistent_cross_fields/quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
@@ -134,6 +142,8 @@ struct Options
   int runs = 3;
   std::string cache;
   int basis_k = 100; // 0: no reduced-basis design
+  bool quads = false; // --quads: time quad_mesh() on the designed field
+  double quad_edge_fraction = 0.; // 0: Quad_mesh_options{} (its default edge length)
 };
 
 const char* const usage_text =
@@ -142,7 +152,11 @@ const char* const usage_text =
     "  --runs N     timed runs per size, the median is reported (default 3)\n"
     "  --cache DIR  write the remeshed meshes to DIR and reuse them when present\n"
     "  --basis-k K  also time the design in the reduced basis of K Laplace-Beltrami\n"
-    "               eigenfunctions (default 100; 0 skips it)\n";
+    "               eigenfunctions (default 100; 0 skips it)\n"
+    "  --quads      also time quad_mesh() on the designed field (the quadrangulation table)\n"
+    "  --quad-edge-fraction F\n"
+    "               with --quads: quad edge length F times the bounding-box diagonal\n"
+    "               (default: Quad_mesh_options{}, i.e. 0.02)\n";
 
 bool parse_integer(const std::string& s, int& x, long smallest)
 {
@@ -164,6 +178,20 @@ Options parse_options(int argc, char** argv)
     if(a == "--help" || a == "-h") {
       std::cout << usage_text;
       std::exit(0);
+    }
+    if(a == "--quads") {
+      o.quads = true;
+      continue;
+    }
+    if(a == "--quad-edge-fraction") {
+      if(i + 1 >= argc) throw Usage_error(a + ": missing value");
+      const std::string v = argv[++i];
+      char* end = nullptr;
+      const double x = v.empty() ? 0. : std::strtod(v.c_str(), &end);
+      if(v.empty() || end != v.c_str() + v.size() || !(x > 0.) || !std::isfinite(x))
+        throw Usage_error("--quad-edge-fraction: '" + v + "' must be a positive number");
+      o.quad_edge_fraction = x;
+      continue;
     }
     if(a == "--runs" || a == "--cache" || a == "--basis-k") {
       if(i + 1 >= argc) throw Usage_error(a + ": missing value");
@@ -189,6 +217,7 @@ Options parse_options(int argc, char** argv)
     o.sizes.push_back(v);
   }
   if(o.mesh.empty()) throw Usage_error("the mesh (camel.off) is required");
+  if(o.quad_edge_fraction > 0. && !o.quads) throw Usage_error("--quad-edge-fraction needs --quads");
   if(o.sizes.empty()) o.sizes = {5000, 11000, 20000, 27000, 50000};
   return o;
 }
@@ -284,10 +313,11 @@ struct Stage_times
       if(s.first == name) return &s.second;
     return nullptr;
   }
-  void add(const CCF::Design_report& report)
+  void add(const std::vector<std::pair<std::string, double> >& stage_seconds)
   {
-    for(const auto& s : report.stage_seconds) stage(s.first).push_back(s.second);
+    for(const auto& s : stage_seconds) stage(s.first).push_back(s.second);
   }
+  void add(const CCF::Design_report& report) { add(report.stage_seconds); }
   double median_of(const std::string& name) const
   {
     const std::vector<double>* x = find_stage(name);
@@ -309,7 +339,62 @@ struct Size_result
   CCF::Angle_error_summary reduced_error;
   int reduced_singularities = 0;
   double peak_mb = -1.; // peak resident memory of the process after this size
+
+  // quad_mesh() on the field of the full-basis design (with --quads only)
+  std::vector<double> quad;   // seconds of the whole quad_mesh() call, per run
+  Stage_times quad_stages;    // Quad_mesh_report::stage_seconds
+  double quad_edge_length = 0.; // Quad_mesh_report::edge_length, mesh units
+  // of the last run (quad_varies: some count differed between the runs)
+  int quads = 0, quad_flipped = 0, quad_irregular = 0, quad_singularities = 0;
+  bool quad_valid = false, quad_varies = false;
+  std::string quad_message; // Quad_mesh_report::message(), or what quad_mesh() threw
+  bool quad_threw = false;
 };
+
+/// The diagonal of the bounding box of the mesh's points.
+double bounding_box_diagonal(const Mesh& m)
+{
+  const CGAL::Bbox_3 b = CGAL::bbox_3(m.points().begin(), m.points().end());
+  const double dx = b.xmax() - b.xmin(), dy = b.ymax() - b.ymin(), dz = b.zmax() - b.zmin();
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+/// One timed quad_mesh() run on `field` (the full-basis design of `shape`), into `r`.
+void measure_quads(const CCF::Cross_field_shape& shape, const CCF::Cross_field& field, const Mesh& mesh,
+                   double edge_fraction, const std::string& tag, Size_result& r)
+{
+  CCF::Quad_mesh_options options; // edge_length 0: 2% of the bounding-box diagonal
+  if(edge_fraction > 0.) options.edge_length = edge_fraction * bounding_box_diagonal(mesh);
+  std::string last_stage; // the rounding reports its progress often: say each stage once
+  options.progress = [&](const std::string& stage, double) {
+    if(stage == last_stage) return;
+    last_stage = stage;
+    say(tag + "  quad mesh: " + stage);
+  };
+  Mesh quads;
+  CGAL::Real_timer t;
+  t.start();
+  const CCF::Quad_mesh_report report = CCF::quad_mesh(shape, field, quads, options);
+  r.quad.push_back(t.time());
+  r.quad_stages.add(report.stage_seconds);
+  r.quad_edge_length = report.edge_length;
+
+  const int counts[4] = {report.extraction.quads, report.parametrization.flipped_triangles,
+                         report.extraction.irregular_vertices, report.parametrization.singularities};
+  if(r.quad.size() > 1 && (counts[0] != r.quads || counts[1] != r.quad_flipped || counts[2] != r.quad_irregular ||
+                           counts[3] != r.quad_singularities || report.valid() != r.quad_valid))
+    r.quad_varies = true;
+  r.quads = counts[0];
+  r.quad_flipped = counts[1];
+  r.quad_irregular = counts[2];
+  r.quad_singularities = counts[3];
+  r.quad_valid = report.valid();
+  r.quad_message = report.message();
+  say(tag + "quad mesh " + fixed(r.quad.back()) + " s: " + std::to_string(r.quads) + " quads, edge length " +
+      fixed(report.edge_length, 5) + ", " + std::to_string(r.quad_flipped) + " flipped, " +
+      std::to_string(r.quad_irregular) + " irregular, " + std::to_string(r.quad_singularities) +
+      " singularities, " + (r.quad_valid ? "valid" : "not valid: " + r.quad_message));
+}
 
 /// The paper's point-to-point design times (SPEC 7) and the peer library's smoothest field
 /// times, with the sizes they were measured at.
@@ -331,7 +416,7 @@ std::pair<int, double> nearest(const std::vector<std::pair<int, double> >& table
 
 std::string thousands(int n) { return std::to_string((n + 500) / 1000) + "k"; }
 
-Size_result measure(const Mesh& mesh, int runs, int basis_k)
+Size_result measure(const Mesh& mesh, int runs, int basis_k, bool quads, double quad_edge_fraction)
 {
   Size_result r;
   r.vertices = int(num_vertices(mesh));
@@ -379,6 +464,17 @@ Size_result measure(const Mesh& mesh, int runs, int basis_k)
           std::to_string(report.solve.iterations) + " CG iterations, solver residual " +
           scientific(report.solve.residual));
 
+      if(quads && !r.quad_threw) {
+        say(tag + "quad mesh");
+        try {
+          measure_quads(shape, field, mesh, quad_edge_fraction, tag, r);
+        } catch(const std::exception& e) { // reported in the table; the later runs would fail alike
+          r.quad_threw = true;
+          r.quad_message = e.what();
+          say(tag + "quad mesh failed: " + r.quad_message);
+        }
+      }
+
       if(run + 1 == runs) { // the fields do not change from run to run: measure them once
         say(tag + "symmetry angle errors");
         r.design_error = CCF::symmetry_angle_error(shape, field.crosses, plane);
@@ -423,6 +519,76 @@ Size_result measure(const Mesh& mesh, int runs, int basis_k)
 // the tables
 
 std::string seconds_or_dash(double x) { return std::isnan(x) ? std::string("-") : fixed(x); }
+
+/// The project's goal for quad_mesh(): under this many seconds at this many faces (2 cores).
+const double quad_goal_seconds = 10.;
+const int quad_goal_faces = 100000;
+
+void print_quad_table(const std::vector<Size_result>& results, const std::vector<std::string>& stage_order,
+                      int runs, double edge_fraction)
+{
+  std::ostream& out = std::cout;
+  out << "\n## Quadrangulation (median of " << runs << (runs == 1 ? " run" : " runs") << ", seconds)\n\n";
+  out << "Goal (project): quad_mesh() under " << fixed(quad_goal_seconds, 0) << " s at " << thousands(quad_goal_faces)
+      << " faces on the 2-core target machine.\n\n";
+  out << "| vertices | faces | edge length | quads | floor s | quad s | quad/floor |";
+  for(const std::string& s : stage_order) out << " " << s << " s (%) |";
+  out << " flipped triangles | irregular vertices | singularities | valid | goal |\n";
+  out << "|---:|---:|---:|---:|---:|---:|---:|";
+  for(std::size_t i = 0; i < stage_order.size(); ++i) out << "---:|";
+  out << "---:|---:|---:|:---:|:---:|\n";
+  std::vector<std::string> notes;
+  for(const Size_result& r : results) {
+    const double fl = median(r.floor), q = median(r.quad);
+    // the goal applies at about 100k faces (within 10%)
+    const bool at_goal_size = std::abs(double(r.faces) / quad_goal_faces - 1.) <= 0.1;
+    out << "| " << r.vertices << " | " << r.faces << " |";
+    if(r.quad_threw) {
+      out << " - | - | " << fixed(fl) << " | failed | - |";
+      for(std::size_t i = 0; i < stage_order.size(); ++i) out << " - |";
+      out << " - | - | - | no | " << (at_goal_size ? "missed" : "-") << " |\n";
+      notes.push_back(std::to_string(r.vertices) + " vertices: quad_mesh() threw after " +
+                      std::to_string(r.quad.size()) + " successful run(s): " + r.quad_message);
+      continue;
+    }
+    out << " " << fixed(r.quad_edge_length, 5) << " | " << r.quads << " | " << fixed(fl) << " | " << fixed(q) << " | "
+        << (fl > 0. ? fixed(q / fl, 1) : std::string("-")) << " |";
+    for(const std::string& s : stage_order) {
+      const double x = r.quad_stages.median_of(s);
+      if(std::isnan(x))
+        out << " - |";
+      else
+        out << " " << fixed(x) << " (" << (q > 0. ? fixed(100. * x / q, 0) : std::string("-")) << "%) |";
+    }
+    out << " " << r.quad_flipped << " | " << r.quad_irregular << " | " << r.quad_singularities << " | "
+        << (r.quad_valid ? "yes" : "no") << " | "
+        << (at_goal_size ? (q < quad_goal_seconds ? "met" : "missed") : "-") << " |\n";
+    if(!r.quad_valid)
+      notes.push_back(std::to_string(r.vertices) + " vertices, not valid: " + r.quad_message);
+    if(r.quad_varies)
+      notes.push_back(std::to_string(r.vertices) + " vertices: the counts or valid() differed between the runs "
+                      "(the table shows the last run)");
+  }
+  out << "\nquad: the whole CGAL::Consistent_cross_fields::quad_mesh() call on the field of the full-basis design "
+         "(the design column of the first table) and on its Cross_field_shape, with "
+      << (edge_fraction > 0. ? "Quad_mesh_options::edge_length = " + fixed(edge_fraction, 4) +
+                                   " x the bounding-box diagonal"
+                             : std::string("the default Quad_mesh_options{} (edge length 2% of the bounding-box "
+                                           "diagonal)"))
+      << "; edge length: Quad_mesh_report::edge_length in mesh units; quad/floor: the median quad time over the "
+         "median floor (alpha_c = 0) of the first table, same program run; stage columns: the medians of "
+         "Quad_mesh_report::stage_seconds and, in parentheses, their share of the median quad time (they need not "
+         "add up to 100%: medians, and the few steps outside the stages); quads: Quad_extraction_report::quads; "
+         "flipped triangles: Parametrization_report::flipped_triangles (after stiffening); irregular vertices: "
+         "Quad_extraction_report::irregular_vertices (interior valence != 4, boundary valence != 3); "
+         "singularities: Parametrization_report::singularities (vertices of nonzero index of the combed field); "
+         "valid: Quad_mesh_report::valid(); counts and valid of the last run; goal: quad s against the "
+      << fixed(quad_goal_seconds, 0) << " s goal, for the sizes within 10% of " << thousands(quad_goal_faces)
+      << " faces only.\n";
+  for(const std::string& n : notes) out << "\n- " << n;
+  if(!notes.empty()) out << "\n";
+  out << std::flush;
+}
 
 void print_tables(const std::vector<Size_result>& results, const std::vector<std::string>& stage_order,
                   int runs, int basis_k)
@@ -527,13 +693,28 @@ int run(int argc, char** argv)
       throw std::runtime_error("--basis-k " + std::to_string(o.basis_k) + " does not fit the mesh of " +
                                std::to_string(num_vertices(mesh)) + " vertices (at most " +
                                std::to_string(int(num_vertices(mesh)) - 1) + ")");
-    results.push_back(measure(mesh, o.runs, o.basis_k));
+    results.push_back(measure(mesh, o.runs, o.basis_k, o.quads, o.quad_edge_fraction));
     // stage names as the design reported them, new ones appended
     for(const auto& s : results.back().stages.stages)
       if(std::find(stage_order.begin(), stage_order.end(), s.first) == stage_order.end()) stage_order.push_back(s.first);
   }
   print_tables(results, stage_order, o.runs, o.basis_k);
+  bool quads_threw = false;
+  if(o.quads) {
+    std::vector<std::string> quad_stage_order; // the union of the quad_mesh() stages, in order
+    for(const Size_result& r : results) {
+      quads_threw = quads_threw || r.quad_threw;
+      for(const auto& s : r.quad_stages.stages)
+        if(std::find(quad_stage_order.begin(), quad_stage_order.end(), s.first) == quad_stage_order.end())
+          quad_stage_order.push_back(s.first);
+    }
+    print_quad_table(results, quad_stage_order, o.runs, o.quad_edge_fraction);
+  }
   say("done");
+  if(quads_threw) {
+    std::cerr << "benchmark_cross_fields: error: quad_mesh() failed (see the quadrangulation table)" << std::endl;
+    return 1;
+  }
   return 0;
 }
 

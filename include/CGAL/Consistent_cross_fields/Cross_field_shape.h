@@ -35,6 +35,7 @@ public:
   ///   \cgalParamNBegin{face_alignment_direction_map} alignment directions (default: principal curvature) \cgalParamNEnd
   ///   \cgalParamNBegin{face_alignment_weight_map} alignment weights (default: \f$|k_1-k_2|^2\f$) \cgalParamNEnd
   ///   \cgalParamNBegin{curvature_weight_threshold} default 0.1 \cgalParamNEnd
+  ///   \cgalParamNBegin{boundary_alignment_strength} default 1e4 (faces on the boundary follow it) \cgalParamNEnd
   /// \cgalNamedParamsEnd
   /// Throws `std::invalid_argument` on a mesh the package cannot use (not triangles,
   /// non-manifold edges, zero area).
@@ -72,6 +73,19 @@ public:
       const double k = m_curvatures[f].k1 - m_curvatures[f].k2;
       weights[f] = k * k < threshold ? 0. : k * k;
     }
+    // boundary faces follow their boundary edge (the longest one if several)
+    const double boundary_strength = choose_parameter(get_parameter(np, np_::boundary_alignment_strength), 1e4);
+    if(boundary_strength > 0.)
+      for(int f = 0; f < nf; ++f) {
+        int best = -1;
+        for(int i = 0; i < 3; ++i)
+          if(m_mesh.neighbor[f][i] < 0 &&
+             (best < 0 || m_mesh.edge(f, i).squaredNorm() > m_mesh.edge(f, best).squaredNorm()))
+            best = i;
+        if(best < 0 || !(m_frames.area(f) > 0.)) continue;
+        dirs[f] = m_frames.to_complex(f, m_mesh.edge(f, best));
+        weights[f] = boundary_strength / m_frames.area(f);
+      }
     if constexpr(!is_default_parameter<NamedParameters, np_::face_alignment_direction_map_t>::value) {
       auto dmap = get_parameter(np, np_::face_alignment_direction_map);
       for(auto f : faces(tm)) {

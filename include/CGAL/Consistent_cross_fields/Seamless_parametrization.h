@@ -29,12 +29,14 @@ namespace Consistent_cross_fields {
 /// instance `CGAL::Epick::Orientation_2`) are exact.
 struct Seamless_parametrization
 {
+  /// every coordinate is a multiple of \f$ 2^{-24} \f$
   static constexpr int fraction_bits = 24;
 
   std::vector<std::array<std::array<double, 2>, 3> > uv; ///< per face, per corner
   std::vector<std::array<int, 3> > edge_rotation;        ///< per face and edge; 0 on the boundary
   std::vector<char> vertex_is_singular;                  ///< per vertex: index != 0
 
+  /// the number of faces (charts)
   int number_of_faces() const { return static_cast<int>(uv.size()); }
 
   /// twice the signed area of face f in its chart

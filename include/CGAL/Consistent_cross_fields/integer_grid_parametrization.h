@@ -54,18 +54,18 @@ struct Parametrization_options
 /// What the parametrization computed, and how long each stage took.
 struct Parametrization_report
 {
-  std::vector<std::pair<std::string, double> > stage_seconds;
+  std::vector<std::pair<std::string, double> > stage_seconds; ///< in the order they ran
   int singularities = 0;         ///< vertices of nonzero index, from the combed field
   int index_mismatches = 0;      ///< vertices whose index differs from the field's `indices`
   int cut_edges = 0;             ///< interior edges of the cut graph
   int wedges = 0;                ///< vertex copies of the cut-open mesh
   int integer_variables = 0;     ///< free integer unknowns that were rounded
   int rounding_steps = 0;        ///< factorizations of the greedy rounding
-  int inconsistent_constraints = 0;
+  int inconsistent_constraints = 0; ///< constraints that contradict the others (0 if valid)
   int seam_mismatches = 0;       ///< copies of a vertex whose values break an exact transition (0 if valid)
-  int non_unimodular_constraints = 0;
+  int non_unimodular_constraints = 0; ///< integer constraints without a unit coefficient (may stay fractional)
   int flipped_triangles = 0;     ///< faces of non-positive parameter area at the end
-  int stiffening_steps = 0;
+  int stiffening_steps = 0;      ///< re-solves of the local stiffening
   double energy = 0.;            ///< \f$ \sum_f A_f |\nabla x_f - X_f/h|^2 \f$, A_f on the unit-area mesh
   double max_rounding_distance = 0.; ///< how far the rounded variables moved, at most
 };
@@ -596,6 +596,8 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   // solves with every integer unknown held at its value in y (the stiffening re-solves)
   std::vector<char> fixed(nfree, 0);
   for(int j : integers) fixed[j] = 1;
+  EigenSolver continuous_solver;
+  bool continuous_analyzed = false;
   auto solve_continuous = [&]() {
     Sparse_matrix K;
     Eigen::VectorXd rhs;
@@ -619,11 +621,15 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
     Eigen::VectorXd bu(nu);
     for(int j = 0; j < nfree; ++j)
       if(map[j] >= 0) bu(map[j]) = rhs(j) - Kyf(j);
-    EigenSolver solver;
-    solver.compute(Ku);
-    if(solver.info() != Eigen::Success)
+    // the pattern is the same at every round: one symbolic analysis
+    if(!continuous_analyzed) {
+      continuous_solver.analyzePattern(Ku);
+      continuous_analyzed = true;
+    }
+    continuous_solver.factorize(Ku);
+    if(continuous_solver.info() != Eigen::Success)
       throw std::runtime_error("the factorization of the parametrization system failed");
-    const Eigen::VectorXd yu = solver.solve(bu);
+    const Eigen::VectorXd yu = continuous_solver.solve(bu);
     for(int j = 0; j < nfree; ++j)
       if(map[j] >= 0) y(j) = yu(map[j]);
   };
@@ -642,9 +648,13 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   };
   Eigen::VectorXd x = N * y + d;
   {
-    for(int it = 0; it < options.stiffening_iterations; ++it) {
+    // the stiffened solution with the fewest fold-overs wins; stop when two rounds in a row
+    // do not reduce them
+    Eigen::VectorXd best_y = y;
+    int best_flips = -1, stale = 0;
+    for(int it = 0; it <= options.stiffening_iterations; ++it) {
       std::vector<double> distortion(nf, 0.);
-      bool any = false;
+      int flips = 0;
       for(int f = 0; f < nf; ++f) {
         if(area[f] == 0.) continue;
         const auto uv = corner_values(x, f);
@@ -656,13 +666,20 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
             J[a][1] += uv[i][a] * grads[f][i][1] * h;
           }
         const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
-        if(det <= 0.) {
+        if(det <= 0. || !(doubled_area(uv) > 0.)) {
           distortion[f] = 1. + std::abs(det) + std::sqrt(J[0][0] * J[0][0] + J[0][1] * J[0][1] +
                                                          J[1][0] * J[1][0] + J[1][1] * J[1][1]);
-          any = true;
+          ++flips;
         }
       }
-      if(!any) break;
+      if(best_flips < 0 || flips < best_flips) {
+        best_flips = flips;
+        best_y = y;
+        stale = 0;
+      } else if(++stale >= 2) {
+        break;
+      }
+      if(flips == 0 || it == options.stiffening_iterations) break;
       std::vector<double> grow(nf, 0.);
       for(int f = 0; f < nf; ++f) {
         if(distortion[f] == 0.) continue;
@@ -678,6 +695,8 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
       x = N * y + d;
       ++report.stiffening_steps;
     }
+    y = best_y;
+    x = N * y + d;
   }
   lap("stiffening");
 

@@ -39,8 +39,8 @@ struct Quad_mesh_options
 struct Quad_mesh_report
 {
   double edge_length = 0.;                 ///< the target edge length used, in mesh units
-  Parametrization_report parametrization;
-  Quad_extraction_report extraction;
+  Parametrization_report parametrization; ///< the report of `integer_grid_parametrization()`
+  Quad_extraction_report extraction;      ///< the report of `extract_quad_mesh()`
   /// irregular interior vertices of the quad mesh that do not sit on a singular vertex
   int irregular_vertices_off_singularities = 0;
   /// singular vertices of the field with no irregular quad vertex on them
@@ -78,6 +78,7 @@ struct Quad_mesh_report
       s << sep << singularities_without_irregular_vertex << " singularity(ies) without an irregular vertex";
     return s.str();
   }
+  /// the time of one stage, 0 if it did not run
   double seconds(const std::string& stage) const
   {
     for(const auto& x : stage_seconds)

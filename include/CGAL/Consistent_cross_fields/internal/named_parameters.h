@@ -26,6 +26,7 @@ enum face_reference_direction_map_t { face_reference_direction_map };
 enum face_alignment_direction_map_t { face_alignment_direction_map };
 enum face_alignment_weight_map_t { face_alignment_weight_map };
 enum curvature_weight_threshold_t { curvature_weight_threshold };
+enum boundary_alignment_strength_t { boundary_alignment_strength };
 enum progress_callback_t { progress_callback };
 
 } // namespace internal_np
@@ -72,6 +73,12 @@ CGAL_CCF_NAMED_PARAMETER(face_alignment_weight_map, face_alignment_weight_map)
 /// Alignment weights \f$ |k_1-k_2|^2 \f$ below this value (measured on the mesh scaled to
 /// unit area) are set to zero. Default: 0.1 (the paper's value).
 CGAL_CCF_NAMED_PARAMETER(curvature_weight_threshold, curvature_weight_threshold)
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// Faces with a boundary edge are aligned to it with the weight \f$ s / A_f \f$: their
+/// alignment energy is \f$ \alpha_l s |u_f - w_f|^2 / 2 \f$, against a smoothness weight of
+/// about 1.7 per edge, so that the default s = 1e4 (100 at the default \f$ \alpha_l \f$)
+/// makes the boundary an iso-line of the field and of the quad mesh. 0 turns it off.
+CGAL_CCF_NAMED_PARAMETER(boundary_alignment_strength, boundary_alignment_strength)
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
 /// A callable `void(const std::string& stage, double fraction)` told of the progress.
 CGAL_CCF_NAMED_PARAMETER(progress_callback, progress_callback)
