@@ -464,6 +464,20 @@ static int case_cone()
   return 0;
 }
 
+/// moves the parameters of every vertex by a random dyadic vector of coordinates in
+/// [-amplitude, amplitude], the same in all its charts (folds where it is large)
+static void displace_parameters(Input& in, double amplitude, std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> noise(-amplitude, amplitude);
+  std::vector<UV> shift(in.m.number_of_vertices());
+  for(UV& x : shift) x = {dyadic(noise(rng)), dyadic(noise(rng))};
+  for(int f = 0; f < in.m.number_of_faces(); ++f)
+    for(int i = 0; i < 3; ++i) {
+      in.p.uv[f][i][0] += shift[in.m.faces[f][i]][0];
+      in.p.uv[f][i][1] += shift[in.m.faces[f][i]][1];
+    }
+}
+
 // ------------------------------------------------------------------------------------------
 static int case_flip()
 {
@@ -528,14 +542,7 @@ static int case_flip()
     // random rotations that are not the transitions of the charts
     std::mt19937 rng(7 + variant);
     Input in = make_plane(k, n, rng);
-    std::uniform_real_distribution<double> noise(-1.5, 1.5);
-    std::vector<UV> shift(in.m.number_of_vertices());
-    for(UV& x : shift) x = {dyadic(noise(rng)), dyadic(noise(rng))};
-    for(int f = 0; f < in.m.number_of_faces(); ++f)
-      for(int i = 0; i < 3; ++i) {
-        in.p.uv[f][i][0] += shift[in.m.faces[f][i]][0];
-        in.p.uv[f][i][1] += shift[in.m.faces[f][i]][1];
-      }
+    displace_parameters(in, 1.5, rng);
     randomize_charts(in, rng);
     set_rotations(in);
     if(variant == 2) {
@@ -569,14 +576,7 @@ static int case_fuzz()
   for(unsigned seed = 200; seed < 260; ++seed) {
     std::mt19937 rng(seed);
     Input in = make_plane(3 + int(rng() % 10), 1 + int(rng() % 8), rng);
-    std::uniform_real_distribution<double> noise(-0.8, 0.8);
-    std::vector<UV> shift(in.m.number_of_vertices());
-    for(UV& x : shift) x = {dyadic(noise(rng)), dyadic(noise(rng))};
-    for(int f = 0; f < in.m.number_of_faces(); ++f)
-      for(int i = 0; i < 3; ++i) {
-        in.p.uv[f][i][0] += shift[in.m.faces[f][i]][0];
-        in.p.uv[f][i][1] += shift[in.m.faces[f][i]][1];
-      }
+    displace_parameters(in, 0.8, rng);
     randomize_charts(in, rng);
     set_rotations(in);
     Result res = extract(in);

@@ -70,14 +70,14 @@ struct Quad_result
   CCF::Cross_field field;
 };
 
-/// the symmetric design across the x plane (or none), then the quad mesh
-static Quad_result quads_of(const Mesh& m, double alpha_c, double edge_length = 0.)
+/// the symmetric design across the plane normal to `axis` (or none), then the quad mesh
+static Quad_result quads_of(const Mesh& m, double alpha_c, double edge_length = 0., int axis = 0)
 {
   const CCF::Cross_field_shape shape(m);
   CCF::Design_options o;
   o.alpha_consistency = alpha_c;
   CCF::Design_report r;
-  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 0));
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, axis));
   Quad_result q;
   q.field = CCF::design_symmetric_cross_field(shape, phi, o, r);
   CCF::Quad_mesh_options qo;
@@ -175,11 +175,11 @@ static void test_quads_boundary()
 }
 
 /// distances from the mirror image of every quad vertex to the nearest quad vertex, in h
-static std::vector<double> mirror_distances(const Mesh& m, const Quad_result& q)
+static std::vector<double> mirror_distances(const Mesh& m, const Quad_result& q, int axis)
 {
   typedef CGAL::Search_traits_3<K> Traits;
   typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
-  const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m, 0);
+  const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m, axis);
   Search::Tree tree(q.quads.points().begin(), q.quads.points().end());
   std::vector<double> d;
   for(auto v : vertices(q.quads)) {
@@ -193,11 +193,12 @@ static std::vector<double> mirror_distances(const Mesh& m, const Quad_result& q)
 
 static void test_quads_symmetric()
 {
-  for(const char* name : {"ellipsoid.off"}) {
+  // the ellipsoid (mirror across x) and the mushroom (across y, with a boundary)
+  for(const auto& [name, axis] : {std::make_pair("ellipsoid.off", 0), std::make_pair("mushroom.off", 1)}) {
     const Mesh m = load(name);
-    const Quad_result on = quads_of(m, 0.9), off = quads_of(m, 0.);
+    const Quad_result on = quads_of(m, 0.9, 0., axis), off = quads_of(m, 0., 0., axis);
     check_quad_mesh(m, on, std::string(name) + " (symmetric design)");
-    const std::vector<double> d_on = mirror_distances(m, on), d_off = mirror_distances(m, off);
+    const std::vector<double> d_on = mirror_distances(m, on, axis), d_off = mirror_distances(m, off, axis);
     std::cout << name << ": mirror image of the quad vertices to the nearest quad vertex, median "
               << median(d_on) << " h, 90% " << percentile(d_on, 0.9) << " h; without consistency median "
               << median(d_off) << " h, 90% " << percentile(d_off, 0.9) << " h" << std::endl;

@@ -312,7 +312,9 @@ inline std::array<std::array<double, 2>, 3> hat_gradients(const Triangle_mesh_ar
 ///    closest to an integer is fixed there and the minimizer of the others updated, through
 ///    the inverse of the system restricted to the integer unknowns; one factorization.
 /// 5. Local stiffening: while faces fold over, multiply the weights of the folded faces and
-///    their neighbors by \f$ 1 + |\text{distortion}| \f$ and re-solve, integers fixed.
+///    their neighbors by \f$ 1 + |\text{distortion}| \f$ and re-solve the continuous
+///    unknowns within 4 rings of the folds, the others held (integers stay fixed); keep the
+///    round with the fewest folds, stop when two rounds in a row do not reduce them.
 /// 6. The parameters are snapped to multiples of \f$ 2^{-24} \f$ and every copy rebuilt from
 ///    one per vertex through the exact transitions, so that the result satisfies the
 ///    exactness contract of `Seamless_parametrization`.
@@ -447,6 +449,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   std::vector<int> free_index, free_variables;
   elim.finish(N, d, free_index, free_variables);
   const int nfree = static_cast<int>(free_variables.size());
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> Nr = N;
   lap("constraints");
 
   // the energy in the wedge unknowns: per face, 3x3 blocks (the same for u and v)
@@ -465,11 +468,12 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
     if(area[f] == 0.) grads[f] = {{{0., 0.}, {0., 0.}, {0., 0.}}};
   }
   std::vector<double> weight(nf, 1.);
-  auto assemble = [&](Sparse_matrix& L, Eigen::VectorXd& b) {
+  auto assemble = [&](Sparse_matrix& L, Eigen::VectorXd& b, const std::vector<char>* faces_in) {
     std::vector<Eigen::Triplet<double> > t;
-    t.reserve(18 * nf);
+    t.reserve(faces_in ? 18 * std::count(faces_in->begin(), faces_in->end(), char(1)) : 18 * nf);
     b = Eigen::VectorXd::Zero(n);
     for(int f = 0; f < nf; ++f) {
+      if(faces_in && !(*faces_in)[f]) continue;
       const double wa = weight[f] * area[f];
       if(wa == 0.) continue;
       const Complex z = cm.combed[f] / h;
@@ -509,10 +513,10 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   };
 
   // the energy in the free unknowns: K y = rhs
-  auto reduced_system = [&](Sparse_matrix& K, Eigen::VectorXd& rhs) {
+  auto reduced_system = [&](Sparse_matrix& K, Eigen::VectorXd& rhs, const std::vector<char>* faces_in) {
     Sparse_matrix L;
     Eigen::VectorXd b;
-    assemble(L, b);
+    assemble(L, b, faces_in);
     const Sparse_matrix Nt = N.transpose();
     K = Nt * L * N;
     rhs = Nt * (b - L * d);
@@ -535,7 +539,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
     progress("solving the parametrization", 0.);
     Sparse_matrix K;
     Eigen::VectorXd rhs;
-    reduced_system(K, rhs);
+    reduced_system(K, rhs, nullptr);
     EigenSolver solver;
     solver.compute(K);
     if(solver.info() != Eigen::Success)
@@ -593,45 +597,68 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   }
   lap("rounding");
 
-  // solves with every integer unknown held at its value in y (the stiffening re-solves)
-  std::vector<char> fixed(nfree, 0);
-  for(int j : integers) fixed[j] = 1;
-  EigenSolver continuous_solver;
-  bool continuous_analyzed = false;
-  auto solve_continuous = [&]() {
+  // The stiffening re-solves, local: the continuous unknowns of the vertices within a few
+  // rings of the folded faces move, everything else (integers included) stays. The rows of
+  // these unknowns are assembled from every face around their vertices, so that each
+  // re-solve is an exact block Gauss-Seidel step on the stiffened energy.
+  const int rings = 4;
+  std::vector<char> is_fixed_integer(nfree, 0);
+  for(int j : integers) is_fixed_integer[j] = 1;
+  std::vector<std::vector<int> > vertex_faces(nv);
+  for(int f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i) vertex_faces[m.faces[f][i]].push_back(f);
+  auto solve_local = [&](const std::vector<char>& folded) {
+    std::vector<char> region(folded);
+    for(int r = 0; r < rings; ++r) {
+      std::vector<char> grown(region);
+      for(int f = 0; f < nf; ++f)
+        if(region[f])
+          for(int i = 0; i < 3; ++i)
+            for(int g : vertex_faces[m.faces[f][i]]) grown[g] = 1;
+      region.swap(grown);
+    }
+    // the continuous unknowns of the region's wedges
+    std::vector<int> map(nfree, -1), local;
+    for(int f = 0; f < nf; ++f) {
+      if(!region[f]) continue;
+      for(int i = 0; i < 3; ++i) {
+        const int w = cm.wedge[3 * f + i];
+        for(int a = 0; a < 2; ++a)
+          for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(Nr, 2 * w + a); it; ++it)
+            if(!is_fixed_integer[it.col()] && map[it.col()] < 0) {
+              map[it.col()] = static_cast<int>(local.size());
+              local.push_back(static_cast<int>(it.col()));
+            }
+      }
+    }
+    if(local.empty()) return;
+    // every face around a vertex that one of them moves
+    std::vector<char> support(nf, 0);
+    for(int j : local)
+      for(Sparse_matrix::InnerIterator it(N, j); it; ++it)
+        if(it.row() < 2 * nw)
+          for(int g : vertex_faces[wedge_vertex[it.row() / 2]]) support[g] = 1;
     Sparse_matrix K;
     Eigen::VectorXd rhs;
-    reduced_system(K, rhs);
-    std::vector<int> map(nfree, -1);
-    int nu = 0;
-    for(int j = 0; j < nfree; ++j)
-      if(!fixed[j]) map[j] = nu++;
-    Eigen::VectorXd yf = y;
-    for(int j = 0; j < nfree; ++j)
-      if(!fixed[j]) yf(j) = 0.;
-    const Eigen::VectorXd Kyf = K * yf;
+    reduced_system(K, rhs, &support);
+    Eigen::VectorXd y_rest = y;
+    for(int j : local) y_rest(j) = 0.;
+    const Eigen::VectorXd K_rest = K * y_rest;
     std::vector<Eigen::Triplet<double> > t;
-    t.reserve(K.nonZeros());
-    for(int c = 0; c < K.outerSize(); ++c)
-      for(Sparse_matrix::InnerIterator it(K, c); it; ++it)
-        if(map[it.row()] >= 0 && map[it.col()] >= 0) t.emplace_back(map[it.row()], map[it.col()], it.value());
-    Sparse_matrix Ku(nu, nu);
-    Ku.setFromTriplets(t.begin(), t.end());
-    if(nu == 0) return; // every unknown is an integer one, already fixed
-    Eigen::VectorXd bu(nu);
-    for(int j = 0; j < nfree; ++j)
-      if(map[j] >= 0) bu(map[j]) = rhs(j) - Kyf(j);
-    // the pattern is the same at every round: one symbolic analysis
-    if(!continuous_analyzed) {
-      continuous_solver.analyzePattern(Ku);
-      continuous_analyzed = true;
-    }
-    continuous_solver.factorize(Ku);
-    if(continuous_solver.info() != Eigen::Success)
-      throw std::runtime_error("the factorization of the parametrization system failed");
-    const Eigen::VectorXd yu = continuous_solver.solve(bu);
-    for(int j = 0; j < nfree; ++j)
-      if(map[j] >= 0) y(j) = yu(map[j]);
+    for(int j : local)
+      for(Sparse_matrix::InnerIterator it(K, j); it; ++it)
+        if(map[it.row()] >= 0) t.emplace_back(map[it.row()], map[j], it.value());
+    const int nl = static_cast<int>(local.size());
+    Sparse_matrix Kl(nl, nl);
+    Kl.setFromTriplets(t.begin(), t.end());
+    Eigen::VectorXd bl(nl);
+    for(int a = 0; a < nl; ++a) bl(a) = rhs(local[a]) - K_rest(local[a]);
+    EigenSolver solver;
+    solver.compute(Kl);
+    if(solver.info() != Eigen::Success)
+      throw std::runtime_error("the factorization of the stiffened parametrization system failed");
+    const Eigen::VectorXd yl = solver.solve(bl);
+    for(int a = 0; a < nl; ++a) y(local[a]) = yl(a);
   };
 
   // 5. local stiffening
@@ -691,7 +718,9 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
       }
       for(int f = 0; f < nf; ++f) weight[f] *= 1. + grow[f];
       progress("stiffening fold-overs", double(it + 1) / options.stiffening_iterations);
-      solve_continuous();
+      std::vector<char> folded(nf, 0);
+      for(int f = 0; f < nf; ++f) folded[f] = distortion[f] > 0.;
+      solve_local(folded);
       x = N * y + d;
       ++report.stiffening_steps;
     }

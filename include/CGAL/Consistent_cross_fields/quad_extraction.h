@@ -10,7 +10,7 @@
 #define CGAL_CONSISTENT_CROSS_FIELDS_QUAD_EXTRACTION_H
 
 #include <Eigen/Core>
-#include <Eigen/Geometry> // Triangle_mesh_arrays.h uses cross() but includes only Eigen/Core
+#include <Eigen/Geometry>
 
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
 #include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
