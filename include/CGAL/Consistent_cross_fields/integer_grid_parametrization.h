@@ -7,6 +7,7 @@
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
 #include <CGAL/Consistent_cross_fields/Sparse_solver_traits.h>
+#include <CGAL/Consistent_cross_fields/internal/Integer_last_cholesky.h>
 #include <CGAL/Consistent_cross_fields/internal/Linear_constraint_eliminator.h>
 
 #include <CGAL/Real_timer.h>
@@ -20,6 +21,7 @@
 #include <queue>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -310,7 +312,9 @@ inline std::array<std::array<double, 2>, 3> hat_gradients(const Triangle_mesh_ar
 ///    (`internal::Linear_constraint_eliminator`).
 /// 4. Greedy rounding (as in CoMISo, but exact): one at a time, the free integer unknown
 ///    closest to an integer is fixed there and the minimizer of the others updated, through
-///    the inverse of the system restricted to the integer unknowns; one factorization.
+///    the inverse of the system restricted to the integer unknowns; one factorization (with
+///    CHOLMOD the integer unknowns are ordered last and the inverse is that of the trailing
+///    block of the factor).
 /// 5. Local stiffening: while faces fold over, multiply the weights of the folded faces and
 ///    their neighbors by \f$ 1 + |\text{distortion}| \f$ and re-solve the continuous
 ///    unknowns within 4 rings of the folds, the others held (integers stay fixed); keep the
@@ -540,14 +544,28 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
     Sparse_matrix K;
     Eigen::VectorXd rhs;
     reduced_system(K, rhs, nullptr);
+    Eigen::MatrixXd C(ni, ni);
+    std::function<Eigen::VectorXd(const Eigen::VectorXd&)> solve_K;
     EigenSolver solver;
-    solver.compute(K);
-    if(solver.info() != Eigen::Success)
-      throw std::runtime_error("the factorization of the parametrization system failed");
-    y = solver.solve(rhs);
-    ++report.rounding_steps;
-    if(ni > 0) {
-      Eigen::MatrixXd C(ni, ni);
+#ifdef CGAL_CONSISTENT_CROSS_FIELDS_USE_CHOLMOD
+    // with CHOLMOD, the integer unknowns are ordered last and C is the inverse of the
+    // trailing block of the factor, L22 L22^T (the Schur complement): no solve per column
+    internal::Integer_last_cholesky schur;
+    const bool use_schur = std::is_same<EigenSolver, Eigen::CholmodSupernodalLLT<Sparse_matrix> >::value &&
+                           ni > 0 && schur.factor(K, integers);
+#else
+    const bool use_schur = false;
+#endif
+    if(use_schur) {
+#ifdef CGAL_CONSISTENT_CROSS_FIELDS_USE_CHOLMOD
+      solve_K = [&schur](const Eigen::VectorXd& b) { return schur.solve(b); };
+      C = schur.inverse_on_last();
+#endif
+    } else {
+      solver.compute(K);
+      if(solver.info() != Eigen::Success)
+        throw std::runtime_error("the factorization of the parametrization system failed");
+      solve_K = [&solver](const Eigen::VectorXd& b) { return Eigen::VectorXd(solver.solve(b)); };
       const int chunk = 64;
       for(int c0 = 0; c0 < ni; c0 += chunk) {
         const int c = (std::min)(chunk, ni - c0);
@@ -558,6 +576,11 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
           for(int a = 0; a < ni; ++a) C(a, c0 + k) = X(integers[a], k);
         progress("rounding the parametrization", 0.5 * double(c0 + c) / ni);
       }
+    }
+    y = solve_K(rhs);
+    if(!y.allFinite()) throw std::runtime_error("the parametrization solve failed");
+    ++report.rounding_steps;
+    if(ni > 0) {
       const Eigen::MatrixXd M0 = C;
       Eigen::VectorXd yi(ni), y0i(ni);
       for(int a = 0; a < ni; ++a) y0i(a) = yi(a) = y(integers[a]);
@@ -590,7 +613,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
       const Eigen::VectorXd lambda = M0.ldlt().solve(yi - y0i);
       Eigen::VectorXd r2 = rhs;
       for(int a = 0; a < ni; ++a) r2(integers[a]) += lambda(a);
-      y = solver.solve(r2);
+      y = solve_K(r2);
       for(int a = 0; a < ni; ++a) y(integers[a]) = yi(a);
       ++report.rounding_steps;
     }
