@@ -84,15 +84,6 @@ struct Pair
   CCF::Pointwise_map map12, map21;
 };
 
-static CCF::Pointwise_map closest_point_map(const Mesh& from, const Mesh& onto)
-{
-  CCF::internal::Closest_surface_point<Mesh, Mesh::Property_map<Mesh::Vertex_index, K::Point_3> > cp(onto, onto.points());
-  CCF::Pointwise_map phi;
-  phi.number_of_target_vertices = int(num_vertices(onto));
-  for(auto v : vertices(from)) phi.images.push_back(cp.query(E(from.point(v)), get(boost::vertex_index, onto)));
-  return phi;
-}
-
 static Pair make_pair_of(const Mesh& m1, const Mesh& r)
 {
   Pair p;

@@ -234,17 +234,7 @@ static Pair_matching pair_matching(const std::string& name, double alpha_c, bool
     const Eigen::Vector3d y = scale * (R * Eigen::Vector3d(p.x(), p.y(), p.z())) + t;
     m2.point(v) = K::Point_3(y.x(), y.y(), y.z());
   }
-  auto closest = [](const Mesh& from, const Mesh& onto) {
-    CCF::internal::Closest_surface_point<Mesh, Mesh::Property_map<Mesh::Vertex_index, K::Point_3> > cp(onto, onto.points());
-    CCF::Pointwise_map phi;
-    phi.number_of_target_vertices = int(num_vertices(onto));
-    for(auto v : vertices(from)) {
-      const K::Point_3& p = from.point(v);
-      phi.images.push_back(cp.query(Eigen::Vector3d(p.x(), p.y(), p.z()), get(boost::vertex_index, onto)));
-    }
-    return phi;
-  };
-  const CCF::Pointwise_map map12 = closest(m1, r), map21 = closest(r, m1);
+  const CCF::Pointwise_map map12 = closest_point_map(m1, r), map21 = closest_point_map(r, m1);
   const CCF::Cross_field_shape s1(m1), s2(m2);
   CCF::Design_options o;
   o.alpha_consistency = alpha_c;

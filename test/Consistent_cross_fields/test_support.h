@@ -8,6 +8,9 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 
+#include <CGAL/Consistent_cross_fields/Pointwise_map.h>
+#include <CGAL/Consistent_cross_fields/symmetry_map.h>
+
 #include <vector>
 
 #include <cstdlib>
@@ -65,6 +68,21 @@ static Mesh asymmetric_cow(double edge_length)
   CGAL::Polygon_mesh_processing::isotropic_remeshing(side, edge_length, m, CGAL::parameters::number_of_iterations(3));
   m.collect_garbage();
   return m;
+}
+
+/// The map sending every vertex of `from` to its closest point on `onto` (the surfaces of
+/// both are the same shape in the pairs of the tests)
+inline CGAL::Consistent_cross_fields::Pointwise_map closest_point_map(const Mesh& from, const Mesh& onto)
+{
+  CGAL::Consistent_cross_fields::internal::Closest_surface_point<Mesh, Mesh::Property_map<Mesh::Vertex_index, K::Point_3> >
+      cp(onto, onto.points());
+  CGAL::Consistent_cross_fields::Pointwise_map phi;
+  phi.number_of_target_vertices = int(num_vertices(onto));
+  for(auto v : vertices(from)) {
+    const K::Point_3& p = from.point(v);
+    phi.images.push_back(cp.query(Eigen::Vector3d(p.x(), p.y(), p.z()), get(boost::vertex_index, onto)));
+  }
+  return phi;
 }
 
 /// runs the case named by argv[1] with the data directory argv[2]
