@@ -7,6 +7,7 @@
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
 #include <CGAL/Consistent_cross_fields/Sparse_solver_traits.h>
+#include <CGAL/Consistent_cross_fields/singularities.h>
 #include <CGAL/Consistent_cross_fields/internal/Integer_last_cholesky.h>
 #include <CGAL/Consistent_cross_fields/internal/Linear_constraint_eliminator.h>
 
@@ -107,7 +108,7 @@ inline double edge_angle(const Triangle_mesh_arrays& m, const Face_frames& frame
 }
 
 inline Cut_mesh cut_mesh(const Triangle_mesh_arrays& m, const Face_frames& frames,
-                         const std::vector<Complex>& crosses)
+                         const std::vector<Edge_transport>& transports, const std::vector<Complex>& crosses)
 {
   const int nf = m.number_of_faces(), nv = m.number_of_vertices();
   Cut_mesh c;
@@ -154,39 +155,11 @@ inline Cut_mesh cut_mesh(const Triangle_mesh_arrays& m, const Face_frames& frame
     for(int i = 0; i < 3; ++i)
       if(m.neighbor[f][i] >= 0) c.matching[f][i] = best_matching(c.combed[m.neighbor[f][i]], moved(f, i, c.combed[f]));
 
-  // fans: the first corner of every vertex, and the indices of the combed field
-  std::vector<int> start(nv, -1), fan_size(nv, 0);
-  for(int f = 0; f < nf; ++f)
-    for(int i = 0; i < 3; ++i) {
-      ++fan_size[m.faces[f][i]];
-      if(start[m.faces[f][i]] < 0) start[m.faces[f][i]] = 3 * f + i;
-    }
-  c.index.assign(nv, 0);
-  for(int v = 0; v < nv; ++v) {
-    if(start[v] < 0 || m.vertex_on_boundary[v]) continue;
-    int f = start[v] / 3, k = start[v] % 3, steps = 0;
-    double turn = 0., angle_sum = 0.;
-    bool closed = false;
-    while(steps <= fan_size[v]) {
-      const Eigen::Vector3d a = m.corner(f, (k + 1) % 3) - m.corner(f, k);
-      const Eigen::Vector3d b = m.corner(f, (k + 2) % 3) - m.corner(f, k);
-      angle_sum += std::atan2(a.cross(b).norm(), a.dot(b));
-      const int e = (k + 2) % 3; // the edge entering v: counterclockwise to the next face
-      const int g = m.neighbor[f][e];
-      if(g < 0) break;
-      const Complex mz = moved(f, e, c.combed[f]) * powers_of_i[c.matching[f][e]];
-      turn += std::arg(c.combed[g] / mz);
-      k = m.neighbor_edge[f][e];
-      f = g;
-      ++steps;
-      if(3 * f + k == start[v]) {
-        closed = true;
-        break;
-      }
-    }
-    if(!closed || steps != fan_size[v]) continue;
-    c.index[v] = static_cast<int>(std::lround((turn + 2. * M_PI - angle_sum) / (0.5 * M_PI)));
-  }
+  // the indices: those of singularity_indices(), whose turns are 4 times the small turns
+  // left by the matchings, so that indices and period jumps agree
+  std::vector<Complex> powers(nf);
+  for(int f = 0; f < nf; ++f) powers[f] = power_vector(c.combed[f]);
+  c.index = singularity_indices(m, transports, powers);
 
   // the cut graph: the edges the dual forest does not cross, pruned of the branches that
   // end at regular vertices; boundary edges always belong to it
@@ -353,7 +326,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
 
   // 1-2. combing, matchings, cut graph, wedges
   progress("cutting the mesh to disks", 0.);
-  const internal::Cut_mesh cm = internal::cut_mesh(m, frames, crosses);
+  const internal::Cut_mesh cm = internal::cut_mesh(m, frames, shape.transports(), crosses);
   for(int v = 0; v < nv; ++v) {
     if(cm.index[v] != 0) ++report.singularities;
     if(v < int(field_indices.size()) && field_indices[v] != cm.index[v]) ++report.index_mismatches;
