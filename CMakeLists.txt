@@ -51,6 +51,20 @@ if(CGAL_CONSISTENT_CROSS_FIELDS_WITH_CHOLMOD)
   endif()
 endif()
 
+# The unit-length variant (Design_options::unit_length, --unit-length) minimizes with Ceres'
+# L-BFGS; without Ceres the package builds and says so when the variant is asked for.
+option(CGAL_CONSISTENT_CROSS_FIELDS_WITH_CERES "Build the unit-length variant with Ceres where it is installed" ON)
+if(CGAL_CONSISTENT_CROSS_FIELDS_WITH_CERES)
+  find_package(Ceres QUIET)
+  if(Ceres_FOUND)
+    message(STATUS "Ceres found (${Ceres_VERSION}): the unit-length variant is available")
+    target_link_libraries(Consistent_cross_fields INTERFACE Ceres::ceres)
+    target_compile_definitions(Consistent_cross_fields INTERFACE CGAL_CONSISTENT_CROSS_FIELDS_USE_CERES)
+  else()
+    message(STATUS "Ceres not found: the unit-length variant is not available")
+  endif()
+endif()
+
 if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_TESTS)
   enable_testing()
 endif()

@@ -4,5 +4,5 @@ set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
 apt-get install -y -qq build-essential cmake python3 \
-  libcgal-dev libcgal-demo libeigen3-dev libboost-dev libspectra-dev libsuitesparse-dev \
+  libcgal-dev libcgal-demo libeigen3-dev libboost-dev libspectra-dev libsuitesparse-dev libceres-dev \
   libgmp-dev libmpfr-dev doxygen > /dev/null

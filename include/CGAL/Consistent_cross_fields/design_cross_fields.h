@@ -8,6 +8,7 @@
 #include <CGAL/Consistent_cross_fields/Functional_map.h>
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/Quadratic_solver.h>
+#include <CGAL/Consistent_cross_fields/unit_length_refinement.h>
 #include <CGAL/Consistent_cross_fields/consistency_term.h>
 #include <CGAL/Consistent_cross_fields/singularities.h>
 
@@ -46,6 +47,12 @@ struct Design_options
   /// the relative residual the conjugate gradients stop at (below 1e-6 no cross of the
   /// tested meshes turns by more than 0.001 degree)
   double solver_tolerance = 1e-6;
+  /// the nonlinear variant (SPEC 4, issue 5): after the quadratic solve, minimize the same
+  /// blended energy over unit power vectors (one angle per face, L-BFGS with Ceres, started
+  /// from the normalized quadratic solution); needs the package built with Ceres
+  bool unit_length = false;
+  /// at most this many L-BFGS iterations of the unit-length variant
+  int unit_length_iterations = 500;
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
 };
@@ -55,6 +62,7 @@ struct Design_options
 struct Design_report
 {
   Solve_report solve;
+  Unit_length_report unit_length; ///< the unit-length variant, if it ran
   std::vector<std::pair<std::string, double> > stage_seconds; ///< in the order they ran
   double smoothness_energy = 0.;  ///< \f$ E_s \f$ of the solution y
   double alignment_energy = 0.;   ///< \f$ E_l \f$ of y
@@ -101,6 +109,9 @@ private:
 
 inline void check_alphas(const Design_options& o)
 {
+  if(o.unit_length && !has_unit_length_variant())
+    throw std::invalid_argument("the unit-length variant needs Ceres: the package was built without it "
+                                "(CMake option CGAL_CONSISTENT_CROSS_FIELDS_WITH_CERES)");
   if(!(o.alpha_consistency >= 0. && o.alpha_consistency <= 1.))
     throw std::invalid_argument("alpha_consistency must lie in [0, 1]");
   if(!(o.alpha_alignment >= 0. && o.alpha_alignment <= 1.))
@@ -280,9 +291,14 @@ std::vector<Cross_field> design(const std::vector<const Cross_field_shape*>& sha
   for(int f = 0; f < nf; ++f) problem.hermitian_part.coeffRef(f, f) += diagonal(f);
   clock.lap("assembly");
   progress("solve", 0.);
-  const Eigen::VectorXd y = solve_quadratic_power_field<SparseSolverTraits>(problem, report.solve, options.solver_tolerance);
+  Eigen::VectorXd y = solve_quadratic_power_field<SparseSolverTraits>(problem, report.solve, options.solver_tolerance);
   if(!report.solve.success) throw std::runtime_error(report.solve.message);
   clock.lap("solve");
+  if(options.unit_length) {
+    progress("unit length", 0.);
+    y = unit_length_refinement(problem, y, options.unit_length_iterations, report.unit_length);
+    clock.lap("unit length");
+  }
 
   std::vector<Cross_field> fields(ns);
   Eigen::VectorXd unit(2 * nf);
