@@ -6,7 +6,7 @@
 // paper.
 //
 //   benchmark_cross_fields camel.off [V1 V2 ...] [--runs N] [--cache DIR] [--basis-k K]
-//                          [--quads [--quad-edge-fraction F]]
+//                          [--quads [--quad-edge-fraction F]] [--unit-length]
 //
 // For every target vertex count V (default 5000 11000 20000 27000 50000) the mesh is
 // remeshed with PMP::isotropic_remeshing (target edge length L0 sqrt(V0/V), corrected until
@@ -23,6 +23,9 @@
 //   quads   with --quads only: quad_mesh() on the field of `design`, on its shape, with the
 //           default Quad_mesh_options (edge length 2% of the bounding-box diagonal) or, with
 //           --quad-edge-fraction F, the edge length F times that diagonal
+//   unit    with --unit-length only: the same design with Design_options::unit_length
+//           (L-BFGS from the normalized quadratic solution, the default minimizer), timed
+//           whole, on the same shape (its eigenbasis cached by `design`)
 // and prints the medians as markdown tables on stdout: the full-basis table with the
 // per-stage medians of Design_report::stage_seconds, the CG iterations and the paper's
 // point-to-point times for the nearest size; the reduced-basis table (--basis-k 0 skips the
@@ -30,7 +33,9 @@
 // paper's reduced-basis times; and the symmetry angle errors (quality_measures.h) of all
 // fields; with --quads, the quadrangulation table (quad_mesh() time and its stages, their
 // shares, the ratio to the floor, flipped triangles, irregular vertices, singularities and
-// Quad_mesh_report::valid()). Progress goes to stderr.
+// Quad_mesh_report::valid()); with --unit-length, the unit-length table (its time, the
+// ratio to the quadratic design of the same run, iterations, energies and symmetry errors).
+// Progress goes to stderr.
 //
 // With --cache DIR the remeshed meshes are written to DIR/<input stem>_v<V>.off and reused
 // when present. Exit status: 0 on success, 2 on a usage error, 1 on any other error (also
@@ -143,6 +148,7 @@ struct Options
   std::string cache;
   int basis_k = 100; // 0: no reduced-basis design
   bool quads = false; // --quads: time quad_mesh() on the designed field
+  bool unit_length = false; // --unit-length: time the unit-length design
   double quad_edge_fraction = 0.; // 0: Quad_mesh_options{} (its default edge length)
 };
 
@@ -154,6 +160,7 @@ const char* const usage_text =
     "  --basis-k K  also time the design in the reduced basis of K Laplace-Beltrami\n"
     "               eigenfunctions (default 100; 0 skips it)\n"
     "  --quads      also time quad_mesh() on the designed field (the quadrangulation table)\n"
+    "  --unit-length also time the unit-length design (the unit-length table)\n"
     "  --quad-edge-fraction F\n"
     "               with --quads: quad edge length F times the bounding-box diagonal\n"
     "               (default: Quad_mesh_options{}, i.e. 0.02)\n";
@@ -178,6 +185,11 @@ Options parse_options(int argc, char** argv)
     if(a == "--help" || a == "-h") {
       std::cout << usage_text;
       std::exit(0);
+    }
+    if(a == "--unit-length") {
+      if(!CCF::has_unit_length_variant()) throw Usage_error("--unit-length: this build has no unit-length variant (Ceres)");
+      o.unit_length = true;
+      continue;
     }
     if(a == "--quads") {
       o.quads = true;
@@ -349,6 +361,13 @@ struct Size_result
   bool quad_valid = false, quad_varies = false;
   std::string quad_message; // Quad_mesh_report::message(), or what quad_mesh() threw
   bool quad_threw = false;
+
+  // the unit-length design (with --unit-length only)
+  std::vector<double> unit;    // seconds of the whole design with unit_length, per run
+  Stage_times unit_stages;
+  CCF::Unit_length_report unit_report; // of the last run
+  CCF::Angle_error_summary unit_error;
+  int unit_singularities = 0;
 };
 
 /// The diagonal of the bounding box of the mesh's points.
@@ -416,7 +435,7 @@ std::pair<int, double> nearest(const std::vector<std::pair<int, double> >& table
 
 std::string thousands(int n) { return std::to_string((n + 500) / 1000) + "k"; }
 
-Size_result measure(const Mesh& mesh, int runs, int basis_k, bool quads, double quad_edge_fraction)
+Size_result measure(const Mesh& mesh, int runs, int basis_k, bool quads, double quad_edge_fraction, bool unit_length)
 {
   Size_result r;
   r.vertices = int(num_vertices(mesh));
@@ -472,6 +491,29 @@ Size_result measure(const Mesh& mesh, int runs, int basis_k, bool quads, double 
           r.quad_threw = true;
           r.quad_message = e.what();
           say(tag + "quad mesh failed: " + r.quad_message);
+        }
+      }
+
+      if(unit_length) {
+        say(tag + "unit-length design");
+        CCF::Design_options unit_options;
+        unit_options.unit_length = true;
+        std::string last;
+        unit_options.progress = [&](const std::string& stage, double) {
+          if(stage != last) say(tag + "  unit-length design: " + stage);
+          last = stage;
+        };
+        CCF::Design_report unit_report;
+        t.reset();
+        const CCF::Cross_field unit_field = CCF::design_symmetric_cross_field(shape, self_map, unit_options, unit_report);
+        r.unit.push_back(t.time());
+        r.unit_stages.add(unit_report);
+        r.unit_report = unit_report.unit_length;
+        say(tag + "unit-length design " + fixed(r.unit.back()) + " s, " + std::to_string(r.unit_report.iterations) +
+            " iterations, energy " + fixed(r.unit_report.initial_energy, 3) + " -> " + fixed(r.unit_report.final_energy, 3));
+        if(run + 1 == runs) {
+          r.unit_error = CCF::symmetry_angle_error(shape, unit_field.crosses, plane);
+          r.unit_singularities = unit_report.singularities;
         }
       }
 
@@ -590,6 +632,32 @@ void print_quad_table(const std::vector<Size_result>& results, const std::vector
   out << std::flush;
 }
 
+void print_unit_length_table(const std::vector<Size_result>& results, int runs)
+{
+  std::ostream& out = std::cout;
+  out << "\n### Unit-length variant (medians of " << runs << " runs)\n\n";
+  out << "| vertices | faces | design s | unit-length design s | unit/design | minimization s | iterations | "
+         "energy: quadratic, normalized | unit length | shrink ratio | singularities: quadratic | unit | "
+         "symmetry median deg: quadratic | unit | area > 10 deg: quadratic | unit |\n";
+  out << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for(const Size_result& r : results) {
+    const double d = median(r.design), u = median(r.unit);
+    const CCF::Unit_length_report& ul = r.unit_report;
+    out << "| " << r.vertices << " | " << r.faces << " | " << fixed(d) << " | " << fixed(u) << " | " << fixed(u / d, 1)
+        << " | " << fixed(r.unit_stages.median_of("unit length")) << " | " << ul.iterations << " | "
+        << fixed(ul.initial_energy, 3) << " | " << fixed(ul.final_energy, 3) << " | " << scientific(ul.shrink_ratio)
+        << " | " << r.design_singularities << " | " << r.unit_singularities << " | " << fixed(r.design_error.median, 2)
+        << " | " << fixed(r.unit_error.median, 2) << " | " << fixed(100. * r.design_error.area_above_10, 2) << "% | "
+        << fixed(100. * r.unit_error.area_above_10, 2) << "% |\n";
+  }
+  out << "\ndesign: the quadratic design of the same run (the baseline); unit-length design: the same call with "
+         "Design_options::unit_length, L-BFGS (the default minimizer, at most "
+      << CCF::Design_options().unit_length_iterations
+      << " iterations); minimization: its \"unit length\" stage; energy: the blended energy 1/2 y^T H y - b^T y of "
+         "the normalized quadratic solution and of the result (Unit_length_report, last run); shrink ratio: smallest "
+         "over median |u_f| of the quadratic solution.\n";
+}
+
 void print_tables(const std::vector<Size_result>& results, const std::vector<std::string>& stage_order,
                   int runs, int basis_k)
 {
@@ -693,12 +761,13 @@ int run(int argc, char** argv)
       throw std::runtime_error("--basis-k " + std::to_string(o.basis_k) + " does not fit the mesh of " +
                                std::to_string(num_vertices(mesh)) + " vertices (at most " +
                                std::to_string(int(num_vertices(mesh)) - 1) + ")");
-    results.push_back(measure(mesh, o.runs, o.basis_k, o.quads, o.quad_edge_fraction));
+    results.push_back(measure(mesh, o.runs, o.basis_k, o.quads, o.quad_edge_fraction, o.unit_length));
     // stage names as the design reported them, new ones appended
     for(const auto& s : results.back().stages.stages)
       if(std::find(stage_order.begin(), stage_order.end(), s.first) == stage_order.end()) stage_order.push_back(s.first);
   }
   print_tables(results, stage_order, o.runs, o.basis_k);
+  if(o.unit_length) print_unit_length_table(results, o.runs);
   bool quads_threw = false;
   if(o.quads) {
     std::vector<std::string> quad_stage_order; // the union of the quad_mesh() stages, in order

@@ -145,6 +145,9 @@ struct Options
   std::string quads, quads2;  // quad meshes, .obj or .off
   double edge_length = 0.;    // target edge length of the quads in mesh units; 0: the default
   bool quiet = false;
+  bool unit_length = false;   // the nonlinear variant
+  CCF::Unit_length_solver unit_length_solver = CCF::Design_options().unit_length_solver;
+  int unit_length_iterations = CCF::Design_options().unit_length_iterations;
 };
 
 void print_help(std::ostream& out)
@@ -187,6 +190,16 @@ void print_help(std::ostream& out)
       << d.alpha_alignment << ")\n"
       << "  --test-functions M  number of Laplace-Beltrami test functions of the consistency\n"
       << "                      term in the full basis, M >= 1 (default " << d.number_of_test_functions << ")\n"
+      << "  --unit-length       the nonlinear variant: the same energy with every power vector of\n"
+      << "                      unit length, minimized with Ceres from the quadratic solution\n"
+      << "                      (one angle per face)"
+      << (CCF::has_unit_length_variant() ? "" : "; NOT AVAILABLE in this build (built without Ceres)") << "\n"
+      << "  --unit-length-solver lbfgs|least-squares\n"
+      << "                      its minimizer: L-BFGS, matrix-free, any basis (default), or\n"
+      << "                      Levenberg-Marquardt with a sparse Cholesky (full basis only)\n"
+      << "  --unit-length-iterations N\n"
+      << "                      at most N iterations of that minimizer, N >= 1 (default "
+      << d.unit_length_iterations << ")\n"
       << "\n"
       << "Output (each written only if the whole run succeeds):\n"
       << "  --field OUT         one line per face: 'x y z', a unit vector of the cross (world)\n"
@@ -210,9 +223,7 @@ void print_help(std::ostream& out)
       << "\n"
       << "Other:\n"
       << "  --quiet             no progress messages on stderr (warnings are still printed)\n"
-      << "  --help              this message\n"
-      << "\n"
-      << "Not available yet (later versions): --unit-length\n";
+      << "  --help              this message\n";
 }
 
 Options parse_options(int argc, char** argv)
@@ -228,9 +239,9 @@ Options parse_options(int argc, char** argv)
                                             "--field", "--singularities", "--stats",
                                             "--mesh2", "--map12", "--map21", "--field2",
                                             "--singularities2", "--quads", "--quads2",
-                                            "--edge-length"};
-  const std::set<std::string> flags = {"--quiet"};
-  const std::set<std::string> later_flags = {"--unit-length"};
+                                            "--edge-length", "--unit-length-solver",
+                                            "--unit-length-iterations"};
+  const std::set<std::string> flags = {"--quiet", "--unit-length"};
 
   Options o;
   std::set<std::string> seen;
@@ -247,11 +258,11 @@ Options parse_options(int argc, char** argv)
     } else {
       usage_error("unexpected argument " + quote(name) + " (options start with --; see --help)");
     }
-    if(later_flags.count(name))
-      usage_error(name + ": not available yet (the unit-length variant comes in a later version)");
     if(flags.count(name)) {
       if(has_inline_value) usage_error(name + " takes no value");
-      o.quiet = true;
+      if(!seen.insert(name).second) usage_error(name + " is given more than once");
+      if(name == "--quiet") o.quiet = true;
+      else o.unit_length = true;
       continue;
     }
     if(!with_value.count(name)) usage_error("unknown option " + quote(name) + " (see --help)");
@@ -290,6 +301,16 @@ Options parse_options(int argc, char** argv)
                     "of the mesh)");
       o.edge_length = x;
     }
+    else if(name == "--unit-length-solver") {
+      if(value == "lbfgs") o.unit_length_solver = CCF::Unit_length_solver::lbfgs;
+      else if(value == "least-squares") o.unit_length_solver = CCF::Unit_length_solver::sparse_least_squares;
+      else usage_error("--unit-length-solver: " + quote(value) + " must be lbfgs or least-squares");
+    } else if(name == "--unit-length-iterations") {
+      long long n = 0;
+      if(!parse_integer(value, n) || n < 1 || n > 100000000)
+        usage_error("--unit-length-iterations: " + quote(value) + " must be a positive integer");
+      o.unit_length_iterations = static_cast<int>(n);
+    }
     else if(name == "--symmetry") {
       if(value != "x" && value != "y" && value != "z" && value != "auto")
         usage_error("--symmetry: " + quote(value) + " must be x, y, z or auto");
@@ -323,6 +344,11 @@ Options parse_options(int argc, char** argv)
     }
   }
   if(o.mesh.empty()) usage_error("--mesh is required (see --help)");
+  if((seen.count("--unit-length-solver") || seen.count("--unit-length-iterations")) && !o.unit_length)
+    usage_error("--unit-length-solver and --unit-length-iterations set the unit-length variant: give --unit-length too");
+  if(o.unit_length && !CCF::has_unit_length_variant())
+    usage_error("--unit-length: this build has no unit-length variant (it needs Ceres: install libceres-dev and "
+                "configure with -DCGAL_CONSISTENT_CROSS_FIELDS_WITH_CERES=ON)");
   if(seen.count("--edge-length") && o.quads.empty() && o.quads2.empty())
     usage_error("--edge-length is the edge length of the quad meshes: give --quads (or --quads2) too");
   const bool no_consistency = o.alpha_c_given && o.alpha_c == 0.;
@@ -1020,7 +1046,23 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
   options.alpha_alignment = o.alpha_l;
   options.number_of_test_functions = o.test_functions;
   options.basis_size = static_cast<int>(o.basis_k);
-  options.progress = [&](const std::string& s, double) { progress.say(s); };
+  options.unit_length = o.unit_length;
+  options.unit_length_solver = o.unit_length_solver;
+  options.unit_length_iterations = o.unit_length_iterations;
+  // one line per stage, and every tenth of the unit-length iterations
+  std::string last_stage;
+  int last_tenth = -1;
+  options.progress = [&](const std::string& s, double x) {
+    const int tenth = static_cast<int>(x * 10.);
+    if(s == last_stage && (s != "unit length" || tenth == last_tenth)) return;
+    if(s == "unit length" && s == last_stage)
+      progress.say(s + " (" + std::to_string(static_cast<int>(x * o.unit_length_iterations)) + " of at most " +
+                   std::to_string(o.unit_length_iterations) + " iterations)");
+    else
+      progress.say(s);
+    last_stage = s;
+    last_tenth = tenth;
+  };
   const bool consistency = o.alpha_c > 0.;
 
   // the maps: pointwise, or functional with their bases; a missing direction derived
@@ -1290,6 +1332,15 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       << ", \"smallest_eigenvalue\": "
       << (report.solve.homogeneous_blocks > 0 ? json_number(report.solve.smallest_eigenvalue) : "null")
       << "},\n";
+    if(report.unit_length.ran) {
+      const CCF::Unit_length_report& u = report.unit_length;
+      j << "  \"unit_length\": {\"method\": " << json_string(u.method) << ", \"iterations\": " << u.iterations
+        << ", \"evaluations\": " << u.evaluations << ", \"residual_blocks\": " << u.residual_blocks
+        << ", \"initial_energy\": " << json_number(u.initial_energy)
+        << ", \"final_cost\": " << json_number(u.final_energy)
+        << ", \"shrink_ratio\": " << json_number(u.shrink_ratio) << ", \"seconds\": " << json_number(u.seconds, "%.6g")
+        << ", \"termination\": " << json_string(u.termination) << "},\n";
+    }
     j << "  \"singularities\": {\"count\": " << (counts[0].positive + counts[0].negative)
       << ", \"index_sum\": " << json_number(counts[0].index_sum_quarters / 4.) << ", \"positive\": " << counts[0].positive
       << ", \"negative\": " << counts[0].negative << "}";

@@ -5,10 +5,16 @@ if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_TESTS)
            COMMAND symmetric_cross_field ${CMAKE_BINARY_DIR}/test_data/cow.off)
 endif()
 
-add_executable(pair_cross_fields pair_cross_fields.cpp)
-target_link_libraries(pair_cross_fields PRIVATE Consistent_cross_fields)
+add_executable(pair_pointwise_map pair_pointwise_map.cpp)
+target_link_libraries(pair_pointwise_map PRIVATE Consistent_cross_fields)
 if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_TESTS)
-  add_test(NAME example_pair_cross_fields COMMAND pair_cross_fields ${CMAKE_BINARY_DIR}/test_data/cow.off)
+  add_test(NAME example_pair_pointwise_map COMMAND pair_pointwise_map ${CMAKE_BINARY_DIR}/test_data/cow.off)
+endif()
+
+add_executable(pair_functional_map pair_functional_map.cpp)
+target_link_libraries(pair_functional_map PRIVATE Consistent_cross_fields)
+if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_TESTS)
+  add_test(NAME example_pair_functional_map COMMAND pair_functional_map ${CMAKE_BINARY_DIR}/test_data/cow.off)
 endif()
 
 add_executable(symmetric_quad_mesh symmetric_quad_mesh.cpp)
@@ -17,4 +23,13 @@ if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_TESTS)
   add_test(NAME example_symmetric_quad_mesh
            COMMAND symmetric_quad_mesh ${CMAKE_BINARY_DIR}/test_data/mushroom.off
                    ${CMAKE_BINARY_DIR}/examples/Consistent_cross_fields/mushroom_quads.obj)
+endif()
+
+if(TARGET Ceres::ceres)
+  add_executable(unit_length_cross_field unit_length_cross_field.cpp)
+  target_link_libraries(unit_length_cross_field PRIVATE Consistent_cross_fields)
+  if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_TESTS)
+    add_test(NAME example_unit_length_cross_field
+             COMMAND unit_length_cross_field ${CMAKE_BINARY_DIR}/test_data/mushroom.off)
+  endif()
 endif()

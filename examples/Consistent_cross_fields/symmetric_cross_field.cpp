@@ -2,6 +2,7 @@
 // the self-map; the crosses and singularities are written into property maps.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
@@ -30,13 +31,19 @@ int main(int argc, char** argv)
   const CCF::Design_report report = CCF::design_symmetric_cross_field(
       mesh, self_map, cross, index, CCF::parameters::alpha_consistency(0.9));
 
+  // 3. check: on a closed mesh the indices sum to the Euler characteristic (Poincare-Hopf)
   double sum = 0.;
   int singular = 0;
   for(auto v : vertices(mesh)) {
     sum += index[v];
     singular += (index[v] != 0.);
   }
-  std::cout << singular << " singularities, index sum " << sum << " (Euler characteristic "
-            << int(num_vertices(mesh)) - int(num_edges(mesh)) + int(num_faces(mesh)) << ")\n";
-  return report.solve.success && std::abs(sum - 2.) < 1e-9 ? 0 : 1;
+  const int chi = int(num_vertices(mesh)) - int(num_edges(mesh)) + int(num_faces(mesh));
+  std::cout << num_faces(mesh) << " faces, mirror plane normal (" << plane.normal.transpose() << ")\n"
+            << singular << " singularities, index sum " << sum << " (Euler characteristic " << chi << ")\n"
+            << "energies: smoothness " << report.smoothness_energy << ", consistency " << report.consistency_energy
+            << " (" << report.number_of_test_functions << " test functions), alignment " << report.alignment_energy
+            << std::endl;
+  const bool poincare_hopf = !CGAL::is_closed(mesh) || std::abs(sum - chi) < 1e-9;
+  return report.solve.success && poincare_hopf ? 0 : 1;
 }

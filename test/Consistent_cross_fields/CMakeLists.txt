@@ -46,3 +46,12 @@ endforeach()
 add_test(NAME cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh
                  $<TARGET_FILE:consistent_cross_fields> ${CMAKE_CURRENT_BINARY_DIR}/cli_scratch)
+
+# the unit-length variant, where the package has it (Ceres)
+if(TARGET Ceres::ceres)
+  add_executable(test_unit_length test_unit_length.cpp)
+  target_link_libraries(test_unit_length PRIVATE Consistent_cross_fields)
+  foreach(case shrunken_symmetric frame_invariance minimizers_agree reduced_pair)
+    add_test(NAME unit_length_${case} COMMAND test_unit_length ${case} ${CCF_TEST_DATA})
+  endforeach()
+endif()

@@ -258,7 +258,15 @@ run_bad "missing --mesh" "--mesh" --symmetry x
 run_bad "unknown option" "--frobnicate" --mesh "$OCT" --symmetry x --frobnicate
 run_bad "option without value" "--alpha-c|missing value" --mesh "$OCT" --symmetry x --alpha-c
 run_bad "bad --test-functions" "--test-functions" --mesh "$OCT" --symmetry x --test-functions 0
-run_bad "--unit-length not available yet" "--unit-length|not available yet" --mesh "$OCT" --symmetry x --unit-length
+# the unit-length variant
+run_bad "--unit-length-solver unknown" "--unit-length-solver|newton|lbfgs or least-squares" --mesh "$OCT" --symmetry x --unit-length --unit-length-solver newton
+for v in 0 -3 2.5 abc; do
+  run_bad "--unit-length-iterations $v" "--unit-length-iterations|$v" --mesh "$OCT" --symmetry x --unit-length --unit-length-iterations "$v"
+done
+run_bad "--unit-length-iterations without --unit-length" "--unit-length-iterations|give --unit-length" --mesh "$OCT" --symmetry x --unit-length-iterations 10
+run_bad "--unit-length given twice" "--unit-length|more than once" --mesh "$OCT" --symmetry x --unit-length --unit-length
+run_bad "--unit-length takes no value" "--unit-length|no value" --mesh "$OCT" --symmetry x --unit-length=1
+run_bad "least squares in a reduced basis" "least-squares|full basis" --mesh "$OCT" --symmetry x --basis 3 --unit-length --unit-length-solver least-squares
 # quad meshes
 run_bad "--quads with an unsupported format" "--quads|new.ply|.obj or .off" --mesh "$OCT" --symmetry x --quads "$OUT/new.ply"
 run_bad "--quads without an extension" "--quads|new_quads" --mesh "$OCT" --symmetry x --quads "$OUT/new_quads"
@@ -363,6 +371,9 @@ run_good "good run: octahedron --self-map (vertex form)" --mesh "$OCT" --self-ma
 run_good "good run: octahedron --self-map (face form)" --mesh "$OCT" --self-map "$IN/face_form.map" --quiet
 run_good "good run: octahedron --alpha-c 0 without a map" --mesh "$OCT" --alpha-c 0 --quiet
 run_good "good run: octahedron --symmetry x --basis 3" --mesh "$OCT" --symmetry x --basis 3 --quiet
+run_good "good run: octahedron --symmetry x --unit-length" --mesh "$OCT" --symmetry x --unit-length --quiet
+run_good "good run: octahedron --unit-length, least squares" --mesh "$OCT" --symmetry x --unit-length --unit-length-solver least-squares --unit-length-iterations 50 --quiet
+run_good "good run: octahedron pair --basis 3 --unit-length" --mesh "$OCT" --mesh2 "$OCT" --map12 "$IN/mirror_x.map" --basis 3 --unit-length --quiet
 run_good "good run: octahedron and tetrahedron, map12 only" --mesh "$OCT" --mesh2 "$TET" --map12 "$IN/oct_to_tet.map" --quiet
 run_good "good run: octahedron pair, both maps, basis 3" --mesh "$OCT" --mesh2 "$OCT" --map12 "$IN/mirror_x.map" --map21 "$IN/identity.map" --basis 3 --quiet
 # the outputs of the second mesh

@@ -71,11 +71,11 @@ static void test_poincare_hopf()
       const CCF::Cross_field f = design(m, CCF::Pointwise_map(), 0., al, r);
       int sum = 0;
       for(int i : f.indices) sum += i;
-      CHECK(sum == 4 * euler_characteristic(m),
+      VERIFY(sum == 4 * euler_characteristic(m),
             name + " alpha_l=" + std::to_string(al) + ": index sum " + std::to_string(sum / 4.) +
                 " = Euler characteristic " + std::to_string(euler_characteristic(m)));
-      CHECK(f.power.norm() > 0. && r.solve.success, name + ": the field is not zero");
-      if(al == 0.) CHECK(r.solve.homogeneous_blocks == 1, name + ": alpha_l = 0 solved as an eigenproblem");
+      VERIFY(f.power.norm() > 0. && r.solve.success, name + ": the field is not zero");
+      if(al == 0.) VERIFY(r.solve.homogeneous_blocks == 1, name + ": alpha_l = 0 solved as an eigenproblem");
     }
   }
   // with consistency on too (genus 2 and a symmetric sphere)
@@ -85,7 +85,7 @@ static void test_poincare_hopf()
   const CCF::Cross_field f = design(m, phi, 0.9, 0.01, r);
   int sum = 0;
   for(int i : f.indices) sum += i;
-  CHECK(sum == 8, "sphere with consistency: index sum 2");
+  VERIFY(sum == 8, "sphere with consistency: index sum 2");
 }
 
 static void test_known_indices()
@@ -110,7 +110,7 @@ static void test_known_indices()
       u[f] = std::polar(1., phi) * std::pow(frame_x / std::abs(frame_x), 4);
     }
     const std::vector<int> idx = CCF::singularity_indices(s.mesh(), s.transports(), u);
-    CHECK(idx[0] == sign, "planar field: center index " + std::to_string(idx[0] / 4.) + " expected " + std::to_string(sign / 4.));
+    VERIFY(idx[0] == sign, "planar field: center index " + std::to_string(idx[0] / 4.) + " expected " + std::to_string(sign / 4.));
   }
 }
 
@@ -131,11 +131,11 @@ static void test_frame_invariance()
   const CCF::Cross_field f2 = CCF::design_symmetric_cross_field(s2, phi, o, r2);
   double moved = 0.;
   for(int f = 0; f < s1.number_of_faces(); ++f) moved += std::abs(s1.frames().first_axis(f).dot(s2.frames().second_axis(f)));
-  CHECK(moved > 0.3 * s1.number_of_faces(), "the random frames differ from the default ones");
+  VERIFY(moved > 0.3 * s1.number_of_faces(), "the random frames differ from the default ones");
   const double d = max_cross_difference(s1, world_crosses(s1, f1), world_crosses(s2, f2));
-  CHECK(d < 1e-5, "random face frames: largest change of a cross " + std::to_string(d) + " degrees");
-  CHECK(f1.indices == f2.indices, "random face frames: same singularities");
-  CHECK(std::abs(r1.consistency_energy - r2.consistency_energy) < 1e-8 * (1. + r1.consistency_energy),
+  VERIFY(d < 1e-5, "random face frames: largest change of a cross " + std::to_string(d) + " degrees");
+  VERIFY(f1.indices == f2.indices, "random face frames: same singularities");
+  VERIFY(std::abs(r1.consistency_energy - r2.consistency_energy) < 1e-8 * (1. + r1.consistency_energy),
         "random face frames: same consistency energy");
 }
 
@@ -167,9 +167,9 @@ static void test_rigid_motion_and_scaling()
   std::vector<Eigen::Vector3d> a = world_crosses(s1, f1), b = world_crosses(s2, f2);
   for(auto& x : a) x = R * x;
   const double d = max_cross_difference(s2, a, b);
-  CHECK(d < 1e-4, "rigid motion and scaling: largest change of a cross " + std::to_string(d) + " degrees");
-  CHECK(f1.indices == f2.indices, "rigid motion and scaling: same singularities");
-  CHECK(std::abs(r1.unit_smoothness_energy - r2.unit_smoothness_energy) < 1e-6 * r1.unit_smoothness_energy,
+  VERIFY(d < 1e-4, "rigid motion and scaling: largest change of a cross " + std::to_string(d) + " degrees");
+  VERIFY(f1.indices == f2.indices, "rigid motion and scaling: same singularities");
+  VERIFY(std::abs(r1.unit_smoothness_energy - r2.unit_smoothness_energy) < 1e-6 * r1.unit_smoothness_energy,
         "rigid motion and scaling: same smoothness energy");
 }
 
@@ -214,9 +214,9 @@ static void test_refinement()
     e.push_back(s.smoothness_energy(y));
     std::cout << "torus n=" << n << " E_s=" << e.back() << std::endl;
   }
-  CHECK(e[0] > 1., "torus: the field is not parallel, E_s > 0");
-  CHECK(std::abs(e[2] - e[1]) < 0.5 * std::abs(e[1] - e[0]) + 1e-3 * e[2], "torus: E_s converges under refinement");
-  CHECK(std::abs(e[2] - e[1]) < 0.03 * e[2], "torus: E_s stable (3%) from n=80 to n=160");
+  VERIFY(e[0] > 1., "torus: the field is not parallel, E_s > 0");
+  VERIFY(std::abs(e[2] - e[1]) < 0.5 * std::abs(e[1] - e[0]) + 1e-3 * e[2], "torus: E_s converges under refinement");
+  VERIFY(std::abs(e[2] - e[1]) < 0.03 * e[2], "torus: E_s stable (3%) from n=80 to n=160");
 }
 
 static void test_consistency_hessian()
@@ -240,12 +240,12 @@ static void test_consistency_hessian()
   Eigen::VectorXd y(H.rows());
   for(int i = 0; i < y.size(); ++i) y(i) = g(rng);
   const double e1 = term.energy(y), e2 = 0.5 * y.dot(H * y);
-  CHECK(std::abs(e1 - e2) < 1e-9 * std::abs(e1), "consistency Hessian matches the energy");
-  CHECK((CCF::Sparse_matrix(H.transpose()) - H).norm() < 1e-12 * H.norm(), "consistency Hessian is symmetric");
+  VERIFY(std::abs(e1 - e2) < 1e-9 * std::abs(e1), "consistency Hessian matches the energy");
+  VERIFY((CCF::Sparse_matrix(H.transpose()) - H).norm() < 1e-12 * H.norm(), "consistency Hessian is symmetric");
   // the matrix-free product of the solver is the same operator
   Eigen::VectorXd Hy = Eigen::VectorXd::Zero(y.size());
   term.apply(1., y, Hy);
-  CHECK((Hy - H * y).norm() < 1e-10 * (H * y).norm(), "matrix-free product matches the assembled Hessian");
+  VERIFY((Hy - H * y).norm() < 1e-10 * (H * y).norm(), "matrix-free product matches the assembled Hessian");
 }
 
 static void test_polyhedron_model()
@@ -278,10 +278,10 @@ static void test_polyhedron_model()
   // the two models start their faces at different corners, so their default frames differ:
   // the fields agree to the round-off of the solve, amplified near the singularities, as
   // in the rigid-motion test
-  CHECK(worst < 1e-4, "Polyhedron_3 and Surface_mesh give the same field (largest difference " + std::to_string(worst) + " degrees)");
+  VERIFY(worst < 1e-4, "Polyhedron_3 and Surface_mesh give the same field (largest difference " + std::to_string(worst) + " degrees)");
   double sum = 0.;
   for(auto v : vertices(p)) sum += get(index_p, v);
-  CHECK(std::abs(sum - 0.) < 1e-9, "Polyhedron_3: genus-1 index sum 0");
+  VERIFY(std::abs(sum - 0.) < 1e-9, "Polyhedron_3: genus-1 index sum 0");
 }
 
 static void test_symmetric_gain()
@@ -299,10 +299,10 @@ static void test_symmetric_gain()
   const CCF::Angle_error_summary e_off = CCF::symmetry_angle_error(s, f_off.crosses, plane);
   std::cout << "asymmetric cow (" << num_vertices(m) << " vertices): median " << e_on.median << " vs " << e_off.median
             << " degrees; above 10 degrees " << e_on.area_above_10 << " vs " << e_off.area_above_10 << std::endl;
-  CHECK(e_on.median < 0.5 * e_off.median, "consistency halves the median symmetry error at least");
-  CHECK(e_on.median < 1., "median symmetry error below 1 degree");
-  CHECK(e_on.area_above_10 < 0.05, "less than 5% of the area above 10 degrees");
-  CHECK(r_on.unit_smoothness_energy < 1.25 * r_off.unit_smoothness_energy, "consistency costs less than 25% of smoothness");
+  VERIFY(e_on.median < 0.5 * e_off.median, "consistency halves the median symmetry error at least");
+  VERIFY(e_on.median < 1., "median symmetry error below 1 degree");
+  VERIFY(e_on.area_above_10 < 0.05, "less than 5% of the area above 10 degrees");
+  VERIFY(r_on.unit_smoothness_energy < 1.25 * r_off.unit_smoothness_energy, "consistency costs less than 25% of smoothness");
 }
 
 int main(int argc, char** argv)

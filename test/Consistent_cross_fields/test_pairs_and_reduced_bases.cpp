@@ -149,7 +149,7 @@ static Pair_result run_pair(const Pair& p, int basis_size, const std::string& na
   CCF::Design_report r_on, r_off;
   const auto f_on = CCF::design_consistent_cross_fields(s1, s2, p.map12, p.map21, on, r_on);
   const auto f_off = CCF::design_consistent_cross_fields(s1, s2, p.map12, p.map21, off, r_off);
-  CHECK(index_sum(f_on[0]) == 4 * euler_characteristic(p.m1) && index_sum(f_on[1]) == 4 * euler_characteristic(p.m2),
+  VERIFY(index_sum(f_on[0]) == 4 * euler_characteristic(p.m1) && index_sum(f_on[1]) == 4 * euler_characteristic(p.m2),
         name + ": Poincare-Hopf on both meshes");
   Pair_result res;
   res.on = pushforward_error(p, s1, f_on[0], s2, f_on[1]);
@@ -168,12 +168,12 @@ static void test_conformal_pair()
   const Mesh m1 = load("cow.off");
   const Pair p = make_pair_of(m1, remeshed(m1, 1.));
   const Pair_result r = run_pair(p, 0, "cow pair");
-  CHECK(r.on.median < 0.5 * r.off.median, "consistency halves the median push-forward error at least");
-  CHECK(r.on.area_above_10 < 0.5 * r.off.area_above_10, "consistency halves the area above 10 degrees at least");
+  VERIFY(r.on.median < 0.5 * r.off.median, "consistency halves the median push-forward error at least");
+  VERIFY(r.on.area_above_10 < 0.5 * r.off.area_above_10, "consistency halves the area above 10 degrees at least");
   // in a reduced basis the gain rests on the eigenfunctions corresponding, which a map that
   // changes sizes 4x only partly keeps
   const Pair_result q = run_pair(p, 100, "cow pair");
-  CHECK(q.on.median < 0.8 * q.off.median, "reduced basis: consistency lowers the median push-forward error");
+  VERIFY(q.on.median < 0.8 * q.off.median, "reduced basis: consistency lowers the median push-forward error");
 }
 
 static void test_genus_one_pair()
@@ -181,17 +181,17 @@ static void test_genus_one_pair()
   const Mesh m1 = load("knot1.off");
   const Pair p = make_pair_of(m1, remeshed(m1, 1.));
   const Pair_result r = run_pair(p, 0, "knot pair (genus 1)");
-  CHECK(r.on.median < 0.7 * r.off.median, "genus 1: consistency lowers the median push-forward error by 30% at least");
-  CHECK(r.on.area_above_10 <= r.off.area_above_10, "genus 1: no more area above 10 degrees");
+  VERIFY(r.on.median < 0.7 * r.off.median, "genus 1: consistency lowers the median push-forward error by 30% at least");
+  VERIFY(r.on.area_above_10 <= r.off.area_above_10, "genus 1: no more area above 10 degrees");
 }
 
 static void test_vertex_counts_differ_by_three()
 {
   const Mesh m1 = load("cow.off");
   const Pair p = make_pair_of(m1, remeshed(m1, 3.));
-  CHECK(num_vertices(p.m2) > 2.5 * num_vertices(p.m1), "mesh 2 has about three times the vertices of mesh 1");
+  VERIFY(num_vertices(p.m2) > 2.5 * num_vertices(p.m1), "mesh 2 has about three times the vertices of mesh 1");
   const Pair_result r = run_pair(p, 0, "cow pair 1:3");
-  CHECK(r.on.median < 0.5 * r.off.median, "1:3: consistency halves the median push-forward error at least");
+  VERIFY(r.on.median < 0.5 * r.off.median, "1:3: consistency halves the median push-forward error at least");
 }
 
 /// The reduced basis approaches the full basis as it grows (the paper's Fig. 14): the
@@ -217,10 +217,10 @@ static void test_reduced_basis_convergence()
   const double off = error(0., 0), full = error(0.9, 0);
   std::vector<double> e;
   for(int k : {10, 50, 100, 200}) e.push_back(error(0.9, k));
-  CHECK(e[0] < off, "k = 10 already beats alpha_c = 0");
-  for(std::size_t i = 1; i < e.size(); ++i) CHECK(e[i] < e[i - 1] * 1.05, "the error does not grow with k");
-  CHECK(e.back() < 0.75 * e.front(), "k = 200 is well below k = 10");
-  CHECK(std::abs(e.back() - full) < 0.35 * (off - full), "k = 200 is close to the full basis");
+  VERIFY(e[0] < off, "k = 10 already beats alpha_c = 0");
+  for(std::size_t i = 1; i < e.size(); ++i) VERIFY(e[i] < e[i - 1] * 1.05, "the error does not grow with k");
+  VERIFY(e.back() < 0.75 * e.front(), "k = 200 is well below k = 10");
+  VERIFY(std::abs(e.back() - full) < 0.35 * (off - full), "k = 200 is close to the full basis");
 }
 
 /// vertices within r rings of v, and their ring distances
@@ -296,10 +296,10 @@ static void test_noisy_maps()
   const CCF::Angle_error_summary e2 = error(n2, 0.9, k, "2-ring noise");
   const CCF::Angle_error_summary e4 = error(n4, 0.9, k, "4-ring noise");
   const CCF::Angle_error_summary f4 = error(n4, 0.9, 0, "4-ring noise");
-  CHECK(e0.median < off.median, "the exact map gains in the reduced basis");
-  CHECK(e2.median < e0.median + 0.6 * (off.median - e0.median), "2-ring noise keeps 40% of the gain (reduced basis)");
-  CHECK(e2.median < off.median, "2-ring noise still beats alpha_c = 0 (reduced basis)");
-  CHECK(e4.median < 0.5 * f4.median, "with 4-ring noise the reduced basis halves the error of the full basis");
+  VERIFY(e0.median < off.median, "the exact map gains in the reduced basis");
+  VERIFY(e2.median < e0.median + 0.6 * (off.median - e0.median), "2-ring noise keeps 40% of the gain (reduced basis)");
+  VERIFY(e2.median < off.median, "2-ring noise still beats alpha_c = 0 (reduced basis)");
+  VERIFY(e4.median < 0.5 * f4.median, "with 4-ring noise the reduced basis halves the error of the full basis");
 }
 
 /// Functional maps: the reduction of the identity is the identity, the file round trip
@@ -315,22 +315,22 @@ static void test_functional_maps()
   for(int v = 0; v < n; ++v) id.images.push_back(CCF::Surface_point::at_vertex(v));
   const auto B = std::make_shared<const CCF::Laplace_beltrami_basis>(s.laplace_beltrami_basis(k).first(k));
   const CCF::Functional_map fm = CCF::reduced_functional_map(CCF::pull_back_matrix(id), B, B);
-  CHECK((fm.C - Eigen::MatrixXd::Identity(k, k)).cwiseAbs().maxCoeff() < 1e-8, "the identity reduces to the identity");
+  VERIFY((fm.C - Eigen::MatrixXd::Identity(k, k)).cwiseAbs().maxCoeff() < 1e-8, "the identity reduces to the identity");
   std::stringstream io;
   CCF::write_functional_map(io, fm);
   CCF::Functional_map back;
   std::string error;
-  CHECK(CCF::read_functional_map(io, s.vertex_mass(), s.vertex_mass(), back, error), "the file reads back: " + error);
-  CHECK((back.C - fm.C).norm() < 1e-12 && (back.source_basis->eigenfunctions() - B->eigenfunctions()).norm() < 1e-10,
+  VERIFY(CCF::read_functional_map(io, s.vertex_mass(), s.vertex_mass(), back, error), "the file reads back: " + error);
+  VERIFY((back.C - fm.C).norm() < 1e-12 && (back.source_basis->eigenfunctions() - B->eigenfunctions()).norm() < 1e-10,
         "the file keeps the map and the basis");
   std::stringstream broken(io.str().substr(0, io.str().size() / 2));
-  CHECK(!CCF::read_functional_map(broken, s.vertex_mass(), s.vertex_mass(), back, error) &&
+  VERIFY(!CCF::read_functional_map(broken, s.vertex_mass(), s.vertex_mass(), back, error) &&
             error.find("line") != std::string::npos,
         "a truncated file is refused with its line: " + error);
   const CCF::Pointwise_map nn = CCF::pointwise_map_from_functional_map(fm);
   int same = 0;
   for(int v = 0; v < n; ++v) same += (nn.images[v].vertices[0] == v);
-  CHECK(same > 0.95 * n, "the spectral nearest neighbour of the identity is the identity (" + std::to_string(same) +
+  VERIFY(same > 0.95 * n, "the spectral nearest neighbour of the identity is the identity (" + std::to_string(same) +
                              " of " + std::to_string(n) + ")");
   const CCF::Pointwise_map inv = CCF::inverse_pointwise_map(s.mesh(), s.mesh(), id);
   double worst = 0.;
@@ -339,11 +339,11 @@ static void test_functional_maps()
     for(int i = 0; i < 3; ++i) x += inv.images[v].weights[i] * s.mesh().points[inv.images[v].vertices[i]];
     worst = (std::max)(worst, (x - s.mesh().points[v]).norm());
   }
-  CHECK(worst < 1e-9, "the inverse of the identity is the identity");
+  VERIFY(worst < 1e-9, "the inverse of the identity is the identity");
   // the pseudo-inverse of an orthogonal map is its transpose
   CCF::Functional_map rot = fm;
   rot.C = Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(k, k)).householderQ();
-  CHECK((CCF::inverse_functional_map(rot).C - rot.C.transpose()).norm() < 1e-10, "inverse of an orthogonal map");
+  VERIFY((CCF::inverse_functional_map(rot).C - rot.C.transpose()).norm() < 1e-10, "inverse of an orthogonal map");
 }
 
 /// The reduced term on a pair: its matrix-free product is symmetric and gives its energy;
@@ -375,8 +375,8 @@ static void test_reduced_term()
   Eigen::VectorXd Hx = Eigen::VectorXd::Zero(x.size()), Hy = Eigen::VectorXd::Zero(x.size());
   term.apply(1., x, Hx);
   term.apply(1., y, Hy);
-  CHECK(std::abs(y.dot(Hx) - x.dot(Hy)) < 1e-9 * std::abs(y.dot(Hx)), "the reduced Hessian product is symmetric");
-  CHECK(std::abs(0.5 * x.dot(Hx) - term.energy(x)) < 1e-9 * term.energy(x), "the reduced product gives the energy");
+  VERIFY(std::abs(y.dot(Hx) - x.dot(Hy)) < 1e-9 * std::abs(y.dot(Hx)), "the reduced Hessian product is symmetric");
+  VERIFY(std::abs(0.5 * x.dot(Hx) - term.energy(x)) < 1e-9 * term.energy(x), "the reduced product gives the energy");
   // the isotropic diagonal is half the trace of the diagonal blocks: check one face
   Eigen::VectorXd d = Eigen::VectorXd::Zero(n1 + n2);
   term.add_isotropic_diagonal(1., d);
@@ -388,7 +388,7 @@ static void test_reduced_term()
       term.apply(1., e, He);
       trace += He(2 * f + c);
     }
-    CHECK(std::abs(0.5 * trace - d(f)) < 1e-9 * std::abs(trace), "isotropic diagonal of face " + std::to_string(f));
+    VERIFY(std::abs(0.5 * trace - d(f)) < 1e-9 * std::abs(trace), "isotropic diagonal of face " + std::to_string(f));
   }
   // with (almost) the whole basis the reduced energy is the full one, for the same test
   // functions: eight.off has 315 vertices, the basis keeps 314 of the 315 eigenfunctions
@@ -411,16 +411,16 @@ static void test_reduced_term()
     for(int i = 0; i < z.size(); ++i) z(i) = g(rng);
     const double ef = full.energy(z), er = reduced.energy(z);
     std::cout << "full energy " << ef << ", reduced energy with " << kk << " of " << n << " functions " << er << std::endl;
-    CHECK(std::abs(ef - er) < 0.02 * ef, "the reduced energy tends to the full energy as the basis grows");
+    VERIFY(std::abs(ef - er) < 0.02 * ef, "the reduced energy tends to the full energy as the basis grows");
   }
   CCF::Design_options o;
   o.alpha_alignment = 0.;
   o.basis_size = k;
   CCF::Design_report r;
   const auto f = CCF::design_consistent_cross_fields(s1, s2, p.map12, p.map21, o, r);
-  CHECK(r.solve.homogeneous_blocks == 1 && f[0].power.norm() > 0. && f[1].power.norm() > 0.,
+  VERIFY(r.solve.homogeneous_blocks == 1 && f[0].power.norm() > 0. && f[1].power.norm() > 0.,
         "alpha_l = 0: the smallest eigenvector on the pair, not the zero field");
-  CHECK(index_sum(f[0]) == 4 * euler_characteristic(p.m1) && index_sum(f[1]) == 4 * euler_characteristic(p.m2),
+  VERIFY(index_sum(f[0]) == 4 * euler_characteristic(p.m1) && index_sum(f[1]) == 4 * euler_characteristic(p.m2),
         "alpha_l = 0: Poincare-Hopf on both meshes (genus 2)");
 }
 

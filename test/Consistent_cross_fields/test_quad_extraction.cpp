@@ -36,11 +36,11 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 
 static int failures = 0;
-#define CHECK(cond)                                                                          \
+#define VERIFY(cond)                                                                          \
   do {                                                                                       \
     if(!(cond)) {                                                                            \
       ++failures;                                                                            \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK failed: " #cond << std::endl;     \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": VERIFY failed: " #cond << std::endl;     \
     }                                                                                        \
   } while(false)
 
@@ -129,15 +129,15 @@ static int euler_characteristic(const Mesh& q)
 static void check_output(const Result& res)
 {
   const Mesh& q = res.q;
-  CHECK(CGAL::is_valid_polygon_mesh(q));
-  CHECK(CGAL::is_quad_mesh(q));
+  VERIFY(CGAL::is_valid_polygon_mesh(q));
+  VERIFY(CGAL::is_quad_mesh(q));
   std::vector<Mesh::Halfedge_index> nm;
   CGAL::Polygon_mesh_processing::non_manifold_vertices(q, std::back_inserter(nm));
-  CHECK(nm.empty());
-  for(auto v : vertices(q)) CHECK(halfedge(v, q) != Mesh::null_halfedge());
-  CHECK(int(num_faces(q)) == res.r.quads);
-  CHECK(int(num_vertices(q)) == res.r.grid_points);
-  CHECK(res.source.size() == num_vertices(q));
+  VERIFY(nm.empty());
+  for(auto v : vertices(q)) VERIFY(halfedge(v, q) != Mesh::null_halfedge());
+  VERIFY(int(num_faces(q)) == res.r.quads);
+  VERIFY(int(num_vertices(q)) == res.r.grid_points);
+  VERIFY(res.source.size() == num_vertices(q));
 }
 
 // valence of every vertex
@@ -176,7 +176,7 @@ static Input make_plane(int k, int n, std::mt19937& rng, double jitter = 0.25)
   CCF::internal::finish_triangle_mesh_arrays(in.m);
   for(const auto& t : in.m.faces) in.p.uv.push_back({uvs[t[0]], uvs[t[1]], uvs[t[2]]});
   in.p.vertex_is_singular.assign(in.m.number_of_vertices(), 0);
-  for(int f = 0; f < in.p.number_of_faces(); ++f) CHECK(in.p.doubled_parameter_area(f) > 0);
+  for(int f = 0; f < in.p.number_of_faces(); ++f) VERIFY(in.p.doubled_parameter_area(f) > 0);
   return in;
 }
 
@@ -186,30 +186,30 @@ static int case_plane()
   const int k = 13, n = 10;
   Input in = make_plane(k, n, rng);
   randomize_charts(in, rng);
-  CHECK(set_rotations(in));
+  VERIFY(set_rotations(in));
   Result res = extract(in);
   check_output(res);
-  CHECK(res.r.valid());
-  CHECK(res.r.message().empty());
-  CHECK(res.r.quads == n * n);
-  CHECK(res.r.grid_points == (n + 1) * (n + 1));
-  CHECK(euler_characteristic(res.q) == 1);
-  CHECK(res.r.irregular_vertices == 4); // the corners, of valence 2
+  VERIFY(res.r.valid());
+  VERIFY(res.r.message().empty());
+  VERIFY(res.r.quads == n * n);
+  VERIFY(res.r.grid_points == (n + 1) * (n + 1));
+  VERIFY(euler_characteristic(res.q) == 1);
+  VERIFY(res.r.irregular_vertices == 4); // the corners, of valence 2
   // every vertex near a lattice point (i/n, j/n); boundary vertices on the boundary
   int corners = 0;
   for(auto v : vertices(res.q)) {
     const Eigen::Vector3d x = E(res.q.point(v));
-    CHECK(std::abs(x.x() * n - std::round(x.x() * n)) < 1e-6);
-    CHECK(std::abs(x.y() * n - std::round(x.y() * n)) < 1e-6);
-    CHECK(std::abs(x.z()) < 1e-12);
+    VERIFY(std::abs(x.x() * n - std::round(x.x() * n)) < 1e-6);
+    VERIFY(std::abs(x.y() * n - std::round(x.y() * n)) < 1e-6);
+    VERIFY(std::abs(x.z()) < 1e-12);
     const bool on_boundary = std::min({x.x(), x.y(), 1 - x.x(), 1 - x.y()}) < 1e-9;
-    CHECK(bool(CGAL::is_border(v, res.q)) == on_boundary);
+    VERIFY(bool(CGAL::is_border(v, res.q)) == on_boundary);
     if(valence(v, res.q) == 2) {
       ++corners;
-      CHECK(res.source[v] >= 0); // the corners of the square are input vertices
+      VERIFY(res.source[v] >= 0); // the corners of the square are input vertices
     }
   }
-  CHECK(corners == 4);
+  VERIFY(corners == 4);
   return 0;
 }
 
@@ -256,16 +256,16 @@ static int case_torus()
   in.p.uv = face_uv;
   in.p.vertex_is_singular.assign(in.m.number_of_vertices(), 0);
   randomize_charts(in, rng);
-  CHECK(set_rotations(in));
+  VERIFY(set_rotations(in));
   Result res = extract(in);
   check_output(res);
-  CHECK(res.r.valid());
-  CHECK(res.r.quads == N * M);
-  CHECK(res.r.grid_points == N * M);
-  CHECK(CGAL::is_closed(res.q));
-  CHECK(euler_characteristic(res.q) == 0);
-  CHECK(res.r.irregular_vertices == 0);
-  for(auto v : vertices(res.q)) CHECK(valence(v, res.q) == 4);
+  VERIFY(res.r.valid());
+  VERIFY(res.r.quads == N * M);
+  VERIFY(res.r.grid_points == N * M);
+  VERIFY(CGAL::is_closed(res.q));
+  VERIFY(euler_characteristic(res.q) == 0);
+  VERIFY(res.r.irregular_vertices == 0);
+  for(auto v : vertices(res.q)) VERIFY(valence(v, res.q) == 4);
   return 0;
 }
 
@@ -323,39 +323,39 @@ static int check_cube(int n, int k, unsigned seed)
       in.p.vertex_is_singular[e.second] = 1;
     }
   }
-  CHECK(corners.size() == 8);
+  VERIFY(corners.size() == 8);
   randomize_charts(in, rng);
-  CHECK(set_rotations(in));
+  VERIFY(set_rotations(in));
   Result res = extract(in);
   check_output(res);
-  CHECK(res.r.valid());
-  CHECK(res.r.quads == 6 * n * n);
-  CHECK(res.r.grid_points == 6 * n * n + 2);
-  CHECK(CGAL::is_closed(res.q));
-  CHECK(euler_characteristic(res.q) == 2);
-  CHECK(res.r.irregular_vertices == 8);
+  VERIFY(res.r.valid());
+  VERIFY(res.r.quads == 6 * n * n);
+  VERIFY(res.r.grid_points == 6 * n * n + 2);
+  VERIFY(CGAL::is_closed(res.q));
+  VERIFY(euler_characteristic(res.q) == 2);
+  VERIFY(res.r.irregular_vertices == 8);
   int valence3 = 0;
   double worst = 0;
   for(auto v : vertices(res.q)) {
     const int val = valence(v, res.q);
-    CHECK(val == 3 || val == 4);
+    VERIFY(val == 3 || val == 4);
     if(val == 3) {
       ++valence3;
-      CHECK(std::find(corners.begin(), corners.end(), res.source[v]) != corners.end());
+      VERIFY(std::find(corners.begin(), corners.end(), res.source[v]) != corners.end());
     }
     const Eigen::Vector3d x = E(res.q.point(v));
     double d = HUGE_VAL;
     for(int a = 0; a < 3; ++a) {
-      CHECK(x[a] > -1e-9 && x[a] < n + 1e-9);
+      VERIFY(x[a] > -1e-9 && x[a] < n + 1e-9);
       d = std::min({d, std::abs(x[a]), std::abs(x[a] - n)});
     }
     worst = std::max(worst, d);
     // on the integer grid of the cube surface
-    for(int a = 0; a < 3; ++a) CHECK(std::abs(x[a] - std::round(x[a])) < 1e-6);
+    for(int a = 0; a < 3; ++a) VERIFY(std::abs(x[a] - std::round(x[a])) < 1e-6);
   }
   std::cout << "  largest distance to the cube surface " << worst << std::endl;
-  CHECK(worst < 1e-9);
-  CHECK(valence3 == 8);
+  VERIFY(worst < 1e-9);
+  VERIFY(valence3 == 8);
   return 0;
 }
 
@@ -373,14 +373,14 @@ static void check_plane(int k, int n, double jitter, unsigned seed)
   std::mt19937 rng(seed);
   Input in = make_plane(k, n, rng, jitter);
   randomize_charts(in, rng);
-  CHECK(set_rotations(in));
+  VERIFY(set_rotations(in));
   Result res = extract(in);
   check_output(res);
-  CHECK(res.r.valid());
-  CHECK(res.r.quads == n * n);
-  CHECK(res.r.grid_points == (n + 1) * (n + 1));
-  CHECK(euler_characteristic(res.q) == 1);
-  CHECK(res.r.irregular_vertices == 4);
+  VERIFY(res.r.valid());
+  VERIFY(res.r.quads == n * n);
+  VERIFY(res.r.grid_points == (n + 1) * (n + 1));
+  VERIFY(euler_characteristic(res.q) == 1);
+  VERIFY(res.r.irregular_vertices == 4);
 }
 
 static int case_aligned()
@@ -438,21 +438,21 @@ static void check_cone(int q, int n, int k, unsigned seed)
   in.p.vertex_is_singular.assign(in.m.number_of_vertices(), 0);
   in.p.vertex_is_singular[center] = q != 4;
   randomize_charts(in, rng);
-  CHECK(set_rotations(in));
+  VERIFY(set_rotations(in));
   Result res = extract(in);
   check_output(res);
-  CHECK(res.r.valid());
-  CHECK(res.r.quads == q * n * n);
-  CHECK(euler_characteristic(res.q) == 1);
-  CHECK(res.r.irregular_vertices == (q != 4) + q); // the cone vertex and the q outer corners
+  VERIFY(res.r.valid());
+  VERIFY(res.r.quads == q * n * n);
+  VERIFY(euler_characteristic(res.q) == 1);
+  VERIFY(res.r.irregular_vertices == (q != 4) + q); // the cone vertex and the q outer corners
   int found = 0;
   for(auto v : vertices(res.q))
     if(res.source[v] == center) {
       ++found;
-      CHECK(valence(v, res.q) == q);
-      CHECK(!CGAL::is_border(v, res.q));
+      VERIFY(valence(v, res.q) == q);
+      VERIFY(!CGAL::is_border(v, res.q));
     }
-  CHECK(found == 1);
+  VERIFY(found == 1);
 }
 
 static int case_cone()
@@ -501,24 +501,24 @@ static int case_flip()
         for(int i = 0; i < 3; ++i)
           if(in.m.faces[g][i] == v) in.p.uv[g][i] = y;
       randomize_charts(in, rng);
-      CHECK(set_rotations(in));
+      VERIFY(set_rotations(in));
     } else {
       // a mirrored chart in one face: no transition to it is a rotation
       randomize_charts(in, rng);
       const int f = in.m.number_of_faces() / 2 + 3;
       for(UV& x : in.p.uv[f]) std::swap(x[0], x[1]);
-      CHECK(!set_rotations(in));
+      VERIFY(!set_rotations(in));
     }
     int flipped = 0;
     for(int f = 0; f < in.p.number_of_faces(); ++f) flipped += in.p.doubled_parameter_area(f) <= 0;
-    CHECK(flipped >= 1);
+    VERIFY(flipped >= 1);
     Result res = extract(in);
     check_output(res);
-    CHECK(!res.r.valid());
-    CHECK(!res.r.message().empty());
-    CHECK(res.r.flipped_triangles == flipped);
-    CHECK(res.r.quads < n * n);
-    CHECK(res.r.quads >= n * n - 12);
+    VERIFY(!res.r.valid());
+    VERIFY(!res.r.message().empty());
+    VERIFY(res.r.flipped_triangles == flipped);
+    VERIFY(res.r.quads < n * n);
+    VERIFY(res.r.quads >= n * n - 12);
   }
   {
     // the boundary off the iso-lines: traces leave the surface
@@ -530,12 +530,12 @@ static int case_flip()
         x[1] += 0.25;
       }
     randomize_charts(in, rng);
-    CHECK(set_rotations(in));
+    VERIFY(set_rotations(in));
     Result res = extract(in);
     check_output(res);
-    CHECK(!res.r.valid());
-    CHECK(res.r.failed_traces > 0);
-    CHECK(res.r.quads >= (n - 1) * (n - 1));
+    VERIFY(!res.r.valid());
+    VERIFY(res.r.failed_traces > 0);
+    VERIFY(res.r.quads >= (n - 1) * (n - 1));
   }
   for(int variant = 0; variant < 3; ++variant) {
     // garbage: large random displacements of the vertex parameters (folds everywhere), and
@@ -552,7 +552,7 @@ static int case_flip()
     }
     Result res = extract(in);
     check_output(res);
-    CHECK(!res.r.valid());
+    VERIFY(!res.r.valid());
   }
   return 0;
 }
@@ -595,14 +595,14 @@ static int case_large()
   const int k = 224, n = 158; // 100352 triangles, 24964 quads
   Input in = make_plane(k, n, rng);
   randomize_charts(in, rng);
-  CHECK(set_rotations(in));
+  VERIFY(set_rotations(in));
   std::cout << "  " << in.m.number_of_faces() << " input triangles" << std::endl;
   Result res = extract(in);
   check_output(res);
-  CHECK(res.r.valid());
-  CHECK(res.r.quads == n * n);
-  CHECK(euler_characteristic(res.q) == 1);
-  CHECK(res.seconds < 1.);
+  VERIFY(res.r.valid());
+  VERIFY(res.r.quads == n * n);
+  VERIFY(euler_characteristic(res.q) == 1);
+  VERIFY(res.seconds < 1.);
   return 0;
 }
 

@@ -97,18 +97,18 @@ static void check_quad_mesh(const Mesh& m, const Quad_result& q, const std::stri
                                                     r.seconds("rounding") + r.seconds("stiffening") +
                                                     r.seconds("exact values") + r.seconds("extraction"))
             << " s" << (r.valid() ? "" : "; " + r.message()) << std::endl;
-  CHECK(r.valid(), name + ": the quad mesh is valid (" + r.message() + ")");
-  CHECK(num_faces(q.quads) > 0 && CGAL::is_quad_mesh(q.quads), name + ": all faces are quads");
-  CHECK(CGAL::is_valid_polygon_mesh(q.quads), name + ": a valid polygon mesh");
+  VERIFY(r.valid(), name + ": the quad mesh is valid (" + r.message() + ")");
+  VERIFY(num_faces(q.quads) > 0 && CGAL::is_quad_mesh(q.quads), name + ": all faces are quads");
+  VERIFY(CGAL::is_valid_polygon_mesh(q.quads), name + ": a valid polygon mesh");
   std::vector<Mesh::Halfedge_index> nm;
   PMP::non_manifold_vertices(q.quads, std::back_inserter(nm));
-  CHECK(nm.empty(), name + ": manifold");
-  CHECK(CGAL::is_closed(q.quads) == CGAL::is_closed(m), name + ": closed exactly where the input is");
-  CHECK(euler_characteristic(q.quads) == euler_characteristic(m),
+  VERIFY(nm.empty(), name + ": manifold");
+  VERIFY(CGAL::is_closed(q.quads) == CGAL::is_closed(m), name + ": closed exactly where the input is");
+  VERIFY(euler_characteristic(q.quads) == euler_characteristic(m),
         name + ": Euler characteristic " + std::to_string(euler_characteristic(m)));
   // the expected number of quads: area / h^2
   const double expected = PMP::area(m) / (r.edge_length * r.edge_length);
-  CHECK(num_faces(q.quads) > 0.6 * expected && num_faces(q.quads) < 1.6 * expected,
+  VERIFY(num_faces(q.quads) > 0.6 * expected && num_faces(q.quads) < 1.6 * expected,
         name + ": about area / h^2 = " + std::to_string(int(expected)) + " quads");
   // on the surface: vertices on it, edge midpoints and quad centres within a small fraction of h
   Tree tree(faces(m).first, faces(m).second, m);
@@ -120,8 +120,8 @@ static void check_quad_mesh(const Mesh& m, const Quad_result& q, const std::stri
     const K::Point_3 c = CGAL::midpoint(q.quads.point(source(e, q.quads)), q.quads.point(target(e, q.quads)));
     mid_distance = std::max(mid_distance, std::sqrt(tree.squared_distance(c)));
   }
-  CHECK(vertex_distance < 1e-9 * diagonal(m), name + ": the quad vertices lie on the input surface");
-  CHECK(mid_distance < 0.5 * r.edge_length, name + ": edge midpoints within h/2 of the input (" +
+  VERIFY(vertex_distance < 1e-9 * diagonal(m), name + ": the quad vertices lie on the input surface");
+  VERIFY(mid_distance < 0.5 * r.edge_length, name + ": edge midpoints within h/2 of the input (" +
                                                  std::to_string(mid_distance / r.edge_length) + " h)");
   // irregular vertices: exactly the singular input vertices, with valence 4 - index
   int wrong_valence = 0, irregular = 0, singular = 0;
@@ -135,8 +135,8 @@ static void check_quad_mesh(const Mesh& m, const Quad_result& q, const std::stri
   }
   for(int x : q.field.indices) singular += (x != 0);
   if(CGAL::is_closed(m)) {
-    CHECK(irregular == singular, name + ": as many irregular vertices as singularities");
-    CHECK(wrong_valence == 0, name + ": the valence of every irregular vertex is 4 - its index");
+    VERIFY(irregular == singular, name + ": as many irregular vertices as singularities");
+    VERIFY(wrong_valence == 0, name + ": the valence of every irregular vertex is 4 - its index");
   }
 }
 
@@ -169,7 +169,7 @@ static void test_quads_boundary()
       for(const auto& s : border) d = std::min(d, CGAL::squared_distance(q.quads.point(v), s));
       worst = std::max(worst, std::sqrt(d));
     }
-    CHECK(boundary_vertices > 0 && worst < 1e-9 * diagonal(m),
+    VERIFY(boundary_vertices > 0 && worst < 1e-9 * diagonal(m),
           std::string(name) + ": the boundary vertices of the quads lie on the input's boundary");
   }
 }
@@ -202,8 +202,8 @@ static void test_quads_symmetric()
     std::cout << name << ": mirror image of the quad vertices to the nearest quad vertex, median "
               << median(d_on) << " h, 90% " << percentile(d_on, 0.9) << " h; without consistency median "
               << median(d_off) << " h, 90% " << percentile(d_off, 0.9) << " h" << std::endl;
-    CHECK(median(d_on) < 0.25, std::string(name) + ": the quad mesh is close to its mirror image (median < h/4)");
-    CHECK(median(d_on) < 0.5 * median(d_off), std::string(name) + ": twice as symmetric as without consistency");
+    VERIFY(median(d_on) < 0.25, std::string(name) + ": the quad mesh is close to its mirror image (median < h/4)");
+    VERIFY(median(d_on) < 0.5 * median(d_off), std::string(name) + ": twice as symmetric as without consistency");
   }
 }
 
@@ -285,11 +285,11 @@ static void test_quads_pair()
 {
   // the ellipsoid: singularities in shallow basins, placed by the consistency
   const Pair_matching e_on = pair_matching("ellipsoid.off", 0.9, true), e_off = pair_matching("ellipsoid.off", 0., false);
-  CHECK(e_on.valid && e_on.worst < 2., "ellipsoid pair: every singularity within 2 h of its counterpart");
-  CHECK(e_on.mean < e_off.mean, "ellipsoid pair: singularities closer to their counterparts than without consistency");
+  VERIFY(e_on.valid && e_on.worst < 2., "ellipsoid pair: every singularity within 2 h of its counterpart");
+  VERIFY(e_on.mean < e_off.mean, "ellipsoid pair: singularities closer to their counterparts than without consistency");
   // the fandisk: 30 singularities placed by sharp features and corners
   const Pair_matching f_on = pair_matching("fandisk.off", 0.9, false), f_off = pair_matching("fandisk.off", 0., false);
-  CHECK(f_on.matched >= 0.9 && f_on.matched >= f_off.matched,
+  VERIFY(f_on.matched >= 0.9 && f_on.matched >= f_off.matched,
         "fandisk pair: 90% of the singularities have their counterpart, at least as many as without consistency");
 }
 
@@ -307,12 +307,12 @@ static void test_quads_invariance()
   }
   const Quad_result b = quads_of(moved, 0., scale * a.report.edge_length);
   check_quad_mesh(moved, b, "knot1 moved and scaled");
-  CHECK(std::abs(a.report.edge_length * scale - b.report.edge_length) < 1e-9 * b.report.edge_length,
+  VERIFY(std::abs(a.report.edge_length * scale - b.report.edge_length) < 1e-9 * b.report.edge_length,
         "the default edge length scales with the mesh");
   const double ratio = double(num_faces(b.quads)) / double(num_faces(a.quads));
   std::cout << "quads: " << num_faces(a.quads) << " and " << num_faces(b.quads) << " after the motion" << std::endl;
-  CHECK(std::abs(ratio - 1.) < 0.01, "the number of quads does not change under rigid motion and scaling");
-  CHECK(a.report.extraction.irregular_vertices == b.report.extraction.irregular_vertices,
+  VERIFY(std::abs(ratio - 1.) < 0.01, "the number of quads does not change under rigid motion and scaling");
+  VERIFY(a.report.extraction.irregular_vertices == b.report.extraction.irregular_vertices,
         "the irregular vertices do not change under rigid motion and scaling");
 }
 
@@ -335,7 +335,7 @@ static void test_quads_bad_input()
     } catch(const std::invalid_argument&) {
       thrown = true;
     }
-    CHECK(thrown, "edge length " + std::to_string(h) + " is refused");
+    VERIFY(thrown, "edge length " + std::to_string(h) + " is refused");
   }
   CCF::Cross_field wrong = f;
   wrong.crosses.pop_back();
@@ -345,14 +345,14 @@ static void test_quads_bad_input()
   } catch(const std::invalid_argument&) {
     thrown = true;
   }
-  CHECK(thrown, "a field of the wrong size is refused");
+  VERIFY(thrown, "a field of the wrong size is refused");
   // a coarse grid on a small sphere: singularities closer than h must be reported, not crash
   CCF::Quad_mesh_options coarse;
   coarse.edge_length = 0.5 * diagonal(m);
   const CCF::Quad_mesh_report rc = CCF::quad_mesh(shape, f, q, coarse);
   std::vector<Mesh::Halfedge_index> nm;
   PMP::non_manifold_vertices(q, std::back_inserter(nm));
-  CHECK(CGAL::is_valid_polygon_mesh(q) && nm.empty(), "a far too coarse grid still gives a valid manifold mesh");
+  VERIFY(CGAL::is_valid_polygon_mesh(q) && nm.empty(), "a far too coarse grid still gives a valid manifold mesh");
   std::cout << "coarse grid: " << num_faces(q) << " quads, " << (rc.valid() ? "valid" : rc.message()) << std::endl;
 }
 

@@ -1,4 +1,4 @@
-// What the test programs share: the CHECK macro, the data directory, reading a mesh, and
+// What the test programs share: the VERIFY macro (not CHECK: glog, which Ceres includes, defines that), the data directory, reading a mesh, and
 // the command line `<program> <case> <data directory>`.
 #ifndef CONSISTENT_CROSS_FIELDS_TEST_SUPPORT_H
 #define CONSISTENT_CROSS_FIELDS_TEST_SUPPORT_H
@@ -23,7 +23,7 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 
 static int failures = 0;
-#define CHECK(cond, what)                                                                \
+#define VERIFY(cond, what)                                                                \
   do {                                                                                   \
     if(!(cond)) {                                                                        \
       ++failures;                                                                        \

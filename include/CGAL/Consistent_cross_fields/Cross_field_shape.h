@@ -26,18 +26,73 @@ namespace Consistent_cross_fields {
 class Cross_field_shape
 {
 public:
+  /// Computes everything the design needs of `tm`.
+  ///
   /// \tparam TriangleMesh a model of `FaceListGraph`, triangles only
+  /// \tparam NamedParameters a sequence of named parameters, \cgal's
+  ///         (`CGAL::parameters`) and the package's (`CGAL::Consistent_cross_fields::parameters`)
+  /// \param tm the triangle mesh; it is read once and not referenced afterwards
+  /// \param np an optional sequence of named parameters among the ones listed below
+  ///
   /// \cgalNamedParamsBegin
-  ///   \cgalParamNBegin{vertex_point_map} \cgalParamNEnd
-  ///   \cgalParamNBegin{vertex_index_map} \cgalParamNEnd
-  ///   \cgalParamNBegin{face_index_map} \cgalParamNEnd
-  ///   \cgalParamNBegin{face_reference_direction_map} first frame axes (default: first edges) \cgalParamNEnd
-  ///   \cgalParamNBegin{face_alignment_direction_map} alignment directions (default: principal curvature) \cgalParamNEnd
-  ///   \cgalParamNBegin{face_alignment_weight_map} alignment weights (default: \f$|k_1-k_2|^2\f$) \cgalParamNEnd
-  ///   \cgalParamNBegin{curvature_weight_threshold} default 0.1 \cgalParamNEnd
-  ///   \cgalParamNBegin{boundary_alignment_strength} default 1e4 (faces on the boundary follow it) \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+  ///                    as key type and a \cgal 3D point as value type}
+  ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_index_map}
+  ///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index in
+  ///                           `[0, num_vertices(tm))`: the vertex order of every output}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+  ///                    as key type and `std::size_t` as value type}
+  ///     \cgalParamDefault{an automatically indexed internal map}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{face_index_map}
+  ///     \cgalParamDescription{a property map associating to each face of `tm` a unique index in
+  ///                           `[0, num_faces(tm))`: the face order of every output}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%face_descriptor`
+  ///                    as key type and `std::size_t` as value type}
+  ///     \cgalParamDefault{an automatically indexed internal map}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{face_reference_direction_map}
+  ///     \cgalParamDescription{per face, a direction whose projection on the face plane is the
+  ///                           first axis of the face frame; the cross field does not depend on it}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%face_descriptor`
+  ///                    as key type and a \cgal 3D vector as value type}
+  ///     \cgalParamDefault{the first edge of every face}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{face_alignment_direction_map}
+  ///     \cgalParamDescription{per face, the direction the field is aligned to (projected on the face
+  ///                           plane); it replaces the boundary alignment too}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%face_descriptor`
+  ///                    as key type and a \cgal 3D vector as value type}
+  ///     \cgalParamDefault{the direction of the larger principal curvature}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{face_alignment_weight_map}
+  ///     \cgalParamDescription{per face, the weight \f$ s_f \f$ of the alignment, used as given (no
+  ///                           threshold; it replaces the boundary weights too); 0 leaves the face to
+  ///                           smoothness and consistency}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%face_descriptor`
+  ///                    as key type and a number type as value type}
+  ///     \cgalParamDefault{\f$ |k_1 - k_2|^2 \f$ on the unit-area mesh, set to 0 below `curvature_weight_threshold`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{curvature_weight_threshold}
+  ///     \cgalParamDescription{curvature weights \f$ |k_1 - k_2|^2 \f$ below it are set to 0, so that
+  ///                           nearly umbilic regions do not pull the field}
+  ///     \cgalParamType{`double`}
+  ///     \cgalParamDefault{0.1 (the paper's value)}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{boundary_alignment_strength}
+  ///     \cgalParamDescription{faces with a boundary edge are aligned to it (the longest one) with
+  ///                           the weight \f$ s / A_f \f$, so that the boundary is an iso-line of the
+  ///                           field and of the quad mesh; 0 turns it off}
+  ///     \cgalParamType{`double`}
+  ///     \cgalParamDefault{\f$ 10^4 \f$}
+  ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
-  /// Throws `std::invalid_argument` on a mesh the package cannot use (not triangles,
+  ///
+  /// \throws std::invalid_argument on a mesh the package cannot use (not triangles,
   /// non-manifold edges, zero area).
   template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Cross_field_shape(const TriangleMesh& tm,
@@ -100,19 +155,31 @@ public:
     m_alignment = alignment_term(m_frames, dirs, weights);
   }
 
+  /// The mesh as arrays of points (scaled to unit area), faces and neighbors, in the order
+  /// of the input's vertex and face index maps: every vertex and face index of the package
+  /// refers to this order. Pass it to `inverse_pointwise_map()`, `extract_quad_mesh()` and
+  /// the discretization functions.
   const internal::Triangle_mesh_arrays& mesh() const { return m_mesh; }
+  /// the face frames in which power vectors and crosses are expressed
   const Face_frames& frames() const { return m_frames; }
+  /// the connection across every interior edge (`power_connection()`)
   const std::vector<Edge_transport>& transports() const { return m_transports; }
   /// \f$ A_s \f$, the smoothness Hessian in complex form (see `smoothness_matrix()`)
   const Complex_sparse_matrix& smoothness_matrix() const { return m_smoothness; }
   /// \f$ E_s(y) \f$
   double smoothness_energy(const Eigen::VectorXd& y) const { return hermitian_energy(m_smoothness, y); }
+  /// the alignment term, with the weights of the named parameters (curvature threshold,
+  /// boundary alignment, user maps)
   const Alignment_term& alignment() const { return m_alignment; }
+  /// the principal curvatures and directions of every face, on the unit-area mesh
   const std::vector<Face_curvature>& curvatures() const { return m_curvatures; }
   /// \f$ I_V^F \f$
   const Sparse_matrix& interpolation() const { return m_interpolation; }
+  /// the lumped vertex mass (`lumped_vertex_mass()`)
   const Eigen::VectorXd& vertex_mass() const { return m_mass; }
+  /// the number of faces \f$ |F| \f$ (a power field has \f$ 2|F| \f$ unknowns)
   int number_of_faces() const { return m_mesh.number_of_faces(); }
+  /// the number of vertices \f$ |V| \f$
   int number_of_vertices() const { return m_mesh.number_of_vertices(); }
 
   /// face areas twice (one per unknown), the mass \f$ G_F \f$ of power fields

@@ -35,7 +35,7 @@ class Face_frames
 public:
   Face_frames() = default;
 
-  /// Frames from the first edge of every face.
+  /// Frames from the first edge of every face of `m` (`Cross_field_shape::mesh()`).
   explicit Face_frames(const internal::Triangle_mesh_arrays& m)
   {
     std::vector<Eigen::Vector3d> none;
@@ -44,18 +44,25 @@ public:
 
   /// Frames from per-face reference directions (projected on the face plane; a direction
   /// parallel to the normal falls back to the first edge).
+  /// \param m the mesh (`Cross_field_shape::mesh()`)
+  /// \param reference_directions one world direction per face
   Face_frames(const internal::Triangle_mesh_arrays& m,
               const std::vector<Eigen::Vector3d>& reference_directions)
   {
     build(m, reference_directions);
   }
 
+  /// the number of faces
   int number_of_faces() const { return static_cast<int>(m_area.size()); }
   /// area of the face, on the mesh scaled to unit total area
   double area(int f) const { return m_area[f]; }
+  /// the unit normal \f$ n_f \f$ of face `f`
   const Eigen::Vector3d& normal(int f) const { return m_normal[f]; }
+  /// the first axis \f$ b_f \f$ of the frame of `f` (unit, tangent): the real axis of its complex numbers
   const Eigen::Vector3d& first_axis(int f) const { return m_b[f]; }
+  /// the second axis \f$ n_f \times b_f \f$ of the frame of `f`: the imaginary axis
   const Eigen::Vector3d& second_axis(int f) const { return m_t[f]; }
+  /// the areas of all faces, in face order (unit total area)
   const std::vector<double>& areas() const { return m_area; }
 
   /// tangent part of `v` in the frame of `f`

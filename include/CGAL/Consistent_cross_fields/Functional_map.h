@@ -39,16 +39,29 @@ namespace Consistent_cross_fields {
 /// \f$ M_2 \f$) comes from \f$ \phi_{21} : M_2 \to M_1 \f$.
 struct Functional_map
 {
+  /// the \f$ k_t \times k_s \f$ matrix: column j holds the target coefficients of the image
+  /// of the j-th source eigenfunction
   Eigen::MatrixXd C;
-  std::shared_ptr<const Laplace_beltrami_basis> source_basis, target_basis;
+  /// the basis of the source: its first \f$ k_s \f$ eigenfunctions are those of C (it may hold more)
+  std::shared_ptr<const Laplace_beltrami_basis> source_basis;
+  /// the basis of the target: its first \f$ k_t \f$ eigenfunctions are those of C (it may hold more)
+  std::shared_ptr<const Laplace_beltrami_basis> target_basis;
 
+  /// \f$ k_s \f$, the number of source basis functions used (the columns of C)
   int source_size() const { return static_cast<int>(C.cols()); }
+  /// \f$ k_t \f$, the number of target basis functions used (the rows of C)
   int target_size() const { return static_cast<int>(C.rows()); }
 };
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The reduced functional map of a pull-back matrix \f$ C_{full} \f$ (\f$ |V_t| \times |V_s| \f$,
 /// see `pull_back_matrix()`): \f$ C = B_t^+ C_{full} B_s \f$ with \f$ B^+ = B^T M \f$.
+///
+/// \param full the pull-back matrix, taking functions on the source to functions on the target
+/// \param source_basis the basis of the source (\f$ k_s \f$ = its size)
+/// \param target_basis the basis of the target (\f$ k_t \f$ = its size)
+/// \return the \f$ k_t \times k_s \f$ functional map, which shares the two bases
+/// \throws std::invalid_argument if the sizes of `full` and of the bases do not agree
 inline Functional_map reduced_functional_map(const Sparse_matrix& full,
                                              std::shared_ptr<const Laplace_beltrami_basis> source_basis,
                                              std::shared_ptr<const Laplace_beltrami_basis> target_basis)
@@ -67,6 +80,10 @@ inline Functional_map reduced_functional_map(const Sparse_matrix& full,
 /// The functional map of the other direction when only one is known: the pseudo-inverse
 /// \f$ C^+ \f$ (for an area-preserving map between orthonormal bases C is orthogonal and this
 /// is \f$ C^T \f$, the inverse map; otherwise it is the least-squares inverse).
+///
+/// \param fm the known direction
+/// \return the map from the target of `fm` to its source (\f$ k_s \times k_t \f$), with the
+/// bases of `fm` swapped
 inline Functional_map inverse_functional_map(const Functional_map& fm)
 {
   Functional_map inv;
@@ -82,6 +99,10 @@ inline Functional_map inverse_functional_map(const Functional_map& fm)
 /// \f$ \arg\min_p \| B_t(q,:)\, C - B_s(p,:) \| \f$ (the pull-back of a function
 /// \f$ B_s a \f$ is \f$ B_t C a \f$, so \f$ B_t(q,:) C = B_s(\phi(q),:) \f$ for an exact map).
 /// The result maps the target's vertices into the source (vertex to vertex).
+///
+/// \param fm a functional map with its bases
+/// \return the pointwise map from the target of `fm` to its source (CGAL's
+/// `Orthogonal_k_neighbor_search` in dimension \f$ k_s \f$)
 inline Pointwise_map pointwise_map_from_functional_map(const Functional_map& fm)
 {
   typedef CGAL::Epick_d<CGAL::Dynamic_dimension_tag> Kd;
@@ -195,6 +216,9 @@ inline bool read_basis(std::istream& in, int nv, int k, const Eigen::VectorXd& m
 /// `read_functional_map()` checks that a basis belongs to a mesh. C maps source
 /// coefficients to target coefficients (the pull-back through a map from the target to
 /// the source: a file for `--map12` holds \f$ C_{21} \f$, source \f$ M_2 \f$, target \f$ M_1 \f$).
+///
+/// \param out the stream to write to (17 significant digits)
+/// \param fm the functional map; its bases are written up to its sizes \f$ k_s, k_t \f$
 inline void write_functional_map(std::ostream& out, const Functional_map& fm)
 {
   const Laplace_beltrami_basis& bs = *fm.source_basis;
@@ -215,6 +239,13 @@ inline void write_functional_map(std::ostream& out, const Functional_map& fm)
 /// given lumped masses. Returns false with `error` naming the line on a malformed file, on
 /// vertex counts that do not match the meshes, or on a basis that is not orthonormal for
 /// its mesh.
+///
+/// \param in the stream to read
+/// \param source_mass the lumped vertex mass of the source mesh (`Cross_field_shape::vertex_mass()`)
+/// \param target_mass the lumped vertex mass of the target mesh
+/// \param fm receives the map and its two bases
+/// \param error receives the reason of a failure, with the line number
+/// \return true on success
 inline bool read_functional_map(std::istream& in, const Eigen::VectorXd& source_mass, const Eigen::VectorXd& target_mass,
                                 Functional_map& fm, std::string& error)
 {

@@ -22,6 +22,9 @@ namespace Consistent_cross_fields {
 /// The cotan Laplacian \f$ L \f$ (positive semi-definite: \f$ f^T L f = \int |\nabla f|^2 \f$
 /// for piecewise linear f). Cotangents are clamped to [-1e3, 1e3] so that degenerate
 /// triangles cannot produce infinite weights.
+///
+/// \param m the mesh (`Cross_field_shape::mesh()`, unit total area)
+/// \return the \f$ |V| \times |V| \f$ symmetric matrix
 inline Sparse_matrix cotan_laplacian(const internal::Triangle_mesh_arrays& m)
 {
   std::vector<Eigen::Triplet<double> > t;
@@ -47,6 +50,9 @@ inline Sparse_matrix cotan_laplacian(const internal::Triangle_mesh_arrays& m)
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The lumped (barycentric) vertex mass: a third of the area of every incident face, on
 /// the mesh scaled to unit area. The package uses the lumped mass everywhere.
+///
+/// \param m the mesh (`Cross_field_shape::mesh()`)
+/// \return one mass per vertex, summing to 1
 inline Eigen::VectorXd lumped_vertex_mass(const internal::Triangle_mesh_arrays& m)
 {
   Eigen::VectorXd M = Eigen::VectorXd::Zero(m.number_of_vertices());
@@ -67,6 +73,11 @@ public:
 
   /// Computes the basis. Throws `std::runtime_error` if the eigensolver fails and
   /// `std::invalid_argument` if k is not in [1, |V|-1].
+  ///
+  /// \tparam EigenSolverTraits a model of `SparseGeneralizedEigenSolverTraits`
+  /// \param m the mesh (`Cross_field_shape::mesh()`)
+  /// \param k the number of eigenpairs, the constant functions included (one per connected component)
+  /// \param solver the eigensolver
   template <class EigenSolverTraits = Spectra_eigen_solver_traits<> >
   Laplace_beltrami_basis(const internal::Triangle_mesh_arrays& m, int k,
                          EigenSolverTraits solver = EigenSolverTraits())
@@ -90,6 +101,10 @@ public:
   /// A basis given by its eigenvalues, eigenfunctions (|V| x k) and the mass they are
   /// orthonormal for (e.g. read from a file). Throws `std::invalid_argument` if the sizes
   /// do not agree.
+  ///
+  /// \param values the k eigenvalues, ascending
+  /// \param vectors the eigenfunctions, one per column
+  /// \param mass the vertex mass they are orthonormal for (`lumped_vertex_mass()`)
   Laplace_beltrami_basis(Eigen::VectorXd values, Eigen::MatrixXd vectors, Eigen::VectorXd mass)
       : m_values(std::move(values)), m_vectors(std::move(vectors)), m_mass(std::move(mass))
   {
@@ -104,6 +119,7 @@ public:
     return Laplace_beltrami_basis(m_values.head(k), m_vectors.leftCols(k), m_mass);
   }
 
+  /// the number k of eigenpairs
   int size() const { return static_cast<int>(m_values.size()); }
   /// eigenvalues, ascending
   const Eigen::VectorXd& eigenvalues() const { return m_values; }

@@ -20,9 +20,13 @@ namespace Consistent_cross_fields {
 /// a vertex (weights 1, 0, 0) or a point in a face (its barycentric coordinates).
 struct Surface_point
 {
+  /// indices of the target vertices (0-based, in the order of the target mesh); for a point
+  /// in a face, the face's three vertices in any order
   std::array<int, 3> vertices = {{0, 0, 0}};
+  /// the weight of each of `vertices`: non-negative, summing to 1
   std::array<double, 3> weights = {{1., 0., 0.}};
 
+  /// the point at target vertex `v`
   static Surface_point at_vertex(int v) { return Surface_point{{{v, v, v}}, {{1., 0., 0.}}}; }
 };
 
@@ -31,7 +35,9 @@ struct Surface_point
 /// `images[v]` is \f$ \phi(v) \f$. A self-map (symmetry) has the same mesh on both sides.
 struct Pointwise_map
 {
+  /// one image per source vertex, in the order of the source mesh
   std::vector<Surface_point> images;
+  /// the number of vertices of the target mesh (the range of the indices of `images`)
   int number_of_target_vertices = 0;
 };
 
@@ -65,6 +71,9 @@ inline std::array<double, 3> clamped_barycentric(const std::array<Eigen::Vector3
 /// \f$ f \mapsto f \circ \phi \f$, a sparse \f$ |V_{source}| \times |V_{target}| \f$ matrix
 /// with the barycentric weights of the images (SPEC 3). For \f$ \phi_{21} : M_2 \to M_1 \f$
 /// it is \f$ C_{12} \f$, which takes functions on \f$ M_1 \f$ to functions on \f$ M_2 \f$.
+///
+/// \param phi the pointwise map
+/// \return the \f$ |V_{source}| \times |V_{target}| \f$ pull-back matrix (rows sum to 1)
 inline Sparse_matrix pull_back_matrix(const Pointwise_map& phi)
 {
   std::vector<Eigen::Triplet<double> > t;

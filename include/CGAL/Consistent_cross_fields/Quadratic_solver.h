@@ -21,8 +21,8 @@ namespace Consistent_cross_fields {
 /// What the solve of the quadratic problem did.
 struct Solve_report
 {
-  bool success = false;
-  std::string message;
+  bool success = false;            ///< true if every block was solved to the tolerance
+  std::string message;             ///< what went wrong, if something did
   int blocks = 0;                  ///< independent blocks of the system (connected components)
   int homogeneous_blocks = 0;      ///< blocks solved as the smallest generalized eigenvector
   int iterations = 0;              ///< preconditioned conjugate gradient iterations (all solves)
@@ -39,7 +39,8 @@ struct Solve_report
 /// into A). `extra_product` computes out += L y; it may be empty.
 struct Quadratic_problem
 {
-  Complex_sparse_matrix hermitian_part;
+  Complex_sparse_matrix hermitian_part; ///< A, \f$ |F| \times |F| \f$ complex Hermitian
+  /// out += L y (2 reals per face); empty if L = 0
   std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&)> extra_product;
   /// pairs of faces coupled by L (for the block structure)
   std::function<void(const std::function<void(int, int)>&)> extra_couplings;

@@ -19,6 +19,11 @@ namespace Consistent_cross_fields {
 /// eigenpairs of \f$ A x = \lambda B x \f$ (A symmetric positive semi-definite, B symmetric
 /// positive definite) by Spectra's Lanczos iteration in shift-invert mode, the shifted
 /// matrix factored once with `SparseSolverTraits`.
+///
+/// \cgalModels `SparseGeneralizedEigenSolverTraits`
+///
+/// \tparam SparseSolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d` for real
+///         symmetric matrices, which factors \f$ A - \sigma B \f$
 template <class SparseSolverTraits = Default_real_sparse_solver_traits>
 class Spectra_eigen_solver_traits
 {

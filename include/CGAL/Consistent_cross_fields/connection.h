@@ -16,6 +16,8 @@ namespace Consistent_cross_fields {
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The power vector \f$ |z| (z/|z|)^4 \f$ of the cross represented by `z` (SPEC 2): it keeps
 /// the length of `z`, and is the same for `z`, `iz`, `-z` and `-iz`. Zero maps to zero.
+///
+/// \param z a representative of the cross, a complex number in the face frame
 inline Complex power_vector(const Complex& z)
 {
   // in real arithmetic: std::complex products check for infinities and NaNs at every call
@@ -26,7 +28,10 @@ inline Complex power_vector(const Complex& z)
 }
 
 /// \ingroup PkgConsistentCrossFieldsRef
-/// One representative of the cross of power vector `u`, of length \f$ |u| \f$.
+/// One representative of the cross of power vector `u`, of length \f$ |u| \f$: the inverse
+/// of `power_vector()` up to a rotation by a multiple of 90 degrees.
+///
+/// \param u a power vector, in the face frame
 inline Complex cross_from_power_vector(const Complex& u)
 {
   const double r = std::abs(u);
@@ -57,6 +62,9 @@ struct Edge_transport
 /// energy \f$ \frac12 \int |\nabla u|^2 \f$ on the diamond of e. It is dimensionless (no
 /// dependence on the mesh's size) and converges under refinement (tested). It is bounded
 /// by 1e4 so that needle triangles cannot make the system singular.
+///
+/// \param m the mesh (`Cross_field_shape::mesh()`)
+/// \param frames its face frames
 inline std::vector<Edge_transport> power_connection(const internal::Triangle_mesh_arrays& m,
                                                     const Face_frames& frames)
 {

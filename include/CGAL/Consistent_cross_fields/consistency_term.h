@@ -10,6 +10,7 @@
 #include <Eigen/Sparse>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <functional>
 #include <thread>
@@ -23,8 +24,8 @@ namespace Consistent_cross_fields {
 /// interpolation and lumped vertex mass.
 struct Consistency_shape
 {
-  const internal::Triangle_mesh_arrays* mesh;
-  const Face_frames* frames;
+  const internal::Triangle_mesh_arrays* mesh; ///< the mesh scaled to unit area (`Cross_field_shape::mesh()`)
+  const Face_frames* frames;                  ///< its face frames
   const Sparse_matrix* interpolation; ///< \f$ I_V^F \f$
   const Eigen::VectorXd* mass;        ///< lumped vertex mass
   int offset;                         ///< index of this shape's first unknown in y
@@ -82,9 +83,23 @@ public:
   virtual void for_each_coupling(const std::function<void(int, int)>& f) const = 0;
   /// \f$ E(y) = \frac12 y^T H y \f$
   virtual double energy(const Eigen::VectorXd& y) const = 0;
+  /// m, the number of test functions of the term
   virtual int number_of_test_functions() const = 0;
   /// \f$ \nu \f$
   virtual double normalization() const = 0;
+  /// True if `for_each_residual_block()` writes the term as a sum of squares of sparse rows
+  /// (the full basis); false if its rows are dense in the faces (a reduced basis).
+  virtual bool has_sparse_residuals() const { return false; }
+  /// Writes gamma E as \f$ \frac12 \sum_b \|W_b\, y_{F_b}\|^2 \f$: calls `f(F_b, W_b)` for
+  /// every block b, with \f$ F_b \f$ distinct global face indices and \f$ W_b \f$ a matrix
+  /// of 2 |F_b| columns (the two reals of each face of \f$ F_b \f$ in turn). Only terms with
+  /// sparse residuals implement it (the sparse least squares of the unit-length variant).
+  virtual void for_each_residual_block(double gamma,
+                                       const std::function<void(const std::vector<int>&, const Eigen::MatrixXd&)>& f) const
+  {
+    (void)gamma;
+    (void)f;
+  }
 };
 
 /// \ingroup PkgConsistentCrossFieldsRef
@@ -111,6 +126,14 @@ public:
 class Full_basis_consistency_term : public Consistency_term
 {
 public:
+  /// Builds the term and its sparse factors.
+  /// \param source the shape the test functions live on (\f$ |V_s| \f$ vertices)
+  /// \param target the shape they are mapped to (the same shape for a self-map)
+  /// \param C the pull-back matrix (\f$ |V_t| \times |V_s| \f$, `pull_back_matrix()` of the map
+  ///        from the target to the source)
+  /// \param test_functions the test functions \f$ f_i \f$, one per column (\f$ |V_s| \times m \f$)
+  /// \param weights their weights \f$ c_i \f$ (m values; the design uses \f$ 1/\lambda_i \f$)
+  /// \param strength \f$ \sigma \f$ in the normalization \f$ \nu \f$
   Full_basis_consistency_term(const Consistency_shape& source, const Consistency_shape& target,
                               const Sparse_matrix& C, const Eigen::MatrixXd& test_functions,
                               const Eigen::VectorXd& weights, double strength = 1.)
@@ -213,6 +236,45 @@ public:
 
   int number_of_test_functions() const override { return static_cast<int>(m_Qs_even.cols()); }
   double normalization() const override { return m_nu; }
+  bool has_sparse_residuals() const override { return true; }
+
+  /// One block per target vertex v: the m residuals \f$ \sqrt{\gamma \nu M_v}\, (A Q_i y)_v \f$
+  /// of the test functions, over the faces of row v of A (both slots of a face merged when
+  /// source and target are the same shape).
+  void for_each_residual_block(double gamma,
+                               const std::function<void(const std::vector<int>&, const Eigen::MatrixXd&)>& f) const override
+  {
+    const int nfs = static_cast<int>(m_Qs_even.rows());
+    const int m = static_cast<int>(m_Qs_even.cols());
+    if(m == 0 || !(gamma * m_nu > 0.)) return;
+    const Eigen::SparseMatrix<double, Eigen::RowMajor> A_rows = m_A;
+    const Eigen::VectorXd& M = *m_target.mass;
+    std::vector<int> faces;
+    Eigen::MatrixXd W;
+    for(int v = 0; v < A_rows.outerSize(); ++v) {
+      const double s = std::sqrt(gamma * m_nu * M(v));
+      faces.clear();
+      for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(A_rows, v); it; ++it) {
+        const int c = static_cast<int>(it.col());
+        const int face = c < nfs ? m_source.offset / 2 + c : m_target.offset / 2 + (c - nfs);
+        if(std::find(faces.begin(), faces.end(), face) == faces.end()) faces.push_back(face);
+      }
+      if(faces.empty()) continue;
+      W.setZero(m, 2 * Eigen::Index(faces.size()));
+      for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(A_rows, v); it; ++it) {
+        const int c = static_cast<int>(it.col());
+        const bool source_slot = c < nfs;
+        const int face = source_slot ? m_source.offset / 2 + c : m_target.offset / 2 + (c - nfs);
+        const int j = static_cast<int>(std::find(faces.begin(), faces.end(), face) - faces.begin());
+        const Row_matrix& Q0 = source_slot ? m_Qs_even : m_Qt_even;
+        const Row_matrix& Q1 = source_slot ? m_Qs_odd : m_Qt_odd;
+        const int row = source_slot ? c : c - nfs;
+        W.col(2 * j) += (s * it.value()) * Q0.row(row).transpose();
+        W.col(2 * j + 1) += (s * it.value()) * Q1.row(row).transpose();
+      }
+      f(faces, W);
+    }
+  }
 
   /// Adds \f$ \gamma \f$ times the Hessian to `triplets` (indices in the global y).
   void add_hessian(double gamma, std::vector<Eigen::Triplet<double> >& triplets) const

@@ -47,12 +47,17 @@ struct Design_options
   /// the relative residual the conjugate gradients stop at (below 1e-6 no cross of the
   /// tested meshes turns by more than 0.001 degree)
   double solver_tolerance = 1e-6;
-  /// the nonlinear variant (SPEC 4, issue 5): after the quadratic solve, minimize the same
-  /// blended energy over unit power vectors (one angle per face, L-BFGS with Ceres, started
-  /// from the normalized quadratic solution); needs the package built with Ceres
+  /// the nonlinear variant (SPEC 4): after the quadratic solve, minimize the same blended
+  /// energy with every \f$ |u_f| = 1 \f$ (one angle per face, with Ceres, started from the
+  /// normalized quadratic solution); needs the package built with Ceres
+  /// (`has_unit_length_variant()`)
   bool unit_length = false;
-  /// at most this many L-BFGS iterations of the unit-length variant
-  int unit_length_iterations = 500;
+  /// the minimizer of the unit-length variant: L-BFGS (matrix-free, any basis) by default;
+  /// sparse least squares (Levenberg-Marquardt with a sparse Cholesky) in the full basis
+  /// on request
+  Unit_length_solver unit_length_solver = Unit_length_solver::automatic;
+  /// at most this many iterations of the unit-length minimizer
+  int unit_length_iterations = 1000;
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
 };
@@ -61,7 +66,7 @@ struct Design_options
 /// What a design computed and how long each stage took.
 struct Design_report
 {
-  Solve_report solve;
+  Solve_report solve;             ///< the quadratic solve (CG iterations, residual, blocks)
   Unit_length_report unit_length; ///< the unit-length variant, if it ran
   std::vector<std::pair<std::string, double> > stage_seconds; ///< in the order they ran
   double smoothness_energy = 0.;  ///< \f$ E_s \f$ of the solution y
@@ -69,10 +74,11 @@ struct Design_report
   double consistency_energy = 0.; ///< \f$ E_c \f$ of y (0 when \f$ \alpha_c = 0 \f$)
   double unit_smoothness_energy = 0.; ///< \f$ E_s \f$ of the unit cross field
   double unit_consistency_energy = 0.; ///< \f$ E_c \f$ of the unit cross field
-  int number_of_test_functions = 0;
+  int number_of_test_functions = 0; ///< test functions of the consistency terms (the largest over them)
   int singularities = 0;          ///< on all shapes
-  std::vector<int> singularities_per_shape;
+  std::vector<int> singularities_per_shape; ///< singular vertices of each shape, in the order of the shapes
 
+  /// the seconds of the stage named `stage` (see `stage_seconds`), 0 if it did not run
   double seconds(const std::string& stage) const
   {
     for(const auto& s : stage_seconds)
@@ -109,6 +115,8 @@ private:
 
 inline void check_alphas(const Design_options& o)
 {
+  if(o.unit_length && o.unit_length_iterations < 1)
+    throw std::invalid_argument("unit_length_iterations must be at least 1");
   if(o.unit_length && !has_unit_length_variant())
     throw std::invalid_argument("the unit-length variant needs Ceres: the package was built without it "
                                 "(CMake option CGAL_CONSISTENT_CROSS_FIELDS_WITH_CERES)");
@@ -296,7 +304,10 @@ std::vector<Cross_field> design(const std::vector<const Cross_field_shape*>& sha
   clock.lap("solve");
   if(options.unit_length) {
     progress("unit length", 0.);
-    y = unit_length_refinement(problem, y, options.unit_length_iterations, report.unit_length);
+    std::vector<const Consistency_term*> raw;
+    for(const auto& term : terms) raw.push_back(term.get());
+    y = unit_length_refinement(problem, raw, (1. - al) * ac, y, options.unit_length_solver,
+                               options.unit_length_iterations, options.progress, report.unit_length);
     clock.lap("unit length");
   }
 

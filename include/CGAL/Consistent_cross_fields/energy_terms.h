@@ -29,6 +29,9 @@ namespace Consistent_cross_fields {
 /// \f$ |F| \times |F| \f$ complex matrix \f$ A_s \f$ with \f$ E_s = \frac12 u^* A_s u \f$
 /// (the connection Laplacian of power vectors); its real form on \f$ y \in R^{2|F|} \f$ is
 /// the real Hessian \f$ H_s \f$. Both triangles are stored.
+///
+/// \param transports the connection (`power_connection()`)
+/// \param nf the number of faces
 inline Complex_sparse_matrix smoothness_matrix(const std::vector<Edge_transport>& transports, int nf)
 {
   std::vector<Eigen::Triplet<Complex> > t;
@@ -67,6 +70,9 @@ inline Eigen::VectorXd to_real_vector(const Eigen::VectorXcd& u)
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// \f$ \frac12 y^T H y \f$ for a Hermitian H given in complex form.
+///
+/// \param A the complex form of H (\f$ |F| \times |F| \f$, e.g. `smoothness_matrix()`)
+/// \param y the power field, 2 reals per face
 inline double hermitian_energy(const Complex_sparse_matrix& A, const Eigen::VectorXd& y)
 {
   const Eigen::VectorXcd u = internal::to_complex_vector(y);
@@ -82,7 +88,10 @@ struct Alignment_term
   Eigen::VectorXd rhs;              ///< \f$ H_l w \f$
   Eigen::VectorXd target;           ///< w
 
+  /// true if no face has a positive weight: the term is zero and the design problem without
+  /// it is homogeneous (see `solve_quadratic_power_field()`)
   bool is_zero() const { return !(hessian_diagonal.size() > 0 && hessian_diagonal.maxCoeff() > 0.); }
+  /// \f$ E_l(y) \f$ of the power field `y` (2 reals per face, in the face frames)
   double energy(const Eigen::VectorXd& y) const
   {
     return 0.5 * (y - target).cwiseAbs2().dot(hessian_diagonal);
@@ -91,6 +100,11 @@ struct Alignment_term
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The alignment term from per-face directions (complex, any length) and weights.
+///
+/// \param frames the face frames (for the areas \f$ A_f \f$)
+/// \param directions per face, the direction to align to, in the face frame; a zero
+///        direction gives the face no alignment
+/// \param weights per face, the weight \f$ s_f \f$
 inline Alignment_term alignment_term(const Face_frames& frames, const std::vector<Complex>& directions,
                                      const std::vector<double>& weights)
 {
@@ -115,6 +129,9 @@ inline Alignment_term alignment_term(const Face_frames& frames, const std::vecto
 /// \ingroup PkgConsistentCrossFieldsRef
 /// \f$ I_V^F \f$: face values to vertex values, the area-weighted average over the incident
 /// faces (\f$ |V| \times |F| \f$).
+///
+/// \param m the mesh (`Cross_field_shape::mesh()`)
+/// \param frames its face frames (for the areas)
 inline Sparse_matrix face_to_vertex_interpolation(const internal::Triangle_mesh_arrays& m,
                                                   const Face_frames& frames)
 {
@@ -158,6 +175,10 @@ inline std::vector<std::array<Complex, 3> > gradient_coefficients(const Triangle
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The gradient of the piecewise linear function `f` (values at the vertices) in every face,
 /// as complex numbers in the face frames.
+///
+/// \param m the mesh (`Cross_field_shape::mesh()`)
+/// \param frames its face frames
+/// \param f the values of the function at the vertices
 inline std::vector<Complex> face_gradients(const internal::Triangle_mesh_arrays& m,
                                            const Face_frames& frames, const Eigen::VectorXd& f)
 {
@@ -172,6 +193,11 @@ inline std::vector<Complex> face_gradients(const internal::Triangle_mesh_arrays&
 /// The operator \f$ \tilde D(f) \f$ of SPEC 2 (\f$ |V| \times 2|F| \f$):
 /// \f$ \tilde D(f)\, y = I_V^F \langle y, (\nabla f)_p \rangle \f$, the power vector of the
 /// gradient keeping its magnitude. It does not depend on the frames (Proposition 1).
+///
+/// \param m the mesh (`Cross_field_shape::mesh()`)
+/// \param frames its face frames
+/// \param interpolation \f$ I_V^F \f$ (`face_to_vertex_interpolation()`)
+/// \param f the values of the function at the vertices
 inline Sparse_matrix directional_derivative_operator(const internal::Triangle_mesh_arrays& m,
                                                      const Face_frames& frames,
                                                      const Sparse_matrix& interpolation,

@@ -296,6 +296,17 @@ inline std::array<std::array<double, 2>, 3> hat_gradients(const Triangle_mesh_ar
 ///    one per vertex through the exact transitions, so that the result satisfies the
 ///    exactness contract of `Seamless_parametrization`.
 ///
+/// \tparam EigenSolver an Eigen sparse solver with `compute()`, `info()` and `solve()` of
+///         dense matrices (see `Default_parametrization_solver`)
+/// \param shape the shape the field was designed on
+/// \param crosses one representative of the cross of every face, in the face frames
+///        (`Cross_field::crosses`)
+/// \param field_indices the indices of the field, in quarters (`Cross_field::indices`): the
+///        report counts the vertices where the combed field disagrees
+/// \param options the target edge length (in the units of the input mesh) and the stiffening rounds
+/// \param report receives what the parametrization did
+/// \return the parametrization, one chart per face
+///
 /// Throws `std::invalid_argument` on a non-positive edge length, `std::runtime_error` if a
 /// factorization fails.
 template <class EigenSolver = Default_parametrization_solver>

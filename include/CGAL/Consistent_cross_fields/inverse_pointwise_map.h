@@ -29,6 +29,12 @@ namespace Consistent_cross_fields {
 /// bijection this is exact up to the piecewise linear interpolation of \f$ \phi \f$; where
 /// it folds or misses parts of the target, the closest image is used. The result maps the
 /// target's vertices into the source.
+///
+/// \param source the mesh of the source of `phi` (`Cross_field_shape::mesh()`)
+/// \param target the mesh of its target
+/// \param phi the map to invert, one image per vertex of `source`
+/// \return \f$ \phi^{-1} \f$, one image (a face of `source` and barycentric weights) per vertex of `target`
+/// \throws std::invalid_argument if `phi` collapses every face
 inline Pointwise_map inverse_pointwise_map(const internal::Triangle_mesh_arrays& source,
                                            const internal::Triangle_mesh_arrays& target, const Pointwise_map& phi)
 {

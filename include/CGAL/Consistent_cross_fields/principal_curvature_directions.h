@@ -18,8 +18,9 @@ namespace Consistent_cross_fields {
 /// (a unit complex number in the face frame), on the mesh scaled to unit area.
 struct Face_curvature
 {
-  double k1 = 0., k2 = 0.;
-  Complex direction = Complex(1., 0.);
+  double k1 = 0.; ///< the larger principal curvature
+  double k2 = 0.; ///< the smaller principal curvature
+  Complex direction = Complex(1., 0.); ///< the direction of `k1`, a unit complex number in the face frame
 };
 
 /// \ingroup PkgConsistentCrossFieldsRef
@@ -29,6 +30,9 @@ struct Face_curvature
 /// the (angle-weighted) vertex normals along its three edges; the 3D tensors of the faces
 /// that share a vertex with f are averaged with area weights and projected on f's plane,
 /// which smooths the per-face estimate as Rusinkiewicz's vertex averaging does.
+///
+/// \param m the mesh (`Cross_field_shape::mesh()`, unit total area)
+/// \param frames its face frames, in which the directions are expressed
 inline std::vector<Face_curvature>
 principal_curvatures(const internal::Triangle_mesh_arrays& m, const Face_frames& frames)
 {

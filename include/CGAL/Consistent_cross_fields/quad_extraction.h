@@ -788,6 +788,10 @@ private:
 ///
 /// \tparam PolygonMesh a model of `MutableFaceGraph` with an internal vertex point map whose
 /// point type can be constructed from three doubles, e.g. `CGAL::Surface_mesh<Epick::Point_3>`
+/// \param m the triangle mesh (`Cross_field_shape::mesh()`)
+/// \param p a seamless integer-grid parametrization of `m` (`integer_grid_parametrization()`)
+/// \param quads receives the quad mesh
+/// \param source_vertex if not null, receives the input vertex under every output vertex, or -1
 ///
 /// \throws std::invalid_argument if `p` does not have as many faces as `m`
 template <class PolygonMesh>

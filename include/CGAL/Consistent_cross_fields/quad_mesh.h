@@ -101,6 +101,16 @@ struct Quad_mesh_report
 ///
 /// \tparam PolygonMesh a model of `MutableFaceGraph` with points in its vertex point map,
 ///         e.g. `CGAL::Surface_mesh`
+/// \tparam EigenSolver the sparse Cholesky factorization of the parametrization (see
+///         `Default_parametrization_solver`)
+/// \param shape the shape the field was designed on
+/// \param field the cross field of `shape` (`design_symmetric_cross_field()`,
+///        `design_consistent_cross_fields()`)
+/// \param quads receives the quad mesh
+/// \param options the target edge length and the stiffening rounds
+/// \param source_vertex if not null, receives the input vertex under every quad vertex, or -1
+/// \throws std::invalid_argument on a non-positive edge length
+/// \throws std::runtime_error if a factorization fails
 template <class PolygonMesh, class EigenSolver = Default_parametrization_solver>
 Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& field, PolygonMesh& quads,
                            const Quad_mesh_options& options = Quad_mesh_options(),

@@ -28,12 +28,15 @@ struct Angle_error_summary
   double median = 0.;          ///< area-weighted median
   double mean = 0.;            ///< area-weighted mean
   double area_above_10 = 0.;   ///< share of the surface area with an error above 10 degrees
-  std::vector<double> per_face;
+  std::vector<double> per_face; ///< the error of every face, in degrees
 };
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The angle between two crosses given by representatives `a` and `b` of the same tangent
-/// plane, modulo 90 degrees: in [0, 45] degrees.
+/// plane, modulo 90 degrees: in [0, 45] degrees (45 if one of them is zero).
+///
+/// \param a a representative of the first cross, a complex number in the frame of the face
+/// \param b a representative of the second cross, in the same frame
 inline double cross_angle_degrees(const Complex& a, const Complex& b)
 {
   if(std::abs(a) == 0. || std::abs(b) == 0.) return 45.;
@@ -43,6 +46,9 @@ inline double cross_angle_degrees(const Complex& a, const Complex& b)
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// Area-weighted median, mean and share above 10 degrees of per-face errors.
+///
+/// \param error the error of every face, in degrees
+/// \param area the area of every face (any unit)
 inline Angle_error_summary summarize_angle_errors(const std::vector<double>& error,
                                                   const std::vector<double>& area)
 {
@@ -79,6 +85,10 @@ inline Angle_error_summary summarize_angle_errors(const std::vector<double>& err
 ///
 /// `crosses` holds one representative per face in the frames of `shape`; `plane` is in the
 /// world coordinates of the input mesh.
+///
+/// \param shape the shape the field was designed on
+/// \param crosses one representative per face (`Cross_field::crosses`)
+/// \param plane the mirror plane of the symmetry (e.g. `best_reflection_plane()`)
 inline Angle_error_summary symmetry_angle_error(const Cross_field_shape& shape,
                                                 const std::vector<Complex>& crosses,
                                                 const Reflection_plane& plane)
@@ -116,6 +126,11 @@ inline Angle_error_summary symmetry_angle_error(const Cross_field_shape& shape,
 /// preimage of g pushed forward by the map's differential (a world vector, any length);
 /// the error of g is its angle, modulo 90 degrees, to the target's cross `crosses[g]`
 /// after projection on g's plane, and the summary is weighted by the target's face areas.
+///
+/// \tparam PushedCross a callable `Eigen::Vector3d(int g)`
+/// \param target the target shape
+/// \param crosses the crosses of the target, one representative per face
+/// \param pushed the pushed-forward cross of the source at every face of the target
 template <class PushedCross>
 Angle_error_summary pushforward_angle_error(const Cross_field_shape& target, const std::vector<Complex>& crosses,
                                            PushedCross pushed)

@@ -14,6 +14,8 @@ namespace Consistent_cross_fields {
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The power vectors of a field y (2 reals per face) as complex numbers.
+///
+/// \param y the power field, `Cross_field::power`
 inline std::vector<Complex> power_vectors(const Eigen::VectorXd& y)
 {
   std::vector<Complex> u(y.size() / 2);
@@ -24,6 +26,8 @@ inline std::vector<Complex> power_vectors(const Eigen::VectorXd& y)
 /// \ingroup PkgConsistentCrossFieldsRef
 /// Unit crosses from a power field (SPEC 4: normalize, then the 4th root): one unit
 /// representative per face, in the face frame. A zero power vector gives zero.
+///
+/// \param u the power vectors (`power_vectors()`)
 inline std::vector<Complex> unit_crosses(const std::vector<Complex>& u)
 {
   std::vector<Complex> z(u.size());
@@ -37,6 +41,9 @@ inline std::vector<Complex> unit_crosses(const std::vector<Complex>& u)
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The transport \f$ r \f$ from face f to its neighbor across each of its edges, per face and
 /// edge (1 on the boundary).
+///
+/// \param m the mesh (`Cross_field_shape::mesh()`)
+/// \param transports its connection (`Cross_field_shape::transports()`)
 inline std::vector<std::array<Complex, 3> >
 face_edge_transports(const internal::Triangle_mesh_arrays& m, const std::vector<Edge_transport>& transports)
 {
@@ -58,6 +65,11 @@ face_edge_transports(const internal::Triangle_mesh_arrays& m, const std::vector<
 /// with \f$ K_v \f$ the angle defect. Every edge turn enters two vertices with opposite
 /// signs, so on a closed mesh the indices sum to \f$ \sum K_v / 2\pi = \chi \f$ exactly
 /// (Poincare-Hopf, a test of the package).
+///
+/// \param m the mesh (`Cross_field_shape::mesh()`)
+/// \param transports its connection (`Cross_field_shape::transports()`)
+/// \param u the power vectors of the field, one per face
+/// \return four times the index of every vertex
 inline std::vector<int> singularity_indices(const internal::Triangle_mesh_arrays& m,
                                             const std::vector<Edge_transport>& transports,
                                             const std::vector<Complex>& u)

@@ -26,13 +26,15 @@ namespace Consistent_cross_fields {
 /// A mirror plane in world coordinates.
 struct Reflection_plane
 {
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitX(); ///< unit
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< a point of the plane
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX(); ///< the unit normal of the plane
 
+  /// the mirror image of the point `p`
   Eigen::Vector3d reflect_point(const Eigen::Vector3d& p) const
   {
     return p - 2. * (p - point).dot(normal) * normal;
   }
+  /// the mirror image of the vector `v` (the differential of the reflection)
   Eigen::Vector3d reflect_vector(const Eigen::Vector3d& v) const
   {
     return v - 2. * v.dot(normal) * normal;
@@ -114,12 +116,31 @@ std::vector<Eigen::Vector3d> vertex_positions(const TriangleMesh& tm, const Name
 /// The self-map of the reflection across `plane`, mapped back onto the surface by closest
 /// point: every vertex goes to the closest surface point of its mirror image, as a point in
 /// a face with barycentric weights (SPEC 8, `--symmetry`). If `mean_distance` is given, it
-/// receives the area-free mean distance of the mirror images to the surface.
+/// receives the mean distance (over the vertices, in the units of the mesh) of the mirror
+/// images to the surface: 0 for an exact symmetry.
 ///
-/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam TriangleMesh a model of `FaceListGraph`, triangles only
+/// \tparam NamedParameters a sequence of named parameters
+/// \param tm the mesh, the source and the target of the map
+/// \param plane the mirror plane, in the coordinates of `tm`
+/// \param np an optional sequence of named parameters among the ones listed below
+/// \param mean_distance if not null, receives the mean distance of the mirror images to the surface
+/// \return the self-map, one image per vertex (a face of `tm` and barycentric weights)
+///
 /// \cgalNamedParamsBegin
-///   \cgalParamNBegin{vertex_point_map} \cgalParamNEnd
-///   \cgalParamNBegin{vertex_index_map} \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and a \cgal 3D point as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index in
+///                           `[0, num_vertices(tm))`, the vertex order of the map}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Pointwise_map reflection_symmetry_map(const TriangleMesh& tm, const Reflection_plane& plane,
@@ -149,6 +170,28 @@ Pointwise_map reflection_symmetry_map(const TriangleMesh& tm, const Reflection_p
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The plane through the area centroid of the mesh normal to the world axis `axis`
 /// (0 = x, 1 = y, 2 = z).
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`, triangles only
+/// \tparam NamedParameters a sequence of named parameters
+/// \param tm the mesh
+/// \param axis 0, 1 or 2
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and a \cgal 3D point as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index in
+///                           `[0, num_vertices(tm))`, the vertex order of the map}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Reflection_plane axis_reflection_plane(const TriangleMesh& tm, int axis,
                                        const NamedParameters& np = CGAL::parameters::default_values())
@@ -177,7 +220,29 @@ Reflection_plane axis_reflection_plane(const TriangleMesh& tm, int axis,
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The best mirror plane among candidates through the area centroid: normal to the x, y
 /// and z axes and to the three principal axes of the vertex cloud. The best plane is the
-/// one whose mirror images of the vertices lie closest to the surface on average.
+/// one whose mirror images of the vertices lie closest to the surface on average (the
+/// `mean_distance` of `reflection_symmetry_map()`). It costs six closest-point maps.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`, triangles only
+/// \tparam NamedParameters a sequence of named parameters
+/// \param tm the mesh
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and a \cgal 3D point as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index in
+///                           `[0, num_vertices(tm))`, the vertex order of the map}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Reflection_plane best_reflection_plane(const TriangleMesh& tm,
                                        const NamedParameters& np = CGAL::parameters::default_values())

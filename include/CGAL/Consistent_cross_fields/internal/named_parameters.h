@@ -50,13 +50,17 @@ namespace parameters {
   }
 
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
-/// The weight \f$ \alpha_c \in [0,1] \f$ of the consistency energy (paper eq. 7).
+/// The weight \f$ \alpha_c \in [0,1] \f$ of the consistency energy against smoothness (paper
+/// eq. 7), a `double`. Default: 0.9. 0 is the independent design; see \ref ccfParameters.
 CGAL_CCF_NAMED_PARAMETER(alpha_consistency, alpha_consistency)
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
-/// The weight \f$ \alpha_l \in [0,1] \f$ of the alignment energy (paper eq. 7).
+/// The weight \f$ \alpha_l \in [0,1] \f$ of the alignment energy (paper eq. 7), a `double`.
+/// Default: 0.01. 0 gives the smoothest (consistent) field; see \ref ccfParameters.
 CGAL_CCF_NAMED_PARAMETER(alpha_alignment, alpha_alignment)
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
-/// The number m of Laplace-Beltrami eigenfunctions used as test functions.
+/// The number m of Laplace-Beltrami eigenfunctions used as test functions of the consistency
+/// (full basis) and whose m-th eigenvalue sets its strength (every basis), an `int` of at least
+/// 1. Default: 20.
 CGAL_CCF_NAMED_PARAMETER(number_of_test_functions, number_of_test_functions)
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
 /// A readable map face -> `Vector_3` whose projection on the face plane is the first axis
@@ -67,20 +71,23 @@ CGAL_CCF_NAMED_PARAMETER(face_reference_direction_map, face_reference_direction_
 /// principal curvature directions.
 CGAL_CCF_NAMED_PARAMETER(face_alignment_direction_map, face_alignment_direction_map)
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
-/// A readable map face -> `FT`: user-given alignment weights replacing \f$ |k_1-k_2|^2 \f$.
+/// A readable map face -> number type: user-given alignment weights replacing
+/// \f$ |k_1-k_2|^2 \f$ (used as given, without `curvature_weight_threshold`).
 CGAL_CCF_NAMED_PARAMETER(face_alignment_weight_map, face_alignment_weight_map)
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
 /// Alignment weights \f$ |k_1-k_2|^2 \f$ below this value (measured on the mesh scaled to
-/// unit area) are set to zero. Default: 0.1 (the paper's value).
+/// unit area) are set to zero, a `double`. Default: 0.1 (the paper's value).
 CGAL_CCF_NAMED_PARAMETER(curvature_weight_threshold, curvature_weight_threshold)
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
 /// Faces with a boundary edge are aligned to it with the weight \f$ s / A_f \f$: their
 /// alignment energy is \f$ \alpha_l s |u_f - w_f|^2 / 2 \f$, against a smoothness weight of
 /// about 1.7 per edge, so that the default s = 1e4 (100 at the default \f$ \alpha_l \f$)
-/// makes the boundary an iso-line of the field and of the quad mesh. 0 turns it off.
+/// makes the boundary an iso-line of the field and of the quad mesh. 0 turns it off. A
+/// `double`; default: \f$ 10^4 \f$.
 CGAL_CCF_NAMED_PARAMETER(boundary_alignment_strength, boundary_alignment_strength)
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
 /// A callable `void(const std::string& stage, double fraction)` told of the progress.
+/// No function reads it yet: pass `Design_options::progress` or `Quad_mesh_options::progress`.
 CGAL_CCF_NAMED_PARAMETER(progress_callback, progress_callback)
 
 #undef CGAL_CCF_NAMED_PARAMETER
