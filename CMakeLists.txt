@@ -81,3 +81,15 @@ endif()
 if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Consistent_cross_fields)
 endif()
+
+# ---- Polyhedron demo plugin (issue 6) --------------------------------------------------------
+# A plugin of CGAL's Qt5 Polyhedron demo, built with the core of the demo (the sources of
+# Debian's libcgal-demo, unpacked under the build directory): see
+# demo/Consistent_cross_fields/Polyhedron_plugin/. Needs Qt5 (Widgets, OpenGL, Script, Svg)
+# and libcgal-qt5-dev; its test needs xvfb-run. Off by default: it adds several minutes of build.
+option(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_DEMO_PLUGIN
+       "Build the Polyhedron demo plugin with the core of CGAL's Polyhedron demo (Qt5)" OFF)
+if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_DEMO_PLUGIN)
+  include(demo/Consistent_cross_fields/Polyhedron_plugin/Polyhedron_demo.cmake)
+endif()
+# ---- end of the Polyhedron demo plugin --------------------------------------------------------

@@ -51,7 +51,7 @@ add_test(NAME cli_bad_input
 if(TARGET Ceres::ceres)
   add_executable(test_unit_length test_unit_length.cpp)
   target_link_libraries(test_unit_length PRIVATE Consistent_cross_fields)
-  foreach(case shrunken_symmetric frame_invariance minimizers_agree reduced_pair)
+  foreach(case shrunken_symmetric frame_invariance minimizers_agree reduced_pair face_graph_entry)
     add_test(NAME unit_length_${case} COMMAND test_unit_length ${case} ${CCF_TEST_DATA})
   endforeach()
 endif()

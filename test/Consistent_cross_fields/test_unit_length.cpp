@@ -238,11 +238,47 @@ static void test_reduced_pair()
   VERIFY(refused, "0 unit-length iterations are refused");
 }
 
+// The one-call entry point on a FaceGraph with the named parameters unit_length and
+// progress_callback gives the crosses of the Cross_field_shape overload.
+static void test_face_graph_entry()
+{
+  const Mesh m = load("mushroom.off");
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::best_reflection_plane(m));
+  Mesh mm = m;
+  auto cross = mm.add_property_map<Mesh::Face_index, K::Vector_3>("f:cross").first;
+  auto index = mm.add_property_map<Mesh::Vertex_index, double>("v:index").first;
+  int calls = 0;
+  double last = -1.;
+  const CCF::Design_report r = CCF::design_symmetric_cross_field(
+      mm, phi, cross, index,
+      CCF::parameters::unit_length(true, CCF::parameters::progress_callback([&](const std::string& s, double x) {
+        ++calls;
+        if(s == "unit length") last = x;
+      })));
+  VERIFY(r.unit_length.ran && r.unit_length.final_energy <= r.unit_length.initial_energy,
+         "FaceGraph entry: the unit-length variant ran");
+  VERIFY(calls > 3 && last > 0., "FaceGraph entry: progress reported (" + std::to_string(calls) + " calls)");
+  const CCF::Cross_field_shape shape(m);
+  CCF::Design_options o;
+  o.unit_length = true;
+  CCF::Design_report r2;
+  const CCF::Cross_field f = CCF::design_symmetric_cross_field(shape, phi, o, r2);
+  double worst = 0.;
+  for(auto fd : faces(mm)) {
+    const int i = int(fd);
+    const K::Vector_3 c = cross[fd];
+    worst = std::max(worst, CCF::cross_angle_degrees(shape.frames().to_complex(i, Eigen::Vector3d(c.x(), c.y(), c.z())),
+                                                     f.crosses[i]));
+  }
+  VERIFY(worst < 1e-9, "FaceGraph entry: the crosses of the Cross_field_shape overload");
+}
+
 int main(int argc, char** argv)
 {
   return run_test_case(argc, argv,
                        {{"shrunken_symmetric", test_shrunken_symmetric},
                         {"frame_invariance", test_frame_invariance},
                         {"minimizers_agree", test_minimizers_agree},
-                        {"reduced_pair", test_reduced_pair}});
+                        {"reduced_pair", test_reduced_pair},
+                        {"face_graph_entry", test_face_graph_entry}});
 }

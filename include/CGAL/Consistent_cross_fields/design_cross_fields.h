@@ -504,13 +504,46 @@ std::array<Cross_field, 2> design_consistent_cross_fields(const Cross_field_shap
 /// (world coordinates) into `cross_map` and the index of every vertex (a multiple of 1/4)
 /// into `index_map`.
 ///
+/// \tparam TriangleMesh a model of `FaceGraph`, a triangle mesh
 /// \tparam FaceVectorMap a writable property map face -> `Vector_3`
 /// \tparam VertexIndexValueMap a writable property map vertex -> `double`
+/// \param tm the mesh
+/// \param self_map the self-map (e.g. from `reflection_symmetry_map()`)
+/// \param cross_map receives one unit vector of the cross of every face
+/// \param index_map receives the index of every vertex
+/// \param np the named parameters below, and those of `Cross_field_shape`
+/// \return what the design computed (`Design_report`)
 /// \cgalNamedParamsBegin
-///   \cgalParamNBegin{alpha_consistency} default 0.9 \cgalParamNEnd
-///   \cgalParamNBegin{alpha_alignment} default 0.01 \cgalParamNEnd
-///   \cgalParamNBegin{number_of_test_functions} default 20 \cgalParamNEnd
-///   \cgalParamNBegin{and those of `Cross_field_shape`} \cgalParamNEnd
+///   \cgalParamNBegin{alpha_consistency}
+///     \cgalParamDescription{the weight \f$ \alpha_c \f$ of consistency against smoothness}
+///     \cgalParamType{`double` in [0, 1]}
+///     \cgalParamDefault{0.9}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{alpha_alignment}
+///     \cgalParamDescription{the weight \f$ \alpha_l \f$ of the alignment to the principal curvature directions}
+///     \cgalParamType{`double` in [0, 1]}
+///     \cgalParamDefault{0.01}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_test_functions}
+///     \cgalParamDescription{the number m of Laplace-Beltrami test functions of the consistency term}
+///     \cgalParamType{`int`, at least 1}
+///     \cgalParamDefault{20}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{basis_size}
+///     \cgalParamDescription{0 for the full basis, K for the first K Laplace-Beltrami eigenfunctions}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{0}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{unit_length}
+///     \cgalParamDescription{the unit-length variant (\ref ccfUnitLength); needs Ceres}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{false}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{progress_callback}
+///     \cgalParamDescription{told of the progress of the stages, as `Design_options::progress`}
+///     \cgalParamType{a callable `void(const std::string&, double)`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 template <class TriangleMesh, class FaceVectorMap, class VertexIndexValueMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -526,6 +559,9 @@ Design_report design_symmetric_cross_field(const TriangleMesh& tm, const Pointwi
   o.alpha_alignment = choose_parameter(get_parameter(np, np_::alpha_alignment), o.alpha_alignment);
   o.number_of_test_functions =
       choose_parameter(get_parameter(np, np_::number_of_test_functions), o.number_of_test_functions);
+  o.basis_size = choose_parameter(get_parameter(np, np_::basis_size), o.basis_size);
+  o.unit_length = choose_parameter(get_parameter(np, np_::unit_length), o.unit_length);
+  o.progress = choose_parameter(get_parameter(np, np_::progress_callback), o.progress);
   const Cross_field_shape shape(tm, np);
   Design_report report;
   const Cross_field field = design_symmetric_cross_field(shape, self_map, o, report);

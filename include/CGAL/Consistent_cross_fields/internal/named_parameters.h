@@ -28,6 +28,8 @@ enum face_alignment_weight_map_t { face_alignment_weight_map };
 enum curvature_weight_threshold_t { curvature_weight_threshold };
 enum boundary_alignment_strength_t { boundary_alignment_strength };
 enum progress_callback_t { progress_callback };
+enum unit_length_t { unit_length };
+enum basis_size_t { basis_size };
 
 } // namespace internal_np
 
@@ -86,9 +88,17 @@ CGAL_CCF_NAMED_PARAMETER(curvature_weight_threshold, curvature_weight_threshold)
 /// `double`; default: \f$ 10^4 \f$.
 CGAL_CCF_NAMED_PARAMETER(boundary_alignment_strength, boundary_alignment_strength)
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
-/// A callable `void(const std::string& stage, double fraction)` told of the progress.
-/// No function reads it yet: pass `Design_options::progress` or `Quad_mesh_options::progress`.
+/// A callable `void(const std::string& stage, double fraction)` told of the progress of the
+/// design (`design_symmetric_cross_field()` on a `FaceGraph`, as `Design_options::progress`).
 CGAL_CCF_NAMED_PARAMETER(progress_callback, progress_callback)
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// A `bool`: the unit-length variant (`Design_options::unit_length`, \ref ccfUnitLength).
+/// Default: false. Needs the package built with Ceres.
+CGAL_CCF_NAMED_PARAMETER(unit_length, unit_length)
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// An `int`: 0 for the full basis, K > 0 for the first K Laplace-Beltrami eigenfunctions
+/// (`Design_options::basis_size`). Default: 0.
+CGAL_CCF_NAMED_PARAMETER(basis_size, basis_size)
 
 #undef CGAL_CCF_NAMED_PARAMETER
 

@@ -1,0 +1,380 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The computations of the Polyhedron demo plugin (see Cross_field_job.h): the package's
+// design and quadrangulation on copies of the scene's meshes, the reading of map files, and
+// the geometry that displays the result (cross segments, singular points).
+
+#include "Cross_field_job.h"
+
+#include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
+#include <CGAL/Consistent_cross_fields/Functional_map.h>
+#include <CGAL/Consistent_cross_fields/Pointwise_map.h>
+#include <CGAL/Consistent_cross_fields/design_cross_fields.h>
+#include <CGAL/Consistent_cross_fields/inverse_pointwise_map.h>
+#include <CGAL/Consistent_cross_fields/quad_mesh.h>
+#include <CGAL/Consistent_cross_fields/symmetry_map.h>
+#include <CGAL/Consistent_cross_fields/unit_length_refinement.h>
+
+#include <CGAL/Real_timer.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+namespace demo {
+
+namespace {
+
+std::string in_quotes(const std::string& s) { return "'" + s + "'"; }
+
+/// "'file', line N: "
+std::string at(const std::string& file, std::size_t line)
+{
+  return in_quotes(file) + ", line " + std::to_string(line) + ": ";
+}
+
+/// The lines of a text file, without the trailing blank ones.
+std::vector<std::string> read_lines(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if(!in) throw std::invalid_argument("cannot open the map file " + in_quotes(path));
+  std::vector<std::string> lines;
+  std::string line;
+  while(std::getline(in, line)) {
+    if(!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  if(in.bad()) throw std::invalid_argument("cannot read the map file " + in_quotes(path));
+  while(!lines.empty() && lines.back().find_first_not_of(" \t") == std::string::npos) lines.pop_back();
+  return lines;
+}
+
+/// whether a map file holds a functional map (its first word is 'functional_map')
+bool is_functional_map_file(const std::string& path)
+{
+  std::ifstream in(path);
+  if(!in) throw std::invalid_argument("cannot open the map file " + in_quotes(path));
+  std::string word;
+  in >> word;
+  return word == "functional_map";
+}
+
+/// A pointwise map file (SPEC 8): one line per vertex of the source mesh, 't' (target
+/// vertex t) or 't b0 b1 b2' (target face t, barycentric weights of its vertices in the
+/// order the face lists them).
+Pointwise_map read_pointwise_map_file(const std::string& path, std::size_t source_vertices, const Mesh& target,
+                                      const std::string& source_name, const std::string& target_name)
+{
+  const std::vector<std::string> lines = read_lines(path);
+  if(lines.size() != source_vertices)
+    throw std::invalid_argument(in_quotes(path) + ": expected " + std::to_string(source_vertices) +
+                                " lines (one per vertex of " + in_quotes(source_name) + "), found " +
+                                std::to_string(lines.size()));
+  const long long nv = static_cast<long long>(num_vertices(target));
+  const long long nf = static_cast<long long>(num_faces(target));
+  Pointwise_map phi;
+  phi.number_of_target_vertices = static_cast<int>(nv);
+  phi.images.resize(source_vertices);
+  for(std::size_t i = 0; i < lines.size(); ++i) {
+    std::istringstream in(lines[i]);
+    std::vector<std::string> t;
+    for(std::string w; in >> w;) t.push_back(w);
+    if(t.size() != 1 && t.size() != 4)
+      throw std::invalid_argument(at(path, i + 1) + std::to_string(t.size()) +
+                                  " fields, expected 1 ('t': a vertex) or 4 ('t b0 b1 b2': a face and weights)");
+    std::size_t used = 0;
+    long long id = -1;
+    try {
+      id = std::stoll(t[0], &used);
+    } catch(const std::exception&) {
+      used = 0;
+    }
+    if(used != t[0].size()) throw std::invalid_argument(at(path, i + 1) + "the index " + in_quotes(t[0]) + " is not an integer");
+    if(t.size() == 1) {
+      if(id < 0 || id >= nv)
+        throw std::invalid_argument(at(path, i + 1) + "vertex index " + t[0] + " is out of range (" +
+                                    in_quotes(target_name) + " has " + std::to_string(nv) + " vertices)");
+      phi.images[i] = Surface_point::at_vertex(static_cast<int>(id));
+      continue;
+    }
+    if(id < 0 || id >= nf)
+      throw std::invalid_argument(at(path, i + 1) + "face index " + t[0] + " is out of range (" + in_quotes(target_name) +
+                                  " has " + std::to_string(nf) + " faces)");
+    Surface_point p;
+    double sum = 0.;
+    int k = 0;
+    for(Mesh::Vertex_index v : vertices_around_face(halfedge(Mesh::Face_index(Mesh::size_type(id)), target), target)) {
+      double b = 0.;
+      try {
+        b = std::stod(t[k + 1], &used);
+      } catch(const std::exception&) {
+        used = 0;
+      }
+      if(used != t[k + 1].size() || !std::isfinite(b) || b < -1e-6)
+        throw std::invalid_argument(at(path, i + 1) + "weight b" + std::to_string(k) + " = " + in_quotes(t[k + 1]) +
+                                    " is not a non-negative number");
+      p.vertices[k] = static_cast<int>(v);
+      p.weights[k] = b;
+      sum += b;
+      ++k;
+    }
+    if(!(std::abs(sum - 1.) <= 1e-6))
+      throw std::invalid_argument(at(path, i + 1) + "the weights sum to " + std::to_string(sum) + ", not 1");
+    phi.images[i] = p;
+  }
+  return phi;
+}
+
+/// A functional map file (the format of `write_functional_map()`): the pull-back from
+/// `source` to `target`.
+Functional_map read_functional_map_file(const std::string& path, const Cross_field_shape& source,
+                                        const Cross_field_shape& target)
+{
+  std::ifstream in(path);
+  Functional_map fm;
+  std::string error;
+  if(!read_functional_map(in, source.vertex_mass(), target.vertex_mass(), fm, error))
+    throw std::invalid_argument(in_quotes(path) + ": " + error);
+  return fm;
+}
+
+int euler_characteristic(const Mesh& m)
+{
+  return static_cast<int>(num_vertices(m)) - static_cast<int>(num_edges(m)) + static_cast<int>(num_faces(m));
+}
+
+/// The display geometry of a designed field: the cross segments and the singular points.
+void add_display_geometry(Designed_field& d)
+{
+  const Cross_field_shape& s = *d.shape;
+  const internal::Triangle_mesh_arrays& m = s.mesh();
+  const int nf = s.number_of_faces();
+  d.cross_segments.clear();
+  d.cross_segments.reserve(std::size_t(12) * nf);
+  double sum_arm = 0.;
+  for(int f = 0; f < nf; ++f) {
+    const Eigen::Vector3d c = m.to_world((m.corner(f, 0) + m.corner(f, 1) + m.corner(f, 2)) / 3.);
+    const Eigen::Vector3d& n = s.frames().normal(f);
+    Eigen::Vector3d u = s.frames().to_vector(f, d.field->crosses[f]);
+    if(u.norm() > 0.) u.normalize();
+    const Eigen::Vector3d w = n.cross(u);
+    // half-length 0.4 sqrt(area): the cross stays inside the incircle of a regular
+    // triangle; lifted off the face by a tenth of that, so that it does not fight with it
+    const double h = 0.4 * std::sqrt((std::max)(0., s.frames().area(f))) / m.scale;
+    sum_arm += h;
+    const Eigen::Vector3d lifted = c + 0.1 * h * n;
+    for(const Eigen::Vector3d& p : {Eigen::Vector3d(lifted - h * u), Eigen::Vector3d(lifted + h * u),
+                                    Eigen::Vector3d(lifted - h * w), Eigen::Vector3d(lifted + h * w)})
+      for(int i = 0; i < 3; ++i) d.cross_segments.push_back(static_cast<float>(p[i]));
+  }
+  d.arm_length = nf > 0 ? sum_arm / nf : 0.;
+  d.singularities.clear();
+  d.index_sum_quarters = 0;
+  for(int v = 0; v < s.number_of_vertices(); ++v) {
+    const int i = d.field->indices[v];
+    d.index_sum_quarters += i;
+    if(i == 0) continue;
+    const Eigen::Vector3d p = m.to_world(m.points[v]);
+    d.singularities.push_back(Singular_point{{{p.x(), p.y(), p.z()}}, i});
+  }
+  d.euler_characteristic = euler_characteristic(*d.mesh);
+  d.boundary_vertices = 0;
+  for(char b : m.vertex_on_boundary) d.boundary_vertices += (b != 0);
+}
+
+} // namespace
+
+Design_parameters default_design_parameters()
+{
+  const Design_options o;
+  Design_parameters p;
+  p.alpha_consistency = o.alpha_consistency;
+  p.alpha_alignment = o.alpha_alignment;
+  p.basis_size = o.basis_size;
+  p.unit_length = o.unit_length;
+  return p;
+}
+
+bool unit_length_available() { return has_unit_length_variant(); }
+
+std::shared_ptr<const Mesh> prepared_copy(const Mesh& m, const std::string& name)
+{
+  if(num_faces(m) == 0) throw std::invalid_argument(in_quotes(name) + " has no faces");
+  if(!CGAL::is_triangle_mesh(m))
+    throw std::invalid_argument(in_quotes(name) + " is not a triangle mesh (triangulate it first: "
+                                "Operations > Triangulated Surface Mesh ... or its context menu)");
+  auto copy = std::make_shared<Mesh>(m);
+  if(copy->has_garbage()) copy->collect_garbage();
+  return copy;
+}
+
+double default_edge_length(const Mesh& m)
+{
+  if(num_vertices(m) == 0) return 0.;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL), hi = -lo;
+  for(Mesh::Vertex_index v : vertices(m)) {
+    const Kernel::Point_3& p = m.point(v);
+    const Eigen::Vector3d x(p.x(), p.y(), p.z());
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  return Quad_mesh_options::default_edge_length_fraction * (hi - lo).norm();
+}
+
+Design_result run_design(const Design_request& r, const Progress_callback& progress)
+{
+  CGAL::Real_timer timer;
+  timer.start();
+  const bool pair = r.map == Map_source::pair_map_files;
+  if(!r.mesh || (pair && !r.mesh2)) throw std::invalid_argument("no mesh to design a cross field on");
+  Design_options options;
+  options.alpha_consistency = r.parameters.alpha_consistency;
+  options.alpha_alignment = r.parameters.alpha_alignment;
+  options.basis_size = r.parameters.basis_size;
+  options.unit_length = r.parameters.unit_length;
+  options.progress = progress;
+  if(r.map == Map_source::none) options.alpha_consistency = 0.;
+  const bool consistency = options.alpha_consistency > 0.;
+
+  progress("preparing " + in_quotes(r.name) + " (frames, connection, curvatures)", 0.);
+  auto shape = std::make_shared<const Cross_field_shape>(*r.mesh);
+  std::shared_ptr<const Cross_field_shape> shape2;
+  if(pair) {
+    progress("preparing " + in_quotes(r.name2) + " (frames, connection, curvatures)", 0.);
+    shape2 = std::make_shared<const Cross_field_shape>(*r.mesh2);
+  }
+  if(options.basis_size > 0)
+    for(const Cross_field_shape* s : {shape.get(), shape2.get()})
+      if(s && options.basis_size > s->number_of_vertices() - 1)
+        throw std::invalid_argument("the basis size K = " + std::to_string(options.basis_size) +
+                                    " is too large: a mesh has " + std::to_string(s->number_of_vertices()) +
+                                    " vertices, so K must be at most " + std::to_string(s->number_of_vertices() - 1));
+
+  Design_result result;
+  Design_report report;
+  std::vector<Cross_field> fields;
+  if(!pair) {
+    Pointwise_map self_map;
+    Functional_map functional;
+    bool is_functional = false;
+    switch(r.map) {
+    case Map_source::symmetry_x:
+    case Map_source::symmetry_y:
+    case Map_source::symmetry_z:
+    case Map_source::symmetry_auto: {
+      if(!consistency) break;
+      progress("computing the mirror symmetry map", 0.);
+      const Reflection_plane plane =
+          r.map == Map_source::symmetry_auto
+              ? best_reflection_plane(*r.mesh)
+              : axis_reflection_plane(*r.mesh, r.map == Map_source::symmetry_x ? 0 : r.map == Map_source::symmetry_y ? 1 : 2);
+      self_map = reflection_symmetry_map(*r.mesh, plane);
+      std::ostringstream s;
+      s.precision(3);
+      s << "mirror plane normal to (" << plane.normal.x() << ", " << plane.normal.y() << ", " << plane.normal.z() << ")";
+      result.map_description = s.str();
+      break;
+    }
+    case Map_source::self_map_file:
+      if(!consistency) break;
+      if(r.self_map_file.empty()) throw std::invalid_argument("choose a self-map file");
+      progress("reading the self-map " + in_quotes(r.self_map_file), 0.);
+      is_functional = is_functional_map_file(r.self_map_file);
+      if(is_functional) functional = read_functional_map_file(r.self_map_file, *shape, *shape);
+      else self_map = read_pointwise_map_file(r.self_map_file, num_vertices(*r.mesh), *r.mesh, r.name, r.name);
+      result.map_description = std::string(is_functional ? "functional" : "pointwise") + " self-map " +
+                               in_quotes(r.self_map_file);
+      break;
+    default:
+      break;
+    }
+    if(!consistency && result.map_description.empty()) result.map_description = "none (independent design)";
+    fields.push_back(is_functional ? design_symmetric_cross_field(*shape, functional, options, report)
+                                   : design_symmetric_cross_field(*shape, self_map, options, report));
+  } else {
+    Pointwise_map map12, map21;
+    Functional_map c12, c21; // C_12: functions on mesh 1 -> functions on mesh 2
+    bool is_functional = false;
+    if(consistency) {
+      if(r.map12_file.empty() && r.map21_file.empty())
+        throw std::invalid_argument("choose a map file from " + in_quotes(r.name) + " to " + in_quotes(r.name2) +
+                                    " or back (a missing direction is derived)");
+      const bool f12 = !r.map12_file.empty() && is_functional_map_file(r.map12_file);
+      const bool f21 = !r.map21_file.empty() && is_functional_map_file(r.map21_file);
+      if(!r.map12_file.empty() && !r.map21_file.empty() && f12 != f21)
+        throw std::invalid_argument("one map file is a functional map and the other a pointwise map: give two of a kind");
+      is_functional = f12 || f21;
+      if(!r.map12_file.empty()) {
+        progress("reading the map " + in_quotes(r.map12_file), 0.);
+        if(f12) c21 = read_functional_map_file(r.map12_file, *shape2, *shape); // pull-back of 1 -> 2
+        else map12 = read_pointwise_map_file(r.map12_file, num_vertices(*r.mesh), *r.mesh2, r.name, r.name2);
+      }
+      if(!r.map21_file.empty()) {
+        progress("reading the map " + in_quotes(r.map21_file), 0.);
+        if(f21) c12 = read_functional_map_file(r.map21_file, *shape, *shape2);
+        else map21 = read_pointwise_map_file(r.map21_file, num_vertices(*r.mesh2), *r.mesh, r.name2, r.name);
+      }
+      std::string derived;
+      if(r.map12_file.empty()) {
+        progress("deriving the map from " + in_quotes(r.name) + " to " + in_quotes(r.name2), 0.);
+        if(is_functional) c21 = inverse_functional_map(c12);
+        else map12 = inverse_pointwise_map(shape2->mesh(), shape->mesh(), map21);
+        derived = ", the map from mesh 1 to mesh 2 derived";
+      } else if(r.map21_file.empty()) {
+        progress("deriving the map from " + in_quotes(r.name2) + " to " + in_quotes(r.name), 0.);
+        if(is_functional) c12 = inverse_functional_map(c21);
+        else map21 = inverse_pointwise_map(shape->mesh(), shape2->mesh(), map12);
+        derived = ", the map from mesh 2 to mesh 1 derived";
+      }
+      result.map_description = std::string(is_functional ? "functional" : "pointwise") + " maps" + derived;
+    } else {
+      result.map_description = "none (independent designs)";
+    }
+    const std::array<Cross_field, 2> f =
+        is_functional ? design_consistent_cross_fields(*shape, *shape2, c12, c21, options, report)
+                      : design_consistent_cross_fields(*shape, *shape2, map12, map21, options, report);
+    fields.assign(f.begin(), f.end());
+  }
+
+  progress("preparing the display", 0.);
+  const std::shared_ptr<const Mesh> meshes[2] = {r.mesh, r.mesh2};
+  const std::shared_ptr<const Cross_field_shape> shapes[2] = {shape, shape2};
+  for(std::size_t k = 0; k < fields.size(); ++k) {
+    auto d = std::make_shared<Designed_field>();
+    d->mesh = meshes[k];
+    d->shape = shapes[k];
+    d->field = std::make_shared<const Cross_field>(std::move(fields[k]));
+    add_display_geometry(*d);
+    result.fields.push_back(d);
+  }
+  result.solver_residual = report.solve.residual;
+  result.solver_iterations = report.solve.iterations;
+  result.seconds = timer.time();
+  return result;
+}
+
+Quad_result run_quad_mesh(const Designed_field& field, double edge_length, const Progress_callback& progress)
+{
+  CGAL::Real_timer timer;
+  timer.start();
+  Quad_mesh_options options;
+  options.edge_length = edge_length;
+  options.progress = progress;
+  Quad_result result;
+  result.quads = std::make_shared<Mesh>();
+  const Quad_mesh_report report = quad_mesh(*field.shape, *field.field, *result.quads, options);
+  result.edge_length = report.edge_length;
+  result.irregular_vertices = report.extraction.irregular_vertices;
+  result.valid = report.valid();
+  result.message = report.message();
+  result.seconds = timer.time();
+  return result;
+}
+
+} // namespace demo
+} // namespace Consistent_cross_fields
+} // namespace CGAL
