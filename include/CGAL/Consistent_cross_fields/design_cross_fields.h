@@ -235,6 +235,7 @@ std::vector<Cross_field> design(const std::vector<const Cross_field_shape*>& sha
   }
   Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(nf);
   std::vector<std::unique_ptr<Consistency_term> > terms;
+  std::vector<const Consistency_term*> raw; // the same terms, for the products and the unit-length variant
   if(ac > 0. && !requests.empty()) {
     progress("eigenbasis", 0.);
     // the full-basis test functions of every source shape (the reduced bases come with
@@ -274,7 +275,6 @@ std::vector<Cross_field> design(const std::vector<const Cross_field_shape*>& sha
     Eigen::VectorXd d = Eigen::VectorXd::Zero(nf);
     for(const auto& term : terms) term->add_isotropic_diagonal(gamma, d);
     diagonal += d;
-    std::vector<const Consistency_term*> raw;
     for(const auto& term : terms) raw.push_back(term.get());
     problem.extra_product = [raw, gamma, d](const Eigen::VectorXd& y, Eigen::VectorXd& out) {
       for(const Consistency_term* term : raw) term->apply(gamma, y, out);
@@ -297,6 +297,7 @@ std::vector<Cross_field> design(const std::vector<const Cross_field_shape*>& sha
       problem.rhs.segment(2 * face_offset[k], 2 * shapes[k]->number_of_faces()) = al * align.rhs;
     }
   for(int f = 0; f < nf; ++f) problem.hermitian_part.coeffRef(f, f) += diagonal(f);
+  if(options.unit_length) check_unit_length_solver(raw, options.unit_length_solver); // before the solve
   clock.lap("assembly");
   progress("solve", 0.);
   Eigen::VectorXd y = solve_quadratic_power_field<SparseSolverTraits>(problem, report.solve, options.solver_tolerance);
@@ -304,8 +305,6 @@ std::vector<Cross_field> design(const std::vector<const Cross_field_shape*>& sha
   clock.lap("solve");
   if(options.unit_length) {
     progress("unit length", 0.);
-    std::vector<const Consistency_term*> raw;
-    for(const auto& term : terms) raw.push_back(term.get());
     y = unit_length_refinement(problem, raw, (1. - al) * ac, y, options.unit_length_solver,
                                options.unit_length_iterations, options.progress, report.unit_length);
     clock.lap("unit length");

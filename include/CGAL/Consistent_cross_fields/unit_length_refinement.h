@@ -282,6 +282,17 @@ inline std::vector<double> starting_angles(const Quadratic_problem& p, const Eig
   return phi;
 }
 
+/// Throws `std::invalid_argument` if `solver` is the sparse least squares and a term has no
+/// sparse residuals (a reduced basis): the design calls it before the quadratic solve.
+inline void check_unit_length_solver(const std::vector<const Consistency_term*>& terms, Unit_length_solver solver)
+{
+  if(solver != Unit_length_solver::sparse_least_squares) return;
+  for(const Consistency_term* t : terms)
+    if(!t->has_sparse_residuals())
+      throw std::invalid_argument("the sparse least-squares unit-length solver needs consistency terms with sparse "
+                                  "rows (the full basis); use L-BFGS for a reduced basis");
+}
+
 inline double shrink_ratio(const Eigen::VectorXd& y)
 {
   std::vector<double> length(y.size() / 2);
@@ -311,12 +322,8 @@ inline Eigen::VectorXd unit_length_refinement(const Quadratic_problem& p,
   report = Unit_length_report();
   report.ran = true;
   report.shrink_ratio = shrink_ratio(y0);
-  bool sparse = true;
-  for(const Consistency_term* t : terms) sparse = sparse && t->has_sparse_residuals();
-  if(solver == Unit_length_solver::sparse_least_squares && !sparse)
-    throw std::invalid_argument("the sparse least-squares unit-length solver needs consistency terms with sparse "
-                                "rows (the full basis); use L-BFGS for a reduced basis");
-  if(solver != Unit_length_solver::sparse_least_squares) sparse = false;
+  check_unit_length_solver(terms, solver);
+  const bool sparse = solver == Unit_length_solver::sparse_least_squares;
   const Unit_power_energy energy(p);
   const int nf = energy.number_of_angles();
   std::vector<double> phi = starting_angles(p, y0);
