@@ -144,6 +144,7 @@ struct Options
   std::string field, singularities, stats, field2, singularities2;
   std::string quads, quads2;  // quad meshes, .obj or .off
   double edge_length = 0.;    // target edge length of the quads in mesh units; 0: the default
+  double cancellation_distance = CCF::Design_options().cancellation_distance; // in edge lengths
   bool quiet = false;
   bool unit_length = false;   // the nonlinear variant
   CCF::Unit_length_solver unit_length_solver = CCF::Design_options().unit_length_solver;
@@ -219,7 +220,12 @@ void print_help(std::ostream& out)
       << "                      for both meshes (default "
       << CCF::Quad_mesh_options::default_edge_length_fraction
       << " times the diagonal of each mesh's\n"
-      << "                      bounding box); needs --quads or --quads2\n"
+      << "                      bounding box); needs --quads or --quads2. The field is designed\n"
+      << "                      at that scale: opposite singularities closer than the\n"
+      << "                      cancellation distance cancel, indices beyond 1/4 split\n"
+      << "  --cancellation-distance F\n"
+      << "                      in edge lengths, F >= 0 (default "
+      << CCF::Design_options().cancellation_distance << "; 0 keeps the field as solved)\n"
       << "\n"
       << "Other:\n"
       << "  --quiet             no progress messages on stderr (warnings are still printed)\n"
@@ -239,7 +245,7 @@ Options parse_options(int argc, char** argv)
                                             "--field", "--singularities", "--stats",
                                             "--mesh2", "--map12", "--map21", "--field2",
                                             "--singularities2", "--quads", "--quads2",
-                                            "--edge-length", "--unit-length-solver",
+                                            "--edge-length", "--cancellation-distance", "--unit-length-solver",
                                             "--unit-length-iterations"};
   const std::set<std::string> flags = {"--quiet", "--unit-length"};
 
@@ -300,6 +306,14 @@ Options parse_options(int argc, char** argv)
         usage_error("--edge-length: " + value + " must be positive and finite (a length in the units "
                     "of the mesh)");
       o.edge_length = x;
+    } else if(name == "--cancellation-distance") {
+      double x = 0.;
+      if(!parse_double(value, x) || std::isnan(x))
+        usage_error("--cancellation-distance: " + quote(value) + " is not a number (expected a distance in "
+                    "edge lengths, at least 0)");
+      if(!(x >= 0.) || !std::isfinite(x))
+        usage_error("--cancellation-distance: " + value + " must be finite and at least 0 (in edge lengths)");
+      o.cancellation_distance = x;
     }
     else if(name == "--unit-length-solver") {
       if(value == "lbfgs") o.unit_length_solver = CCF::Unit_length_solver::lbfgs;
@@ -349,6 +363,9 @@ Options parse_options(int argc, char** argv)
   if(o.unit_length && !CCF::has_unit_length_variant())
     usage_error("--unit-length: this build has no unit-length variant (it needs Ceres: install libceres-dev and "
                 "configure with -DCGAL_CONSISTENT_CROSS_FIELDS_WITH_CERES=ON)");
+  if(seen.count("--cancellation-distance") && o.quads.empty() && o.quads2.empty())
+    usage_error("--cancellation-distance is measured in edge lengths of the quad meshes: give --quads (or "
+                "--quads2) too");
   if(seen.count("--edge-length") && o.quads.empty() && o.quads2.empty())
     usage_error("--edge-length is the edge length of the quad meshes: give --quads (or --quads2) too");
   const bool no_consistency = o.alpha_c_given && o.alpha_c == 0.;
@@ -1049,6 +1066,11 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
   options.unit_length = o.unit_length;
   options.unit_length_solver = o.unit_length_solver;
   options.unit_length_iterations = o.unit_length_iterations;
+  // the design at the scale of the quads: the edge length of the quad mesh (the smaller of
+  // the two for a pair)
+  options.edge_length = want_quads[0] && want_quads[1] ? (std::min)(edge_length[0], edge_length[1])
+                                                       : (std::max)(edge_length[0], edge_length[1]);
+  options.cancellation_distance = o.cancellation_distance;
   // one line per stage, and every tenth of the unit-length iterations
   std::string last_stage;
   int last_tenth = -1;
@@ -1184,6 +1206,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
   {
     Mesh mesh;
     CCF::Quad_mesh_report report;
+    CCF::Quad_mesh_quality quality; // SPEC 5 and 6, measured against the input mesh
     bool valid = false;
     std::string message;
   };
@@ -1201,7 +1224,15 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       last = s;
     };
     try {
-      q.report = CCF::quad_mesh(k == 0 ? shape : *shape2, fields[std::size_t(k)], q.mesh, qo);
+      std::vector<int> source;
+      q.report = CCF::quad_mesh(k == 0 ? shape : *shape2, fields[std::size_t(k)], q.mesh, qo, &source);
+      CGAL::Real_timer quality_timer;
+      quality_timer.start();
+      std::vector<char> singular(fields[std::size_t(k)].indices.size());
+      for(std::size_t v = 0; v < singular.size(); ++v) singular[v] = fields[std::size_t(k)].indices[v] != 0;
+      if(q.mesh.number_of_faces() > 0)
+        q.quality = CCF::quad_mesh_quality(q.mesh, k == 0 ? mesh : mesh2, source, singular);
+      q.report.stage_seconds.emplace_back("quality", quality_timer.time());
     } catch(const std::bad_alloc&) {
       throw;
     } catch(const std::exception& e) {
@@ -1209,8 +1240,10 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     }
     for(const auto& s : q.report.stage_seconds) stages.emplace_back((k == 0 ? "quads " : "quads2 ") + s.first, s.second);
     stage.reset();
-    q.valid = q.report.valid() && q.mesh.number_of_faces() > 0;
+    q.valid = q.report.valid() && q.mesh.number_of_faces() > 0 && q.quality.valid();
     q.message = q.report.message();
+    if(q.mesh.number_of_faces() > 0 && !q.quality.valid())
+      q.message += (q.message.empty() ? "" : "; ") + q.quality.message();
     if(q.mesh.number_of_faces() == 0)
       q.message = "no quad could be built" + (q.message.empty() ? std::string(" (is the edge length larger than the "
                                                                               "mesh?)")
@@ -1261,6 +1294,35 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     if(out.option != "--stats") continue;
     stages.emplace_back("write", stage.time());
     std::ostringstream j;
+    auto quality_json = [&](const CCF::Quad_mesh_quality& a) {
+      std::ostringstream s;
+      s << "{\"valid\": " << (a.valid() ? "true" : "false") << ", \"message\": " << json_string(a.message())
+        << ", \"quads\": " << a.quads << ", \"non_quad_faces\": " << a.non_quad_faces
+        << ", \"non_manifold_vertices\": " << a.non_manifold_vertices
+        << ", \"topology_matches\": " << (a.topology_matches ? "true" : "false")
+        << ", \"boundary_vertices_off_input_boundary\": " << a.boundary_vertices_off_input_boundary
+        << ", \"irregular_interior_vertices\": " << a.irregular_interior_vertices
+        << ", \"irregular_boundary_vertices\": " << a.irregular_boundary_vertices << ", \"valences\": {";
+      const char* sep = "";
+      for(const auto& [valence, count] : a.irregular_interior_valences) {
+        s << sep << "\"" << valence << "\": " << count;
+        sep = ", ";
+      }
+      s << "}, \"irregular_vertices_off_singularities\": " << a.irregular_vertices_off_singularities
+        << ", \"singularities_without_irregular_vertex\": " << a.singularities_without_irregular_vertex
+        << ", \"inverted_corners\": " << a.inverted_corners
+        << ", \"scaled_jacobian\": {\"min\": " << json_number(a.min_scaled_jacobian)
+        << ", \"percentile_1\": " << json_number(a.scaled_jacobian_percentile_1)
+        << ", \"mean\": " << json_number(a.mean_scaled_jacobian) << "}"
+        << ", \"edge_length\": {\"min\": " << json_number(a.min_edge_length) << ", \"max\": "
+        << json_number(a.max_edge_length) << ", \"mean\": " << json_number(a.mean_edge_length)
+        << ", \"variation\": " << json_number(a.edge_length_variation) << "}"
+        << ", \"distance_to_input\": {\"max\": " << json_number(a.vertex_distance.max)
+        << ", \"mean\": " << json_number(a.vertex_distance.mean)
+        << ", \"centroid_max\": " << json_number(a.centroid_distance.max)
+        << ", \"centroid_mean\": " << json_number(a.centroid_distance.mean) << "}}";
+      return s.str();
+    };
     auto quads_json = [&](const Quads& q) {
       const CCF::Quad_mesh_report& r = q.report;
       const Mesh& m = q.mesh;
@@ -1278,7 +1340,23 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"seam_mismatches\": " << r.parametrization.seam_mismatches
         << ", \"valid\": " << (q.valid ? "true" : "false") << ", \"message\": " << json_string(q.message)
         << ", \"closed\": " << (loops == 0 ? "true" : "false") << ", \"boundary_loops\": " << loops
-        << ", \"euler_characteristic\": " << (v - static_cast<long long>(m.number_of_edges()) + f) << "}";
+        << ", \"euler_characteristic\": " << (v - static_cast<long long>(m.number_of_edges()) + f)
+        << ", \"quality\": " << quality_json(q.quality) << "}";
+      return s.str();
+    };
+    // the simplification at the scale of the quads, as more members of "singularities"
+    auto simplification_json = [&](int k) {
+      std::ostringstream s;
+      if(std::size_t(k) < report.simplification.size()) {
+        const CCF::Singularity_simplification_report& r = report.simplification[std::size_t(k)];
+        s << ", \"before_simplification\": " << r.singularities_before << ", \"cancelled_pairs\": " << r.cancelled_pairs
+          << ", \"asymmetric_cancellations\": " << r.asymmetric_cancellations
+          << ", \"without_mirror_before\": " << r.singularities_without_mirror
+          << ", \"without_mirror_after\": " << r.singularities_without_mirror_after
+          << ", \"split\": " << r.split_singularities << ", \"relaxed_faces\": " << r.relaxed_faces
+          << ", \"close_pairs_before\": " << r.close_pairs_before << ", \"close_pairs_after\": " << r.close_pairs_after
+          << ", \"index_mismatches\": " << r.index_mismatches;
+      }
       return s.str();
     };
     auto mesh_json = [&](const std::string& path, const Mesh& m, const Counts& c, int k) {
@@ -1288,7 +1366,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"euler_characteristic\": " << (v - static_cast<long long>(m.number_of_edges()) + f)
         << ", \"boundary_loops\": " << boundary_loops(m) << ", \"singularities\": {\"count\": "
         << (c.positive + c.negative) << ", \"index_sum\": " << json_number(c.index_sum_quarters / 4.)
-        << ", \"positive\": " << c.positive << ", \"negative\": " << c.negative << "}";
+        << ", \"positive\": " << c.positive << ", \"negative\": " << c.negative;
+      s << simplification_json(k) << "}";
       if(want_quads[std::size_t(k)]) s << ", \"quads\": " << quads_json(quads[std::size_t(k)]);
       s << "}";
       return s.str();
@@ -1306,6 +1385,9 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     }
     j << "  \"alpha_c\": " << json_number(o.alpha_c) << ",\n";
     j << "  \"alpha_l\": " << json_number(o.alpha_l) << ",\n";
+    if(options.edge_length > 0.)
+      j << "  \"design_scale\": {\"edge_length\": " << json_number(options.edge_length)
+        << ", \"cancellation_distance\": " << json_number(options.cancellation_distance) << "},\n";
     j << "  \"basis\": " << json_string(basis_used > 0 ? std::to_string(basis_used) : std::string("full")) << ",\n";
     j << "  \"test_functions\": " << o.test_functions << ",\n";
     j << "  \"test_functions_used\": " << report.number_of_test_functions << ",\n";
@@ -1343,7 +1425,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     }
     j << "  \"singularities\": {\"count\": " << (counts[0].positive + counts[0].negative)
       << ", \"index_sum\": " << json_number(counts[0].index_sum_quarters / 4.) << ", \"positive\": " << counts[0].positive
-      << ", \"negative\": " << counts[0].negative << "}";
+      << ", \"negative\": " << counts[0].negative << simplification_json(0) << "}";
     if(want_quads[0]) j << ",\n  \"quads\": " << quads_json(quads[0]);
     if(!o.symmetry.empty())
       j << ",\n  \"symmetry_angle_error\": {\"median_deg\": " << json_number(symmetry_error.median)

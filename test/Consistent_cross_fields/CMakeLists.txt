@@ -20,7 +20,8 @@ endif()
 add_executable(test_cross_fields test_cross_fields.cpp)
 target_link_libraries(test_cross_fields PRIVATE Consistent_cross_fields)
 foreach(case poincare_hopf known_indices frame_invariance rigid_motion_scaling refinement
-             consistency_hessian polyhedron_model symmetric_gain)
+             consistency_hessian polyhedron_model symmetric_gain
+             simplification_dipole simplification_no_op simplification_symmetric_cow simplification_frame_invariance)
   add_test(NAME cross_fields_${case} COMMAND test_cross_fields ${case} ${CCF_TEST_DATA})
 endforeach()
 
@@ -33,7 +34,7 @@ endforeach()
 
 add_executable(test_quad_extraction test_quad_extraction.cpp)
 target_link_libraries(test_quad_extraction PRIVATE Consistent_cross_fields)
-foreach(case quad_plane quad_torus quad_cube quad_flip quad_aligned quad_cone quad_fuzz quad_large)
+foreach(case quad_plane quad_torus quad_cube quad_flip quad_aligned quad_cone quad_fuzz quad_large quad_untangle quad_quality)
   add_test(NAME extraction_${case} COMMAND test_quad_extraction ${case} ${CCF_TEST_DATA})
 endforeach()
 

@@ -16,6 +16,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 
 #include "test_support.h"
 
@@ -114,29 +115,54 @@ static void test_known_indices()
   }
 }
 
+// The same design with the default face frames and with a random frame per face (its
+// reference direction drawn at random): world crosses, indices and reports of both
+struct Two_frame_designs
+{
+  std::vector<Eigen::Vector3d> crosses[2];
+  std::vector<int> indices[2];
+  CCF::Design_report reports[2];
+  double frames_moved = 0.; // mean |first axis . second axis| between the two frames
+  double largest_difference = 0.; // degrees, modulo 90
+};
+
+static Two_frame_designs design_in_two_frames(Mesh& m, const CCF::Pointwise_map& phi, const CCF::Design_options& o,
+                                              unsigned seed)
+{
+  Two_frame_designs d;
+  const CCF::Cross_field_shape s1(m);
+  const CCF::Cross_field f1 = CCF::design_symmetric_cross_field(s1, phi, o, d.reports[0]);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  auto ref = m.add_property_map<Mesh::Face_index, K::Vector_3>("f:ref").first;
+  for(auto f : faces(m)) ref[f] = K::Vector_3(g(rng), g(rng), g(rng));
+  const CCF::Cross_field_shape s2(m, CCF::parameters::face_reference_direction_map(ref));
+  const CCF::Cross_field f2 = CCF::design_symmetric_cross_field(s2, phi, o, d.reports[1]);
+  for(int f = 0; f < s1.number_of_faces(); ++f)
+    d.frames_moved += std::abs(s1.frames().first_axis(f).dot(s2.frames().second_axis(f))) / s1.number_of_faces();
+  d.crosses[0] = world_crosses(s1, f1);
+  d.crosses[1] = world_crosses(s2, f2);
+  d.indices[0] = f1.indices;
+  d.indices[1] = f2.indices;
+  d.largest_difference = max_cross_difference(s1, d.crosses[0], d.crosses[1]);
+  m.remove_property_map(ref);
+  return d;
+}
+
 static void test_frame_invariance()
 {
   Mesh m = load("cow.off");
   const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 2));
   CCF::Design_options o;
   o.solver_tolerance = 1e-11; // Proposition 1 is about the minimizer, not about where CG stops
-  CCF::Design_report r1, r2;
-  const CCF::Cross_field_shape s1(m);
-  const CCF::Cross_field f1 = CCF::design_symmetric_cross_field(s1, phi, o, r1);
-  std::mt19937 rng(7);
-  std::normal_distribution<double> g;
-  auto ref = m.add_property_map<Mesh::Face_index, K::Vector_3>("f:ref").first;
-  for(auto f : faces(m)) ref[f] = K::Vector_3(g(rng), g(rng), g(rng));
-  const CCF::Cross_field_shape s2(m, CCF::parameters::face_reference_direction_map(ref));
-  const CCF::Cross_field f2 = CCF::design_symmetric_cross_field(s2, phi, o, r2);
-  double moved = 0.;
-  for(int f = 0; f < s1.number_of_faces(); ++f) moved += std::abs(s1.frames().first_axis(f).dot(s2.frames().second_axis(f)));
-  VERIFY(moved > 0.3 * s1.number_of_faces(), "the random frames differ from the default ones");
-  const double d = max_cross_difference(s1, world_crosses(s1, f1), world_crosses(s2, f2));
-  VERIFY(d < 1e-5, "random face frames: largest change of a cross " + std::to_string(d) + " degrees");
-  VERIFY(f1.indices == f2.indices, "random face frames: same singularities");
-  VERIFY(std::abs(r1.consistency_energy - r2.consistency_energy) < 1e-8 * (1. + r1.consistency_energy),
-        "random face frames: same consistency energy");
+  const Two_frame_designs d = design_in_two_frames(m, phi, o, 7);
+  VERIFY(d.frames_moved > 0.3, "the random frames differ from the default ones");
+  VERIFY(d.largest_difference < 1e-5,
+         "random face frames: largest change of a cross " + std::to_string(d.largest_difference) + " degrees");
+  VERIFY(d.indices[0] == d.indices[1], "random face frames: same singularities");
+  VERIFY(std::abs(d.reports[0].consistency_energy - d.reports[1].consistency_energy) <
+             1e-8 * (1. + d.reports[0].consistency_energy),
+         "random face frames: same consistency energy");
 }
 
 static void test_rigid_motion_and_scaling()
@@ -305,12 +331,190 @@ static void test_symmetric_gain()
   VERIFY(r_on.unit_smoothness_energy < 1.25 * r_off.unit_smoothness_energy, "consistency costs less than 25% of smoothness");
 }
 
+
+// ---- the simplification at the scale of the quads (issue 12) ----
+
+static double bounding_box_diagonal(const Mesh& m)
+{
+  const CGAL::Bbox_3 b = CGAL::Polygon_mesh_processing::bbox(m);
+  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                   CGAL::square(b.zmax() - b.zmin()));
+}
+
+// opposite singularities of a field closer than `radius` (mesh units), along the edges
+static int close_opposite_pairs(const CCF::Cross_field_shape& s, const std::vector<int>& idx, double radius)
+{
+  const CCF::internal::Vertex_graph graph(s.mesh());
+  CCF::internal::Bounded_dijkstra search(graph);
+  int pairs = 0;
+  for(int v = 0; v < s.number_of_vertices(); ++v) {
+    if(idx[v] == 0) continue;
+    for(int w : search.run(v, radius * s.mesh().scale, [&](int x) { return !s.mesh().vertex_on_boundary[x]; }))
+      if(w > v && idx[w] * idx[v] < 0) ++pairs;
+  }
+  return pairs;
+}
+
+static int index_sum(const std::vector<int>& idx)
+{
+  int sum = 0;
+  for(int i : idx) sum += i;
+  return sum;
+}
+
+// A dipole put into a smooth field by hand (a quarter of index moved along a path of a few
+// edges, the field re-solved around it) is found and removed: the simplified field has the
+// singularities of the original field, and keeps it away from the dipole.
+static void test_simplification_dipole()
+{
+  const Mesh m = load("sphere966.off");
+  const CCF::Cross_field_shape s(m);
+  CCF::Design_options o;
+  o.alpha_consistency = 0.;
+  CCF::Design_report r;
+  const CCF::Cross_field f = CCF::design_symmetric_cross_field(s, CCF::Pointwise_map(), o, r);
+  const CCF::internal::Combed_cross_field combed =
+      CCF::internal::comb_cross_field(s.mesh(), s.frames(), s.transports(), f.crosses);
+  // a regular vertex far from the singularities, and a path of 3 edges from it
+  const CCF::internal::Vertex_graph graph(s.mesh());
+  CCF::internal::Bounded_dijkstra search(graph);
+  // two vertices about 0.1 apart, both farther than that from the singularities
+  std::vector<char> far(s.number_of_vertices(), 0);
+  for(int v = 0; v < s.number_of_vertices(); ++v) {
+    bool clear = true;
+    for(int w : search.run(v, 0.12, [](int) { return true; })) clear = clear && f.indices[w] == 0;
+    far[v] = clear;
+  }
+  int start = -1, end = -1;
+  for(int v = 0; v < s.number_of_vertices() && end < 0; ++v) {
+    if(!far[v]) continue;
+    for(int w : search.run(v, 0.1, [](int) { return true; }))
+      if(far[w] && search.distance(w) > 0.08) {
+        start = v;
+        end = w;
+        break;
+      }
+  }
+  VERIFY(end >= 0, "the sphere has room for a dipole away from its singularities");
+  search.run(start, 0.1, [](int) { return true; });
+  const std::vector<int> path = search.path_to(end);
+  VERIFY(path.size() >= 3, "a path of a few edges");
+  CCF::internal::Period_jump_field field(s.mesh(), s.frames(), s.transports(), combed);
+  field.move_index_along(graph, path, 1);
+  const std::vector<int> planned = field.planned_quarter_indices();
+  VERIFY(planned[path.front()] == 1 && planned[path.back()] == -1, "the path carries a quarter of index");
+  std::vector<char> marked(s.number_of_faces(), 0);
+  CCF::internal::mark_faces_near(s.mesh(), graph, path, 0.25, marked);
+  field.relax(CCF::internal::marked_faces(marked));
+  const std::vector<CCF::Complex> dipole = field.crosses();
+  std::vector<CCF::Complex> u(dipole.size());
+  for(std::size_t g = 0; g < u.size(); ++g) u[g] = CCF::power_vector(dipole[g]);
+  const std::vector<int> with_dipole = CCF::singularity_indices(s.mesh(), s.transports(), u);
+  VERIFY(with_dipole == planned, "the relaxed field has the planned indices");
+  VERIFY(index_sum(with_dipole) == 8, "the dipole keeps Poincare-Hopf");
+
+  CCF::Singularity_simplification_options so;
+  so.edge_length = 0.1 * bounding_box_diagonal(m);
+  CCF::Singularity_simplification_report sr;
+  const std::vector<CCF::Complex> z = CCF::simplify_singularities(s, dipole, so, sr);
+  for(std::size_t g = 0; g < u.size(); ++g) u[g] = CCF::power_vector(z[g]);
+  const std::vector<int> after = CCF::singularity_indices(s.mesh(), s.transports(), u);
+  VERIFY(after == f.indices, "the dipole is removed, the other singularities stay where they were (pairs " + std::to_string(sr.cancelled_pairs) + ", rounds " + std::to_string(sr.rounds) + ", mismatches " + std::to_string(sr.index_mismatches) + ")");
+  VERIFY(sr.cancelled_pairs == 1 && sr.singularities_before == sr.singularities_after + 2 &&
+             sr.index_mismatches == 0,
+         "one pair cancelled (" + std::to_string(sr.cancelled_pairs) + "), counts " +
+             std::to_string(sr.singularities_before) + " -> " + std::to_string(sr.singularities_after));
+  // away from the dipole (beyond the relaxed faces) nothing moved
+  int unchanged = 0;
+  for(std::size_t g = 0; g < z.size(); ++g)
+    unchanged += CCF::cross_angle_degrees(z[g], dipole[g]) < 1e-9;
+  VERIFY(unchanged == s.number_of_faces() - sr.relaxed_faces,
+         "only the relaxed faces change: " + std::to_string(s.number_of_faces() - unchanged) + " changed, " +
+             std::to_string(sr.relaxed_faces) + " relaxed");
+}
+
+// A field without close pairs is left as it is.
+static void test_simplification_no_op()
+{
+  const Mesh m = load("sphere966.off");
+  const CCF::Cross_field_shape s(m);
+  CCF::Design_options o;
+  o.alpha_consistency = 0.;
+  CCF::Design_report r;
+  const CCF::Cross_field f = CCF::design_symmetric_cross_field(s, CCF::Pointwise_map(), o, r);
+  CCF::Singularity_simplification_options so;
+  so.edge_length = 0.02 * bounding_box_diagonal(m);
+  CCF::Singularity_simplification_report sr;
+  VERIFY(close_opposite_pairs(s, f.indices, so.cancellation_distance * so.edge_length) == 0,
+         "the sphere's field has no close opposite pair");
+  const std::vector<CCF::Complex> z = CCF::simplify_singularities(s, f.crosses, so, sr);
+  VERIFY(z == f.crosses && sr.cancelled_pairs == 0 && sr.rounds == 0 && sr.singularities_after == 8,
+         "no change on a field without close pairs");
+}
+
+// On the cow (mirror symmetric, triangulation not): the design at the scale of the quads
+// keeps Poincare-Hopf, leaves no opposite pair closer than the cancellation distance, has
+// far fewer singularities, reports them, and keeps the symmetry of the field: the median
+// symmetry error within 10% of the field as solved.
+static void test_simplification_symmetric_cow()
+{
+  const Mesh m = load("cow.off");
+  const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m, 2);
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, plane);
+  const CCF::Cross_field_shape s(m);
+  CCF::Design_options o;
+  CCF::Design_report r0, r1;
+  const CCF::Cross_field f0 = CCF::design_symmetric_cross_field(s, phi, o, r0);
+  o.edge_length = 0.02 * bounding_box_diagonal(m);
+  const CCF::Cross_field f1 = CCF::design_symmetric_cross_field(s, phi, o, r1);
+  VERIFY(r1.simplification.size() == 1, "the report has the simplification");
+  const CCF::Singularity_simplification_report& sr = r1.simplification[0];
+  VERIFY(sr.singularities_before == r0.singularities && sr.singularities_after == r1.singularities,
+         "counts before and after in the report");
+  VERIFY(index_sum(f1.indices) == 8, "Poincare-Hopf after the simplification");
+  VERIFY(r1.singularities < 0.75 * r0.singularities,
+         "far fewer singularities: " + std::to_string(r0.singularities) + " -> " + std::to_string(r1.singularities));
+  const int close = close_opposite_pairs(s, f1.indices, o.cancellation_distance * o.edge_length);
+  VERIFY(close == sr.close_pairs_after, "the report counts the close pairs left: " + std::to_string(close));
+  VERIFY(sr.close_pairs_before > 20 && 5 * close <= sr.close_pairs_before,
+         "close opposite pairs " + std::to_string(sr.close_pairs_before) + " -> " + std::to_string(close));
+  VERIFY(sr.index_mismatches == 0, "every index is the planned one");
+  const CCF::Angle_error_summary e0 = CCF::symmetry_angle_error(s, f0.crosses, plane);
+  const CCF::Angle_error_summary e1 = CCF::symmetry_angle_error(s, f1.crosses, plane);
+  VERIFY(e1.median <= 1.1 * e0.median, "median symmetry error " + std::to_string(e0.median) + " -> " +
+                                           std::to_string(e1.median) + " degrees");
+  std::cerr << "cow: singularities " << r0.singularities << " -> " << r1.singularities << ", symmetry median "
+            << e0.median << " -> " << e1.median << " deg, area above 10 deg " << e0.area_above_10 << " -> "
+            << e1.area_above_10 << ", singularities without a mirror image " << sr.singularities_without_mirror
+            << " -> " << sr.singularities_without_mirror_after << "\n";
+}
+
+// Proposition 1 for the simplified field: a random frame per face changes nothing.
+static void test_simplification_frame_invariance()
+{
+  Mesh m = load("cow.off");
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 2));
+  CCF::Design_options o;
+  o.solver_tolerance = 1e-11;
+  o.edge_length = 0.02 * bounding_box_diagonal(m);
+  const Two_frame_designs d = design_in_two_frames(m, phi, o, 11);
+  VERIFY(d.largest_difference < 1e-4,
+         "random face frames: largest change of a simplified cross " + std::to_string(d.largest_difference) + " degrees");
+  VERIFY(d.indices[0] == d.indices[1], "random face frames: same simplified singularities");
+  VERIFY(d.reports[0].simplification[0].cancelled_pairs == d.reports[1].simplification[0].cancelled_pairs &&
+             d.reports[0].simplification[0].cancelled_pairs > 0,
+         "same cancellations");
+}
+
 int main(int argc, char** argv)
 {
   const std::map<std::string, std::function<void()> > cases = {
       {"poincare_hopf", test_poincare_hopf},       {"known_indices", test_known_indices},
       {"frame_invariance", test_frame_invariance}, {"rigid_motion_scaling", test_rigid_motion_and_scaling},
       {"refinement", test_refinement},             {"consistency_hessian", test_consistency_hessian},
-      {"polyhedron_model", test_polyhedron_model}, {"symmetric_gain", test_symmetric_gain}};
+      {"polyhedron_model", test_polyhedron_model}, {"symmetric_gain", test_symmetric_gain},
+      {"simplification_dipole", test_simplification_dipole}, {"simplification_no_op", test_simplification_no_op},
+      {"simplification_symmetric_cow", test_simplification_symmetric_cow},
+      {"simplification_frame_invariance", test_simplification_frame_invariance}};
   return run_test_case(argc, argv, cases);
 }

@@ -13,6 +13,9 @@
 //   quad_cone   a disk around a cone vertex of valence 3, 5, 6 (and 4)
 //   quad_fuzz   random planes, cubes and cones (valid), and random folded planes (invalid)
 //   quad_large  a plane with about 100k triangles and 25k quads (timing)
+//   quad_quality  quad_mesh_quality() on hand-made quad meshes (grids, sheared, reversed,
+//               folded, lifted, with holes, a cube, a bow tie) and on extracted ones; also
+//               run on every plane and cube extracted by the cases above
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -20,6 +23,8 @@
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 
 #include <CGAL/Consistent_cross_fields/quad_extraction.h>
+#include <CGAL/Consistent_cross_fields/quality_measures.h>
+#include <CGAL/Consistent_cross_fields/internal/Parametrization_untangler.h>
 
 #include <array>
 #include <chrono>
@@ -138,6 +143,24 @@ static void check_output(const Result& res)
   VERIFY(int(num_faces(q)) == res.r.quads);
   VERIFY(int(num_vertices(q)) == res.r.grid_points);
   VERIFY(res.source.size() == num_vertices(q));
+}
+
+// the input of an extraction as a Surface_mesh, in world coordinates
+static Mesh to_surface_mesh(const CCF::internal::Triangle_mesh_arrays& m)
+{
+  Mesh out;
+  for(const Eigen::Vector3d& p : m.points) {
+    const Eigen::Vector3d w = m.to_world(p);
+    out.add_vertex(K::Point_3(w.x(), w.y(), w.z()));
+  }
+  for(const auto& t : m.faces)
+    out.add_face(Mesh::Vertex_index(t[0]), Mesh::Vertex_index(t[1]), Mesh::Vertex_index(t[2]));
+  return out;
+}
+
+static CCF::Quad_mesh_quality quality_of_extraction(const Input& in, const Result& res)
+{
+  return CCF::quad_mesh_quality(res.q, to_surface_mesh(in.m), res.source, in.p.vertex_is_singular);
 }
 
 // valence of every vertex
@@ -356,6 +379,11 @@ static int check_cube(int n, int k, unsigned seed)
   std::cout << "  largest distance to the cube surface " << worst << std::endl;
   VERIFY(worst < 1e-9);
   VERIFY(valence3 == 8);
+  const CCF::Quad_mesh_quality qq = quality_of_extraction(in, res);
+  VERIFY(qq.valid());
+  VERIFY(qq.irregular_interior_valences == (std::map<int, int>{{3, 8}}));
+  VERIFY(qq.min_scaled_jacobian > 1. - 1e-6);
+  VERIFY(qq.topology_matches && qq.euler_characteristic == 2);
   return 0;
 }
 
@@ -381,6 +409,10 @@ static void check_plane(int k, int n, double jitter, unsigned seed)
   VERIFY(res.r.grid_points == (n + 1) * (n + 1));
   VERIFY(euler_characteristic(res.q) == 1);
   VERIFY(res.r.irregular_vertices == 4);
+  const CCF::Quad_mesh_quality qq = quality_of_extraction(in, res);
+  VERIFY(qq.valid());
+  VERIFY(qq.irregular_boundary_vertices == 4 && qq.irregular_interior_vertices == 0);
+  VERIFY(qq.min_scaled_jacobian > 1. - 1e-6);
 }
 
 static int case_aligned()
@@ -606,12 +638,486 @@ static int case_large()
   return 0;
 }
 
+// ------------------------------------------------------------------------------------------
+// quad_mesh_quality() (quality_measures.h) on hand-made quad meshes against triangle meshes
+
+struct Grid_options
+{
+  bool triangles = false; // split every quad into two triangles
+  bool reversed = false;  // clockwise faces seen from +z
+  double width = 1.;      // the rectangle [0, width] x [0, 1]
+  double shear = 0.;      // x += shear * y
+  double z = 0.;          // the height of the plane
+  int split = -1;         // with quads: the index of one quad split into two triangles
+};
+
+// an nx x ny grid of a rectangle of the plane z = const, counter-clockwise seen from +z
+static Mesh grid_mesh(int nx, int ny, const Grid_options& o = Grid_options())
+{
+  Mesh m;
+  std::vector<Mesh::Vertex_index> v;
+  for(int j = 0; j <= ny; ++j)
+    for(int i = 0; i <= nx; ++i) {
+      const double y = double(j) / ny;
+      v.push_back(m.add_vertex(K::Point_3(o.width * i / nx + o.shear * y, y, o.z)));
+    }
+  auto id = [&](int i, int j) { return v[j * (nx + 1) + i]; };
+  for(int j = 0; j < ny; ++j)
+    for(int i = 0; i < nx; ++i) {
+      Mesh::Vertex_index a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      if(o.reversed) std::swap(b, d);
+      if(o.triangles || j * nx + i == o.split) {
+        VERIFY(m.add_face(a, b, c) != Mesh::null_face());
+        VERIFY(m.add_face(a, c, d) != Mesh::null_face());
+      } else {
+        VERIFY(m.add_face(a, b, c, d) != Mesh::null_face());
+      }
+    }
+  return m;
+}
+
+// the surface of the unit cube, each side a k x k grid of quads or of quads split in two,
+// oriented outwards
+static Mesh cube_mesh(int k, bool triangles)
+{
+  Mesh m;
+  std::map<std::array<int, 3>, Mesh::Vertex_index> index;
+  struct Side { int ax, s, a1, a2; };
+  const Side sides[6] = {{2, k, 0, 1}, {2, 0, 1, 0}, {0, k, 1, 2}, {0, 0, 2, 1}, {1, k, 2, 0}, {1, 0, 0, 2}};
+  auto vertex = [&](const std::array<int, 3>& L) {
+    auto it = index.find(L);
+    if(it != index.end()) return it->second;
+    return index[L] = m.add_vertex(K::Point_3(double(L[0]) / k, double(L[1]) / k, double(L[2]) / k));
+  };
+  for(const Side& S : sides)
+    for(int j = 0; j < k; ++j)
+      for(int i = 0; i < k; ++i) {
+        Mesh::Vertex_index c[4];
+        const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1};
+        for(int n = 0; n < 4; ++n) {
+          std::array<int, 3> L;
+          L[S.ax] = S.s;
+          L[S.a1] = i + di[n];
+          L[S.a2] = j + dj[n];
+          c[n] = vertex(L);
+        }
+        if(triangles) {
+          VERIFY(m.add_face(c[0], c[1], c[2]) != Mesh::null_face());
+          VERIFY(m.add_face(c[0], c[2], c[3]) != Mesh::null_face());
+        } else {
+          VERIFY(m.add_face(c[0], c[1], c[2], c[3]) != Mesh::null_face());
+        }
+      }
+  return m;
+}
+
+// for every vertex of q, the vertex of `input` at the same position, or -1
+static std::vector<int> same_position(const Mesh& q, const Mesh& input)
+{
+  std::vector<int> out;
+  for(auto v : vertices(q)) {
+    int found = -1;
+    for(auto w : vertices(input))
+      if(CGAL::squared_distance(q.point(v), input.point(w)) < 1e-24) found = int(w);
+    out.push_back(found);
+  }
+  return out;
+}
+
+static bool near(double a, double b, double eps = 1e-9) { return std::abs(a - b) <= eps; }
+
+static bool mentions(const CCF::Quad_mesh_quality& q, const std::string& word)
+{
+  std::cout << "  message: " << q.message() << std::endl;
+  return q.message().find(word) != std::string::npos;
+}
+
+// the measures of rectangles lying on their input
+static void check_perfect_corners(const CCF::Quad_mesh_quality& q)
+{
+  VERIFY(q.corners == 4 * q.quads);
+  VERIFY(q.inverted_corners == 0);
+  VERIFY(near(q.min_scaled_jacobian, 1.));
+  VERIFY(near(q.scaled_jacobian_percentile_1, 1.));
+  VERIFY(near(q.mean_scaled_jacobian, 1.));
+  VERIFY(q.vertex_distance.max < 1e-12 && q.centroid_distance.max < 1e-12);
+}
+
+// a regular grid on its own triangulation and on a finer one
+static void quality_regular_grid()
+{
+  std::cout << " regular grid" << std::endl;
+  const int n = 6;
+  const Mesh q = grid_mesh(n, n);
+  Grid_options t;
+  t.triangles = true;
+  for(int k : {n, 9}) {
+    const Mesh input = grid_mesh(k, k, t);
+    const CCF::Quad_mesh_quality r = CCF::quad_mesh_quality(q, input);
+    VERIFY(r.valid());
+    VERIFY(r.message().empty());
+    VERIFY(r.quads == n * n && r.non_quad_faces == 0);
+    VERIFY(r.vertices == (n + 1) * (n + 1) && r.edges == 2 * n * (n + 1));
+    VERIFY(r.non_manifold_vertices == 0);
+    VERIFY(r.boundary_loops == 1 && r.input_boundary_loops == 1);
+    VERIFY(r.euler_characteristic == 1 && r.input_euler_characteristic == 1);
+    VERIFY(r.topology_matches);
+    VERIFY(r.boundary_vertices_off_input_boundary == 0);
+    VERIFY(r.irregular_interior_vertices == 0);
+    VERIFY(r.irregular_interior_valences.empty());
+    VERIFY(r.irregular_boundary_vertices == 4); // the corners, of valence 2
+    VERIFY(!r.singularities_checked);
+    VERIFY(near(r.input_diagonal, std::sqrt(2.)));
+    check_perfect_corners(r);
+    VERIFY(near(r.min_edge_length, 1. / n) && near(r.max_edge_length, 1. / n) && near(r.mean_edge_length, 1. / n));
+    VERIFY(r.edge_length_variation < 1e-6);
+    VERIFY(near(r.edge_length_ratio, 1.));
+  }
+  // the singularities: none, then a regular vertex claimed singular
+  const Mesh input = grid_mesh(n, n, t);
+  const std::vector<int> source = same_position(q, input);
+  VERIFY(std::count(source.begin(), source.end(), -1) == 0);
+  std::vector<char> singular(num_vertices(input), 0);
+  CCF::Quad_mesh_quality r = CCF::quad_mesh_quality(q, input, source, singular);
+  VERIFY(r.singularities_checked && r.valid());
+  singular[(n / 2) * (n + 1) + n / 2] = 1;
+  r = CCF::quad_mesh_quality(q, input, source, singular);
+  VERIFY(r.singularities_without_irregular_vertex == 1 && r.irregular_vertices_off_singularities == 0);
+  VERIFY(!r.valid() && mentions(r, "singularit"));
+  // wrong sizes
+  bool thrown = false;
+  try {
+    CCF::quad_mesh_quality(q, input, std::vector<int>(3, -1), singular);
+  } catch(const std::invalid_argument&) {
+    thrown = true;
+  }
+  VERIFY(thrown);
+}
+
+// a 2 x 1 rectangle: two edge lengths; sheared grids: scaled Jacobian sin(angle)
+static void quality_stretched_and_sheared()
+{
+  std::cout << " stretched and sheared grids" << std::endl;
+  const int n = 5;
+  Grid_options o;
+  o.width = 2.;
+  Grid_options t = o;
+  t.triangles = true;
+  CCF::Quad_mesh_quality r = CCF::quad_mesh_quality(grid_mesh(n, n, o), grid_mesh(n, n, t));
+  VERIFY(r.valid());
+  check_perfect_corners(r);
+  VERIFY(near(r.min_edge_length, 1. / n) && near(r.max_edge_length, 2. / n));
+  VERIFY(near(r.mean_edge_length, 1.5 / n));
+  VERIFY(near(r.edge_length_variation, 1. / 3., 1e-6));
+  VERIFY(near(r.edge_length_ratio, 2.));
+  for(double degrees : {60., 20.}) {
+    const double angle = degrees * M_PI / 180.;
+    o = Grid_options();
+    o.shear = 1. / std::tan(angle);
+    t = o;
+    t.triangles = true;
+    r = CCF::quad_mesh_quality(grid_mesh(n, n, o), grid_mesh(n, n, t));
+    std::cout << "  " << degrees << " degrees: scaled Jacobian " << r.min_scaled_jacobian << " .. "
+              << r.mean_scaled_jacobian << std::endl;
+    VERIFY(near(r.min_scaled_jacobian, std::sin(angle)));
+    VERIFY(near(r.scaled_jacobian_percentile_1, std::sin(angle)));
+    VERIFY(near(r.mean_scaled_jacobian, std::sin(angle)));
+    VERIFY(r.inverted_corners == 0);
+    VERIFY(r.valid() == (degrees == 60.));
+    if(degrees == 20.) VERIFY(mentions(r, "percentile"));
+  }
+}
+
+// a reversed grid and a folded one
+static void quality_inverted()
+{
+  std::cout << " reversed and folded grids" << std::endl;
+  const int n = 4;
+  Grid_options t;
+  t.triangles = true;
+  const Mesh input = grid_mesh(n, n, t);
+  Grid_options o;
+  o.reversed = true;
+  CCF::Quad_mesh_quality r = CCF::quad_mesh_quality(grid_mesh(n, n, o), input);
+  VERIFY(r.inverted_corners == 4 * n * n);
+  VERIFY(near(r.inverted_corner_share(), 1.));
+  VERIFY(near(r.min_scaled_jacobian, -1.) && near(r.mean_scaled_jacobian, -1.));
+  VERIFY(r.topology_matches);
+  VERIFY(!r.valid() && mentions(r, "inverted"));
+  // move the vertex (2, 2) past its neighbour (3, 2): the quads on its right fold over
+  Mesh q = grid_mesh(n, n);
+  q.point(Mesh::Vertex_index(2 * (n + 1) + 2)) = K::Point_3(0.875, 0.5, 0.);
+  r = CCF::quad_mesh_quality(q, input);
+  std::cout << "  folded: " << r.inverted_corners << " inverted corners, min " << r.min_scaled_jacobian
+            << std::endl;
+  VERIFY(r.inverted_corners > 0 && r.inverted_corners < 16);
+  VERIFY(r.min_scaled_jacobian < 0.);
+  VERIFY(r.vertex_distance.max < 1e-12);
+  VERIFY(r.topology_matches && r.boundary_vertices_off_input_boundary == 0);
+  VERIFY(!r.valid() && mentions(r, "inverted"));
+}
+
+// the six sides of a cube, and finer, on a triangulated cube
+static void quality_cube()
+{
+  std::cout << " cube" << std::endl;
+  const Mesh input = cube_mesh(3, true);
+  for(int k : {1, 2}) {
+    const Mesh q = cube_mesh(k, false);
+    CCF::Quad_mesh_quality r = CCF::quad_mesh_quality(q, input);
+    VERIFY(r.quads == 6 * k * k);
+    VERIFY(r.euler_characteristic == 2 && r.input_euler_characteristic == 2);
+    VERIFY(r.boundary_loops == 0 && r.input_boundary_loops == 0);
+    VERIFY(r.topology_matches);
+    VERIFY(r.irregular_interior_vertices == 8 && r.irregular_boundary_vertices == 0);
+    VERIFY(r.irregular_interior_valences == (std::map<int, int>{{3, 8}}));
+    check_perfect_corners(r); // the normal is that of the side under the corner
+    VERIFY(r.valid());
+    // the corners are singular input vertices
+    const std::vector<int> source = same_position(q, input);
+    std::vector<char> singular(num_vertices(input), 0);
+    for(auto v : vertices(q))
+      if(CGAL::degree(v, q) == 3) singular[source[v]] = 1;
+    r = CCF::quad_mesh_quality(q, input, source, singular);
+    VERIFY(r.singularities_checked && r.valid());
+    // one corner not singular
+    for(auto v : vertices(q))
+      if(CGAL::degree(v, q) == 3) {
+        singular[source[v]] = 0;
+        break;
+      }
+    r = CCF::quad_mesh_quality(q, input, source, singular);
+    VERIFY(r.irregular_vertices_off_singularities == 1 && r.singularities_without_irregular_vertex == 0);
+    VERIFY(!r.valid() && mentions(r, "away from the singularities"));
+  }
+}
+
+// the centroid of a flat quad over a pyramid of height 1/2 is off the surface
+static void quality_centroids()
+{
+  std::cout << " pyramid" << std::endl;
+  Mesh input, q;
+  std::vector<Mesh::Vertex_index> c, d;
+  for(const auto& p : {K::Point_3(0, 0, 0), K::Point_3(1, 0, 0), K::Point_3(1, 1, 0), K::Point_3(0, 1, 0)}) {
+    c.push_back(input.add_vertex(p));
+    d.push_back(q.add_vertex(p));
+  }
+  const auto apex = input.add_vertex(K::Point_3(0.5, 0.5, 0.5));
+  for(int i = 0; i < 4; ++i) input.add_face(c[i], c[(i + 1) % 4], apex);
+  q.add_face(d[0], d[1], d[2], d[3]);
+  const CCF::Quad_mesh_quality r = CCF::quad_mesh_quality(q, input);
+  VERIFY(r.vertex_distance.max < 1e-12);
+  VERIFY(near(r.centroid_distance.max, 0.5 / std::sqrt(2.)) && near(r.centroid_distance.mean, 0.5 / std::sqrt(2.)));
+  VERIFY(near(r.centroid_distance.relative_max, 0.5 / std::sqrt(2.) / 1.5));
+  VERIFY(near(r.min_scaled_jacobian, std::sqrt(0.5)) && near(r.mean_scaled_jacobian, std::sqrt(0.5)));
+  VERIFY(r.topology_matches);
+  VERIFY(r.valid());
+}
+
+// a grid lifted off its input by 1% of the diagonal, and by less than the tolerance
+static void quality_offset()
+{
+  std::cout << " lifted grid" << std::endl;
+  const int n = 6;
+  Grid_options t;
+  t.triangles = true;
+  const Mesh input = grid_mesh(n, n, t);
+  Grid_options o;
+  o.z = 0.01 * std::sqrt(2.);
+  CCF::Quad_mesh_quality r = CCF::quad_mesh_quality(grid_mesh(n, n, o), input);
+  VERIFY(near(r.vertex_distance.max, o.z) && near(r.vertex_distance.mean, o.z));
+  VERIFY(near(r.vertex_distance.relative_max, 0.01) && near(r.vertex_distance.relative_mean, 0.01));
+  VERIFY(near(r.centroid_distance.relative_max, 0.01));
+  VERIFY(r.boundary_vertices_off_input_boundary == 4 * n);
+  VERIFY(r.inverted_corners == 0 && near(r.min_scaled_jacobian, 1.));
+  VERIFY(!r.valid() && mentions(r, "off the input surface"));
+  o.z = 1e-8 * std::sqrt(2.);
+  const Mesh q = grid_mesh(n, n, o);
+  r = CCF::quad_mesh_quality(q, input);
+  VERIFY(near(r.vertex_distance.relative_max, 1e-8, 1e-12));
+  VERIFY(r.valid());
+  r = CCF::quad_mesh_quality(q, input, {}, {}, 1e-9);
+  VERIFY(!r.valid() && r.boundary_vertices_off_input_boundary == 4 * n);
+}
+
+// holes against a disk and against a closed surface; a triangle among the quads; a bow tie
+static void quality_topology()
+{
+  std::cout << " holes, triangles, non-manifold vertex" << std::endl;
+  const int n = 6;
+  Grid_options t;
+  t.triangles = true;
+  Mesh q = grid_mesh(n, n);
+  CGAL::Euler::remove_face(halfedge(Mesh::Face_index(2 * n + 2), q), q);
+  q.collect_garbage();
+  CCF::Quad_mesh_quality r = CCF::quad_mesh_quality(q, grid_mesh(n, n, t));
+  VERIFY(r.quads == n * n - 1);
+  VERIFY(r.boundary_loops == 2 && r.input_boundary_loops == 1);
+  VERIFY(r.euler_characteristic == 0 && r.input_euler_characteristic == 1);
+  VERIFY(!r.topology_matches);
+  VERIFY(r.boundary_vertices_off_input_boundary == 4);
+  VERIFY(!r.valid() && mentions(r, "topology"));
+  Mesh c = cube_mesh(1, false);
+  CGAL::Euler::remove_face(halfedge(*faces(c).begin(), c), c);
+  c.collect_garbage();
+  r = CCF::quad_mesh_quality(c, cube_mesh(3, true));
+  VERIFY(r.boundary_loops == 1 && r.input_boundary_loops == 0);
+  VERIFY(r.euler_characteristic == 1 && r.input_euler_characteristic == 2);
+  VERIFY(!r.topology_matches && r.boundary_vertices_off_input_boundary == 4);
+  VERIFY(!r.valid());
+  // a quad split in two triangles
+  Grid_options s;
+  s.split = 3;
+  r = CCF::quad_mesh_quality(grid_mesh(n, n, s), grid_mesh(n, n, t));
+  VERIFY(r.quads == n * n - 1 && r.non_quad_faces == 2);
+  VERIFY(r.corners == 4 * (n * n - 1));
+  VERIFY(!r.valid() && mentions(r, "not quads"));
+  // two squares sharing a corner
+  Mesh bow, bow_input;
+  std::vector<Mesh::Vertex_index> a, b;
+  for(const auto& p : {K::Point_3(0, 0, 0), K::Point_3(1, 0, 0), K::Point_3(1, 1, 0), K::Point_3(0, 1, 0),
+                       K::Point_3(2, 1, 0), K::Point_3(2, 2, 0), K::Point_3(1, 2, 0)}) {
+    a.push_back(bow.add_vertex(p));
+    b.push_back(bow_input.add_vertex(p));
+  }
+  VERIFY(bow.add_face(a[0], a[1], a[2], a[3]) != Mesh::null_face());
+  VERIFY(bow.add_face(a[2], a[4], a[5], a[6]) != Mesh::null_face());
+  for(const auto& f : std::vector<std::array<int, 3> >{{0, 1, 2}, {0, 2, 3}, {2, 4, 5}, {2, 5, 6}})
+    VERIFY(bow_input.add_face(b[f[0]], b[f[1]], b[f[2]]) != Mesh::null_face());
+  r = CCF::quad_mesh_quality(bow, bow_input);
+  VERIFY(r.non_manifold_vertices == 1);
+  VERIFY(r.inverted_corners == 0 && r.vertex_distance.max < 1e-12);
+  VERIFY(!r.valid() && mentions(r, "non-manifold"));
+}
+
+// extracted quad meshes measured against their input
+static void quality_extracted()
+{
+  std::cout << " extracted plane" << std::endl;
+  std::mt19937 rng(31);
+  Input in = make_plane(13, 10, rng);
+  randomize_charts(in, rng);
+  VERIFY(set_rotations(in));
+  Result res = extract(in);
+  const CCF::Quad_mesh_quality r = quality_of_extraction(in, res);
+  VERIFY(r.singularities_checked);
+  VERIFY(r.valid());
+  VERIFY(r.irregular_interior_vertices == 0 && r.irregular_boundary_vertices == 4);
+  VERIFY(r.min_scaled_jacobian > 1. - 1e-6);
+  VERIFY(near(r.mean_edge_length, 0.1, 1e-6));
+}
+
+static int case_quality()
+{
+  quality_regular_grid();
+  quality_stretched_and_sheared();
+  quality_inverted();
+  quality_cube();
+  quality_centroids();
+  quality_offset();
+  quality_topology();
+  quality_extracted();
+  return 0;
+}
+
+
+// The untangler of the parametrization: a regular grid whose interior parameters are
+// scrambled (many triangles fold) comes back without a fold, the boundary held exactly, and
+// a grid already fine is left as it is.
+static int case_untangle()
+{
+  namespace CI = CGAL::Consistent_cross_fields::internal;
+  const int n = 12;
+  const double h = 1. / n;
+  const int nv = (n + 1) * (n + 1);
+  std::vector<std::array<double, 2> > p(nv);
+  for(int i = 0; i <= n; ++i)
+    for(int j = 0; j <= n; ++j) p[i * (n + 1) + j] = {j * h, i * h};
+  std::vector<std::array<int, 3> > faces;
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
+      faces.push_back({a, b, d});
+      faces.push_back({a, d, c});
+    }
+  std::vector<CI::Untangling_face> uf;
+  for(const auto& f : faces) {
+    CI::Untangling_face u;
+    u.wedge = {f[0], f[1], f[2]};
+    const std::array<std::array<double, 2>, 3> q = {p[f[0]], p[f[1]], p[f[2]]};
+    const double a2 = (q[1][0] - q[0][0]) * (q[2][1] - q[0][1]) - (q[1][1] - q[0][1]) * (q[2][0] - q[0][0]);
+    for(int i = 0; i < 3; ++i) {
+      const auto& P = q[(i + 1) % 3];
+      const auto& R = q[(i + 2) % 3];
+      u.gradient[i] = {-(R[1] - P[1]) / a2, (R[0] - P[0]) / a2};
+    }
+    u.area = 0.5 * a2;
+    uf.push_back(u);
+  }
+  Eigen::SparseMatrix<double> N(2 * nv, 2 * nv);
+  N.setIdentity();
+  const Eigen::VectorXd d = Eigen::VectorXd::Zero(2 * nv);
+  auto folds = [&](const Eigen::VectorXd& y) {
+    int c = 0;
+    for(const auto& f : faces) {
+      const double a2 = (y(2 * f[1]) - y(2 * f[0])) * (y(2 * f[2] + 1) - y(2 * f[0] + 1)) -
+                        (y(2 * f[1] + 1) - y(2 * f[0] + 1)) * (y(2 * f[2]) - y(2 * f[0]));
+      c += !(a2 > 0.);
+    }
+    return c;
+  };
+  for(unsigned seed : {1u, 2u, 3u}) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> g(0., 0.6 * seed);
+    Eigen::VectorXd y(2 * nv);
+    std::vector<int> moving;
+    for(int v = 0; v < nv; ++v) {
+      y(2 * v) = p[v][0] / h;
+      y(2 * v + 1) = p[v][1] / h;
+      const int i = v / (n + 1), j = v % (n + 1);
+      if(i > 0 && i < n && j > 0 && j < n) {
+        moving.push_back(2 * v);
+        moving.push_back(2 * v + 1);
+        y(2 * v) += g(rng);
+        y(2 * v + 1) += g(rng);
+      }
+    }
+    const Eigen::VectorXd before = y;
+    const int folded = folds(y);
+    std::cout << "seed " << seed << ": " << folded << " folded triangles";
+    VERIFY(folded > 10);
+    const CI::Parametrization_untangler untangler(N, d, y, moving, uf, h);
+    const int left = untangler.untangle(y);
+    std::cout << " -> " << folds(y) << " after the untangling" << std::endl;
+    VERIFY(left == 0 && folds(y) == 0);
+    bool held = true;
+    for(int v = 0; v < nv; ++v) {
+      const int i = v / (n + 1), j = v % (n + 1);
+      if(!(i > 0 && i < n && j > 0 && j < n)) held = held && y(2 * v) == before(2 * v) && y(2 * v + 1) == before(2 * v + 1);
+    }
+    VERIFY(held); // the unknowns that do not move are held exactly
+  }
+  Eigen::VectorXd y(2 * nv);
+  std::vector<int> all;
+  for(int v = 0; v < nv; ++v) {
+    y(2 * v) = p[v][0] / h;
+    y(2 * v + 1) = p[v][1] / h;
+    all.push_back(2 * v);
+    all.push_back(2 * v + 1);
+  }
+  const Eigen::VectorXd identity = y;
+  CI::Parametrization_untangler(N, d, y, all, uf, h).untangle(y);
+  VERIFY(y == identity); // a map without folds is left as it is
+  return failures;
+}
+
 int main(int argc, char** argv)
 {
   const std::map<std::string, std::function<int()> > cases = {
     {"quad_plane", case_plane}, {"quad_torus", case_torus}, {"quad_cube", case_cube},
     {"quad_flip", case_flip}, {"quad_large", case_large},
-    {"quad_aligned", case_aligned}, {"quad_cone", case_cone}, {"quad_fuzz", case_fuzz}};
+    {"quad_aligned", case_aligned}, {"quad_cone", case_cone}, {"quad_fuzz", case_fuzz},
+    {"quad_quality", case_quality}, {"quad_untangle", case_untangle}};
   if(argc < 2 || (cases.count(argv[1]) == 0 && std::string(argv[1]) != "all")) {
     std::cerr << "usage: " << argv[0] << " <case> [data directory]; cases: all";
     for(const auto& c : cases) std::cerr << " " << c.first;

@@ -11,6 +11,7 @@
 #include <CGAL/Consistent_cross_fields/unit_length_refinement.h>
 #include <CGAL/Consistent_cross_fields/consistency_term.h>
 #include <CGAL/Consistent_cross_fields/singularities.h>
+#include <CGAL/Consistent_cross_fields/singularity_simplification.h>
 
 #include <CGAL/Real_timer.h>
 
@@ -58,6 +59,17 @@ struct Design_options
   Unit_length_solver unit_length_solver = Unit_length_solver::automatic;
   /// at most this many iterations of the unit-length minimizer
   int unit_length_iterations = 1000;
+  /// the scale of the design: the target edge length h of the quad mesh the field is for,
+  /// in the units of the mesh. When positive, the structure finer than h is removed after
+  /// the solve (`simplify_singularities()`): opposite singularities closer than
+  /// `cancellation_distance` h cancel, indices beyond a quarter split; with a pointwise
+  /// self-map the cancellations are made in mirror couples. 0: the field as solved.
+  double edge_length = 0.;
+  /// see `Singularity_simplification_options::cancellation_distance`; 0 turns the
+  /// simplification off. The default, 3, keeps the median symmetry error of the tested
+  /// symmetric designs within 10% of the field as solved (2 leaves more singularities, 4
+  /// costs more symmetry)
+  double cancellation_distance = 3.;
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
 };
@@ -77,6 +89,9 @@ struct Design_report
   int number_of_test_functions = 0; ///< test functions of the consistency terms (the largest over them)
   int singularities = 0;          ///< on all shapes
   std::vector<int> singularities_per_shape; ///< singular vertices of each shape, in the order of the shapes
+  /// per shape, what the simplification at the scale of the quads did (empty when
+  /// `Design_options::edge_length` is 0); its `singularities_before` are those of the solve
+  std::vector<Singularity_simplification_report> simplification;
 
   /// the seconds of the stage named `stage` (see `stage_seconds`), 0 if it did not run
   double seconds(const std::string& stage) const
@@ -124,6 +139,52 @@ inline void check_alphas(const Design_options& o)
     throw std::invalid_argument("alpha_consistency must lie in [0, 1]");
   if(!(o.alpha_alignment >= 0. && o.alpha_alignment <= 1.))
     throw std::invalid_argument("alpha_alignment must lie in [0, 1]");
+  if(!(o.edge_length >= 0.) || !std::isfinite(o.edge_length))
+    throw std::invalid_argument("edge_length must be 0 or a positive length");
+  if(!(o.cancellation_distance >= 0.) || !std::isfinite(o.cancellation_distance))
+    throw std::invalid_argument("cancellation_distance must be non-negative");
+}
+
+/// The simplification at the scale of the quads (Design_options::edge_length) of the field
+/// of shape k of a design: crosses, indices and the directions of the power vectors change,
+/// and so do the singularity counts of the report.
+inline void simplify_at_scale(const Cross_field_shape& shape, Cross_field& field, const Design_options& o,
+                              std::vector<int> symmetry, std::size_t k, Design_report& report)
+{
+  if(o.edge_length == 0. || o.cancellation_distance == 0.) return;
+  CGAL::Real_timer t;
+  t.start();
+  Singularity_simplification_options so;
+  so.edge_length = o.edge_length;
+  so.cancellation_distance = o.cancellation_distance;
+  so.vertex_symmetry = std::move(symmetry);
+  Singularity_simplification_report r;
+  field.crosses = simplify_singularities(shape, field.crosses, so, r);
+  for(std::size_t f = 0; f < field.crosses.size(); ++f) {
+    const double length = std::hypot(field.power(2 * f), field.power(2 * f + 1));
+    const Complex p = length * power_vector(field.crosses[f]);
+    field.power(2 * f) = p.real();
+    field.power(2 * f + 1) = p.imag();
+  }
+  std::vector<Complex> u(field.crosses.size());
+  for(std::size_t f = 0; f < u.size(); ++f) u[f] = power_vector(field.crosses[f]);
+  field.indices = singularity_indices(shape.mesh(), shape.transports(), u);
+  int count = 0;
+  for(int i : field.indices) count += (i != 0);
+  if(report.simplification.size() <= k) report.simplification.resize(k + 1);
+  report.simplification[k] = r;
+  if(k < report.singularities_per_shape.size()) {
+    report.singularities += count - report.singularities_per_shape[k];
+    report.singularities_per_shape[k] = count;
+  }
+  const std::string stage = "singularity simplification";
+  bool found = false;
+  for(auto& s : report.stage_seconds)
+    if(s.first == stage) {
+      s.second += t.time();
+      found = true;
+    }
+  if(!found) report.stage_seconds.emplace_back(stage, t.time());
 }
 
 /// the test functions of SPEC 3: the first m non-constant eigenfunctions, weights 1/lambda
@@ -394,9 +455,10 @@ Cross_field design_symmetric_cross_field(const Cross_field_shape& shape, const P
     }
     requests.push_back(r);
   }
-  const Cross_field f = internal::design<SparseSolverTraits>({&shape}, requests, options, report)[0];
+  Cross_field f = internal::design<SparseSolverTraits>({&shape}, requests, options, report)[0];
   if(basis_seconds >= 0.)
     report.stage_seconds.insert(report.stage_seconds.begin(), std::make_pair(std::string("reduced basis"), basis_seconds));
+  internal::simplify_at_scale(shape, f, options, use ? symmetry_vertex_map(self_map) : std::vector<int>(), 0, report);
   return f;
 }
 
@@ -415,7 +477,9 @@ Cross_field design_symmetric_cross_field(const Cross_field_shape& shape, const F
     r.reduced = &fm;
     requests.push_back(r);
   }
-  return internal::design<SparseSolverTraits>({&shape}, requests, options, report)[0];
+  Cross_field f = internal::design<SparseSolverTraits>({&shape}, requests, options, report)[0];
+  internal::simplify_at_scale(shape, f, options, std::vector<int>(), 0, report);
+  return f;
 }
 
 /// \ingroup PkgConsistentCrossFieldsRef
@@ -463,7 +527,9 @@ std::array<Cross_field, 2> design_consistent_cross_fields(const Cross_field_shap
     }
     requests = {a, b};
   }
-  const std::vector<Cross_field> f = internal::design<SparseSolverTraits>({&shape1, &shape2}, requests, options, report);
+  std::vector<Cross_field> f = internal::design<SparseSolverTraits>({&shape1, &shape2}, requests, options, report);
+  internal::simplify_at_scale(shape1, f[0], options, std::vector<int>(), 0, report);
+  internal::simplify_at_scale(shape2, f[1], options, std::vector<int>(), 1, report);
   if(basis_seconds >= 0.)
     report.stage_seconds.insert(report.stage_seconds.begin(), std::make_pair(std::string("reduced basis"), basis_seconds));
   return {{f[0], f[1]}};
@@ -493,7 +559,9 @@ std::array<Cross_field, 2> design_consistent_cross_fields(const Cross_field_shap
     b.reduced = &C21;
     requests = {a, b};
   }
-  const std::vector<Cross_field> f = internal::design<SparseSolverTraits>({&shape1, &shape2}, requests, options, report);
+  std::vector<Cross_field> f = internal::design<SparseSolverTraits>({&shape1, &shape2}, requests, options, report);
+  internal::simplify_at_scale(shape1, f[0], options, std::vector<int>(), 0, report);
+  internal::simplify_at_scale(shape2, f[1], options, std::vector<int>(), 1, report);
   return {{f[0], f[1]}};
 }
 

@@ -8,8 +8,10 @@
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
 #include <CGAL/Consistent_cross_fields/Sparse_solver_traits.h>
 #include <CGAL/Consistent_cross_fields/singularities.h>
+#include <CGAL/Consistent_cross_fields/internal/Combed_cross_field.h>
 #include <CGAL/Consistent_cross_fields/internal/Integer_last_cholesky.h>
 #include <CGAL/Consistent_cross_fields/internal/Linear_constraint_eliminator.h>
+#include <CGAL/Consistent_cross_fields/internal/Parametrization_untangler.h>
 
 #include <CGAL/Real_timer.h>
 
@@ -49,6 +51,9 @@ struct Parametrization_options
   /// at most this many re-solves with the faces that fold over (and their neighbors)
   /// made stiffer (MIQ's local stiffening)
   int stiffening_iterations = 8;
+  /// remove the fold-overs that the stiffening leaves with a barrier energy (the integers and
+  /// the seams held exactly)
+  bool untangle = true;
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
 };
@@ -69,6 +74,7 @@ struct Parametrization_report
   int non_unimodular_constraints = 0; ///< integer constraints without a unit coefficient (may stay fractional)
   int flipped_triangles = 0;     ///< faces of non-positive parameter area at the end
   int stiffening_steps = 0;      ///< re-solves of the local stiffening
+  int flipped_before_untangling = 0; ///< faces still folded after the stiffening, before the untangling
   double energy = 0.;            ///< \f$ \sum_f A_f |\nabla x_f - X_f/h|^2 \f$, A_f on the unit-area mesh
   double max_rounding_distance = 0.; ///< how far the rounded variables moved, at most
 };
@@ -101,65 +107,16 @@ struct Cut_mesh
   int interior_cut_edges = 0;
 };
 
-/// The angle of edge i of f in the frame of f.
-inline double edge_angle(const Triangle_mesh_arrays& m, const Face_frames& frames, int f, int i)
-{
-  return std::arg(frames.to_complex(f, m.edge(f, i)));
-}
-
 inline Cut_mesh cut_mesh(const Triangle_mesh_arrays& m, const Face_frames& frames,
                          const std::vector<Edge_transport>& transports, const std::vector<Complex>& crosses)
 {
   const int nf = m.number_of_faces(), nv = m.number_of_vertices();
   Cut_mesh c;
-  c.combed.resize(nf);
-  for(int f = 0; f < nf; ++f)
-    c.combed[f] = std::abs(crosses[f]) > 0. ? crosses[f] / std::abs(crosses[f]) : Complex(1., 0.);
-  // z_f seen in g across edge i of f
-  auto moved = [&](int f, int i, const Complex& z) {
-    const int g = m.neighbor[f][i];
-    const Eigen::Vector3d e = m.edge(f, i);
-    return z * std::polar(1., std::arg(frames.to_complex(g, e)) - std::arg(frames.to_complex(f, e)));
-  };
-  auto best_matching = [](const Complex& target, const Complex& z) {
-    const double a = std::arg(target / z); // (-pi, pi]
-    return ((static_cast<int>(std::lround(a / (0.5 * M_PI))) % 4) + 4) % 4;
-  };
-  static const Complex powers_of_i[4] = {Complex(1., 0.), Complex(0., 1.), Complex(-1., 0.), Complex(0., -1.)};
-
-  // combing along a breadth-first dual spanning forest
-  std::vector<std::array<char, 3> > tree(nf, {{0, 0, 0}});
-  std::vector<char> seen(nf, 0);
-  std::vector<int> queue;
-  queue.reserve(nf);
-  for(int s = 0; s < nf; ++s) {
-    if(seen[s]) continue;
-    seen[s] = 1;
-    queue.clear();
-    queue.push_back(s);
-    for(std::size_t q = 0; q < queue.size(); ++q) {
-      const int f = queue[q];
-      for(int i = 0; i < 3; ++i) {
-        const int g = m.neighbor[f][i];
-        if(g < 0 || seen[g]) continue;
-        seen[g] = 1;
-        const int k = best_matching(c.combed[g], moved(f, i, c.combed[f]));
-        c.combed[g] *= powers_of_i[(4 - k) % 4];
-        tree[f][i] = tree[g][m.neighbor_edge[f][i]] = 1;
-        queue.push_back(g);
-      }
-    }
-  }
-  c.matching.assign(nf, {{0, 0, 0}});
-  for(int f = 0; f < nf; ++f)
-    for(int i = 0; i < 3; ++i)
-      if(m.neighbor[f][i] >= 0) c.matching[f][i] = best_matching(c.combed[m.neighbor[f][i]], moved(f, i, c.combed[f]));
-
-  // the indices: those of singularity_indices(), whose turns are 4 times the small turns
-  // left by the matchings, so that indices and period jumps agree
-  std::vector<Complex> powers(nf);
-  for(int f = 0; f < nf; ++f) powers[f] = power_vector(c.combed[f]);
-  c.index = singularity_indices(m, transports, powers);
+  Combed_cross_field combing = comb_cross_field(m, frames, transports, crosses);
+  c.combed.swap(combing.combed);
+  c.matching.swap(combing.matching);
+  c.index.swap(combing.index);
+  const std::vector<std::array<char, 3> >& tree = combing.tree;
 
   // the cut graph: the edges the dual forest does not cross, pruned of the branches that
   // end at regular vertices; boundary edges always belong to it
@@ -614,9 +571,12 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   std::vector<std::vector<int> > vertex_faces(nv);
   for(int f = 0; f < nf; ++f)
     for(int i = 0; i < 3; ++i) vertex_faces[m.faces[f][i]].push_back(f);
-  auto solve_local = [&](const std::vector<char>& folded) {
-    std::vector<char> region(folded);
-    for(int r = 0; r < rings; ++r) {
+  // the continuous unknowns of the wedges within `rings` rings of the marked faces, and the
+  // faces around every vertex that one of them moves
+  auto region_unknowns = [&](const std::vector<char>& marked, int rings_, std::vector<int>& local,
+                             std::vector<int>& map, std::vector<char>& support) {
+    std::vector<char> region(marked);
+    for(int r = 0; r < rings_; ++r) {
       std::vector<char> grown(region);
       for(int f = 0; f < nf; ++f)
         if(region[f])
@@ -624,8 +584,8 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
             for(int g : vertex_faces[m.faces[f][i]]) grown[g] = 1;
       region.swap(grown);
     }
-    // the continuous unknowns of the region's wedges
-    std::vector<int> map(nfree, -1), local;
+    map.assign(nfree, -1);
+    local.clear();
     for(int f = 0; f < nf; ++f) {
       if(!region[f]) continue;
       for(int i = 0; i < 3; ++i) {
@@ -638,13 +598,17 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
             }
       }
     }
-    if(local.empty()) return;
-    // every face around a vertex that one of them moves
-    std::vector<char> support(nf, 0);
+    support.assign(nf, 0);
     for(int j : local)
       for(Sparse_matrix::InnerIterator it(N, j); it; ++it)
         if(it.row() < 2 * nw)
           for(int g : vertex_faces[wedge_vertex[it.row() / 2]]) support[g] = 1;
+  };
+  auto solve_local = [&](const std::vector<char>& folded) {
+    std::vector<int> map, local;
+    std::vector<char> support;
+    region_unknowns(folded, rings, local, map, support);
+    if(local.empty()) return;
     Sparse_matrix K;
     Eigen::VectorXd rhs;
     reduced_system(K, rhs, &support);
@@ -733,10 +697,50 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
     }
     y = best_y;
     x = N * y + d;
+    report.flipped_before_untangling = best_flips;
   }
   lap("stiffening");
 
-  // 6. exact values: one copy per vertex snapped, the others through the exact transitions
+  // 6. untangling: what the stiffening left folded is unfolded with a barrier energy, the
+  // integers and the seams held exactly
+  if(report.flipped_before_untangling > 0 && options.untangle) {
+    progress("untangling fold-overs", 0.);
+    // around the folds, on growing regions
+    auto folded_faces = [&](std::vector<char>& folded) {
+      folded.assign(nf, 0);
+      int count = 0;
+      for(int f = 0; f < nf; ++f)
+        if(area[f] > 0. && !(doubled_area(corner_values(x, f)) > 0.)) count += folded[f] = 1;
+      return count;
+    };
+    std::vector<char> folded;
+    int folds = folded_faces(folded);
+    // grow the region while that helps
+    for(int rings_ = 3, before = folds + 1; folds > 0 && folds < before && rings_ <= 12; rings_ *= 2) {
+      before = folds;
+      std::vector<int> map, local;
+      std::vector<char> support;
+      region_unknowns(folded, rings_, local, map, support);
+      std::vector<internal::Untangling_face> uf;
+      for(int f = 0; f < nf; ++f) {
+        if(!support[f] || area[f] == 0.) continue;
+        internal::Untangling_face u;
+        u.wedge = {cm.wedge[3 * f], cm.wedge[3 * f + 1], cm.wedge[3 * f + 2]};
+        u.gradient = grads[f];
+        u.area = area[f];
+        u.cos_angle = cm.combed[f].real();
+        u.sin_angle = cm.combed[f].imag();
+        uf.push_back(u);
+      }
+      const internal::Parametrization_untangler untangler(N, d, y, std::move(local), std::move(uf), h);
+      untangler.untangle(y);
+      x = N * y + d;
+      folds = folded_faces(folded);
+    }
+    lap("untangling");
+  }
+
+  // 7. exact values: one copy per vertex snapped, the others through the exact transitions
   weight.assign(nf, 1.);
   report.energy = energy_of(x);
   const int bits = Seamless_parametrization::fraction_bits;

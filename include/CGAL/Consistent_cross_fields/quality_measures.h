@@ -9,13 +9,28 @@
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -142,6 +157,575 @@ Angle_error_summary pushforward_angle_error(const Cross_field_shape& target, con
     error[g] = cross_angle_degrees(frames.to_complex(int(g), v), crosses[g]);
   }
   return summarize_angle_errors(error, frames.areas());
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// A distance to the input surface over a set of points: in the units of the meshes and
+/// divided by the diagonal of the input's bounding box.
+struct Quad_mesh_distance
+{
+  double max = 0.;           ///< the largest distance
+  double mean = 0.;          ///< the mean distance
+  double relative_max = 0.;  ///< `max` divided by the diagonal of the input's bounding box
+  double relative_mean = 0.; ///< `mean` divided by the diagonal of the input's bounding box
+};
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The measures of a quad mesh against the triangle mesh it was made from (SPEC 6, "Quads"),
+/// and its validity (SPEC 5), as computed by `quad_mesh_quality()`.
+///
+/// The valence of a vertex is its number of incident edges. A vertex is on the boundary when
+/// a border halfedge points to it. Lengths are in the units of the meshes.
+struct Quad_mesh_quality
+{
+  /// the default tolerance: the largest distance, as a fraction of the diagonal of the
+  /// input's bounding box, at which a point still counts as on the input surface or on the
+  /// input boundary
+  static constexpr double default_tolerance = 1e-6;
+  /// the smallest 1st percentile of the corners' scaled Jacobian of a valid quad mesh
+  static constexpr double min_jacobian_percentile = 0.5;
+
+  double tolerance = default_tolerance; ///< the tolerance used, as a fraction of `input_diagonal`
+  double input_diagonal = 0.;            ///< the diagonal of the bounding box of the input
+
+  /// \name Faces and topology
+  /// @{
+  int quads = 0;                 ///< faces with four vertices
+  int non_quad_faces = 0;        ///< faces with another number of vertices
+  int vertices = 0;              ///< vertices of the quad mesh
+  int edges = 0;                 ///< edges of the quad mesh
+  /// vertices whose incident faces do not form a single fan (more than one border halfedge
+  /// points to them, or circulating around them misses some of their halfedges), and
+  /// vertices without any incident edge
+  int non_manifold_vertices = 0;
+  int boundary_loops = 0;             ///< cycles of border halfedges of the quad mesh
+  int euler_characteristic = 0;       ///< V - E + F of the quad mesh
+  int input_boundary_loops = 0;       ///< cycles of border halfedges of the input
+  int input_euler_characteristic = 0; ///< V - E + F of the input
+  /// the quad mesh has the input's number of boundary loops and Euler characteristic
+  /// (totals over all components)
+  bool topology_matches = false;
+  /// boundary vertices of the quad mesh farther than the tolerance from the input's boundary
+  int boundary_vertices_off_input_boundary = 0;
+  /// @}
+
+  /// \name Irregular vertices
+  /// @{
+  int irregular_interior_vertices = 0; ///< interior vertices of valence other than 4
+  int irregular_boundary_vertices = 0; ///< boundary vertices of valence other than 3
+  std::map<int, int> irregular_interior_valences; ///< valence -> number of irregular interior vertices
+  /// whether the two following counts were computed (the singularities were given)
+  bool singularities_checked = false;
+  /// irregular interior vertices that do not sit on a singular input vertex
+  int irregular_vertices_off_singularities = 0;
+  /// singular input vertices with no irregular interior quad vertex on them
+  int singularities_without_irregular_vertex = 0;
+  /// @}
+
+  /// \name Distance to the input surface
+  /// @{
+  Quad_mesh_distance vertex_distance;   ///< over the vertices of the quad mesh
+  Quad_mesh_distance centroid_distance; ///< over the centroids (vertex averages) of its faces
+  /// @}
+
+  /// \name Scaled Jacobian of the quad corners against the input normal
+  /// @{
+  int corners = 0;                      ///< corners of the quads (4 per quad)
+  int inverted_corners = 0;             ///< corners of scaled Jacobian at most 0
+  double min_scaled_jacobian = 0.;      ///< the smallest scaled Jacobian
+  double scaled_jacobian_percentile_1 = 0.; ///< the 1st percentile of the scaled Jacobians
+  double mean_scaled_jacobian = 0.;     ///< the mean scaled Jacobian
+  /// @}
+
+  /// \name Edge lengths
+  /// @{
+  double min_edge_length = 0.;       ///< the shortest edge
+  double max_edge_length = 0.;       ///< the longest edge
+  double mean_edge_length = 0.;      ///< the mean edge length
+  double edge_length_variation = 0.; ///< the coefficient of variation: standard deviation / mean
+  double edge_length_ratio = 0.;     ///< longest / shortest (infinite if an edge has length 0)
+  /// @}
+
+  /// the share of the corners that are inverted, in [0, 1]
+  double inverted_corner_share() const { return corners > 0 ? double(inverted_corners) / corners : 0.; }
+
+  /// SPEC 5: at least one face and all of them quads; manifold; the input's topology, with
+  /// the boundary vertices on the input's boundary; every vertex on the input surface (within
+  /// the tolerance); when the singularities were given, the irregular interior vertices
+  /// exactly on them; no inverted corner and a 1st percentile of the scaled Jacobian of at
+  /// least `min_jacobian_percentile`
+  bool valid() const { return message().empty(); }
+
+  /// what makes the quad mesh not `valid()`, in one line (empty if it is valid)
+  std::string message() const
+  {
+    std::ostringstream s;
+    const char* sep = "";
+    auto add = [&](bool fails, auto&&... what) {
+      if(!fails) return;
+      s << sep;
+      (s << ... << what);
+      sep = "; ";
+    };
+    add(quads == 0, "no quad");
+    add(non_quad_faces > 0, non_quad_faces, " face(s) not quads");
+    add(non_manifold_vertices > 0, non_manifold_vertices, " non-manifold vertex(es)");
+    add(!topology_matches, "topology differs from the input: Euler characteristic ", euler_characteristic,
+        " (input ", input_euler_characteristic, "), ", boundary_loops, " boundary loop(s) (input ",
+        input_boundary_loops, ")");
+    add(boundary_vertices_off_input_boundary > 0, boundary_vertices_off_input_boundary,
+        " boundary vertex(es) off the input boundary");
+    add(!(vertex_distance.relative_max <= tolerance), "vertices up to ", vertex_distance.relative_max,
+        " of the bounding-box diagonal off the input surface");
+    add(singularities_checked && irregular_vertices_off_singularities > 0, irregular_vertices_off_singularities,
+        " irregular vertex(es) away from the singularities");
+    add(singularities_checked && singularities_without_irregular_vertex > 0, singularities_without_irregular_vertex,
+        " singularity(ies) without an irregular vertex");
+    add(inverted_corners > 0, inverted_corners, " inverted corner(s)");
+    add(!(scaled_jacobian_percentile_1 >= min_jacobian_percentile), "1st percentile of the scaled Jacobian ",
+        scaled_jacobian_percentile_1, " below ", min_jacobian_percentile);
+    return s.str();
+  }
+};
+
+namespace internal {
+
+template <class Point>
+Eigen::Vector3d quality_vector(const Point& p)
+{
+  return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+}
+
+/// `d` divided by `length` (infinite if `length` is 0 and `d` is not)
+inline double relative_length(double d, double length)
+{
+  if(length > 0.) return d / length;
+  return d > 0. ? std::numeric_limits<double>::infinity() : 0.;
+}
+
+/// The coordinates of the vertices of a mesh, by vertex index.
+template <class PolygonMesh, class VertexIndexMap>
+std::vector<Eigen::Vector3d> quality_points(const PolygonMesh& m, VertexIndexMap vim)
+{
+  const auto vpm = get(CGAL::vertex_point, m);
+  std::vector<Eigen::Vector3d> out(num_vertices(m));
+  for(auto v : vertices(m)) {
+    const std::size_t i = get(vim, v);
+    if(i >= out.size())
+      throw std::invalid_argument("quad_mesh_quality: vertex indices are not contiguous (call collect_garbage())");
+    out[i] = quality_vector(get(vpm, v));
+  }
+  return out;
+}
+
+/// Per vertex (by index): the halfedges pointing to it, the border ones among them, and those
+/// met by circulating around it from `halfedge(v)`.
+struct Quality_vertex_incidences
+{
+  std::vector<int> in, border_in, fan;
+
+  bool on_boundary(std::size_t v) const { return border_in[v] > 0; }
+  bool manifold(std::size_t v) const { return in[v] > 0 && border_in[v] <= 1 && fan[v] == in[v]; }
+};
+
+template <class PolygonMesh, class VertexIndexMap>
+Quality_vertex_incidences quality_vertex_incidences(const PolygonMesh& m, VertexIndexMap vim)
+{
+  Quality_vertex_incidences r;
+  const std::size_t n = num_vertices(m);
+  r.in.assign(n, 0);
+  r.border_in.assign(n, 0);
+  r.fan.assign(n, 0);
+  for(auto h : halfedges(m)) {
+    const std::size_t v = get(vim, target(h, m));
+    ++r.in[v];
+    if(CGAL::is_border(h, m)) ++r.border_in[v];
+  }
+  for(auto v : vertices(m)) {
+    const auto h = halfedge(v, m);
+    if(h == boost::graph_traits<PolygonMesh>::null_halfedge()) continue;
+    int& k = r.fan[get(vim, v)];
+    for(auto g : halfedges_around_target(h, m)) {
+      (void)g;
+      ++k;
+    }
+  }
+  return r;
+}
+
+/// the number of cycles of border halfedges
+template <class PolygonMesh>
+int count_boundary_loops(const PolygonMesh& m)
+{
+  const auto him = CGAL::get_initialized_halfedge_index_map(m);
+  std::vector<char> seen(num_halfedges(m), 0);
+  auto index = [&](typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h) {
+    const std::size_t i = get(him, h);
+    if(i >= seen.size())
+      throw std::invalid_argument("quad_mesh_quality: halfedge indices are not contiguous (call collect_garbage())");
+    return i;
+  };
+  int loops = 0;
+  for(auto h : halfedges(m)) {
+    if(!CGAL::is_border(h, m) || seen[index(h)]) continue;
+    ++loops;
+    for(auto g = h; !seen[index(g)]; g = next(g, m)) seen[index(g)] = 1;
+  }
+  return loops;
+}
+
+template <class PolygonMesh>
+int quality_euler_characteristic(const PolygonMesh& m)
+{
+  return int(num_vertices(m)) - int(num_edges(m)) + int(num_faces(m));
+}
+
+/// The input triangle mesh of `quad_mesh_quality()`: closest points and normals of its
+/// surface, distances to its boundary, its bounding box.
+template <class TriangleMesh>
+class Quality_input_surface
+{
+  typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type Vertex_point_map;
+  typedef typename boost::property_traits<Vertex_point_map>::value_type Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel K;
+  typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, Vertex_point_map> Face_primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Face_primitive> > Face_tree;
+  typedef std::vector<typename K::Segment_3> Segments;
+  typedef CGAL::AABB_segment_primitive<K, typename Segments::const_iterator> Segment_primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Segment_primitive> > Segment_tree;
+
+public:
+  explicit Quality_input_surface(const TriangleMesh& tm)
+      : m_tm(tm), m_vpm(get(CGAL::vertex_point, tm)), m_faces(faces(tm).first, faces(tm).second, tm, m_vpm)
+  {
+    m_faces.accelerate_distance_queries();
+    for(auto h : halfedges(tm))
+      if(CGAL::is_border(h, tm)) m_segments.emplace_back(get(m_vpm, source(h, tm)), get(m_vpm, target(h, tm)));
+    if(!m_segments.empty()) {
+      m_boundary.insert(m_segments.begin(), m_segments.end());
+      m_boundary.accelerate_distance_queries();
+    }
+    set_diagonal();
+  }
+  Quality_input_surface(const Quality_input_surface&) = delete;
+  Quality_input_surface& operator=(const Quality_input_surface&) = delete;
+
+  double diagonal() const { return m_diagonal; }
+
+  double distance(const Eigen::Vector3d& p) const { return std::sqrt(CGAL::to_double(m_faces.squared_distance(point(p)))); }
+
+  /// the distance to the boundary, infinite if the input is closed
+  double boundary_distance(const Eigen::Vector3d& p) const
+  {
+    if(m_segments.empty()) return std::numeric_limits<double>::infinity();
+    return std::sqrt(CGAL::to_double(m_boundary.squared_distance(point(p))));
+  }
+
+  /// the unit normal of the input face closest to `p` (zero if that face is degenerate)
+  Eigen::Vector3d normal_near(const Eigen::Vector3d& p) const
+  {
+    const auto f = m_faces.closest_point_and_primitive(point(p)).second;
+    Eigen::Vector3d c[3];
+    int i = 0;
+    for(auto v : vertices_around_face(halfedge(f, m_tm), m_tm)) {
+      c[i] = quality_vector(get(m_vpm, v));
+      if(++i == 3) break;
+    }
+    const Eigen::Vector3d n = (c[1] - c[0]).cross(c[2] - c[0]);
+    const double l = n.norm();
+    return l > 0. ? Eigen::Vector3d(n / l) : Eigen::Vector3d::Zero();
+  }
+
+private:
+  static Point point(const Eigen::Vector3d& p) { return Point(p.x(), p.y(), p.z()); }
+
+  void set_diagonal()
+  {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL), hi = -lo;
+    for(auto v : vertices(m_tm)) {
+      const Eigen::Vector3d x = quality_vector(get(m_vpm, v));
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+    m_diagonal = (hi - lo).norm();
+  }
+
+  const TriangleMesh& m_tm;
+  Vertex_point_map m_vpm;
+  Face_tree m_faces;
+  Segments m_segments;
+  Segment_tree m_boundary;
+  double m_diagonal = 0.;
+};
+
+/// the vertices of face `f`, by vertex index
+template <class PolygonMesh, class VertexIndexMap>
+std::vector<std::size_t> quality_face_vertices(typename boost::graph_traits<PolygonMesh>::face_descriptor f,
+                                               const PolygonMesh& m, VertexIndexMap vim)
+{
+  std::vector<std::size_t> out;
+  for(auto v : vertices_around_face(halfedge(f, m), m)) out.push_back(get(vim, v));
+  return out;
+}
+
+template <class QuadMesh, class VertexIndexMap>
+void measure_quad_faces(const QuadMesh& quads, VertexIndexMap vim, Quad_mesh_quality& q)
+{
+  for(auto f : faces(quads)) {
+    if(quality_face_vertices(f, quads, vim).size() == 4) ++q.quads;
+    else ++q.non_quad_faces;
+  }
+}
+
+template <class QuadMesh, class TriangleMesh>
+void measure_quad_topology(const QuadMesh& quads, const TriangleMesh& input, const Quality_vertex_incidences& inc,
+                           Quad_mesh_quality& q)
+{
+  q.vertices = int(num_vertices(quads));
+  q.edges = int(num_edges(quads));
+  for(int v = 0; v < q.vertices; ++v) q.non_manifold_vertices += !inc.manifold(v);
+  q.boundary_loops = count_boundary_loops(quads);
+  q.euler_characteristic = quality_euler_characteristic(quads);
+  q.input_boundary_loops = count_boundary_loops(input);
+  q.input_euler_characteristic = quality_euler_characteristic(input);
+  q.topology_matches = q.boundary_loops == q.input_boundary_loops &&
+                       q.euler_characteristic == q.input_euler_characteristic;
+}
+
+template <class TriangleMesh>
+void measure_quad_boundary(const std::vector<Eigen::Vector3d>& points, const Quality_vertex_incidences& inc,
+                           const Quality_input_surface<TriangleMesh>& surface, Quad_mesh_quality& q)
+{
+  const double tolerance = q.tolerance * surface.diagonal();
+  for(std::size_t v = 0; v < points.size(); ++v)
+    if(inc.on_boundary(v) && !(surface.boundary_distance(points[v]) <= tolerance))
+      ++q.boundary_vertices_off_input_boundary;
+}
+
+/// whether vertex `v` is irregular: valence (incident edges) other than 4 inside, other
+/// than 3 on the boundary
+inline bool quality_irregular(std::size_t v, const Quality_vertex_incidences& inc)
+{
+  return inc.in[v] != (inc.on_boundary(v) ? 3 : 4);
+}
+
+inline void measure_quad_valences(const Quality_vertex_incidences& inc, Quad_mesh_quality& q)
+{
+  for(std::size_t v = 0; v < inc.in.size(); ++v) {
+    if(!quality_irregular(v, inc)) continue;
+    if(inc.on_boundary(v)) {
+      ++q.irregular_boundary_vertices;
+    } else {
+      ++q.irregular_interior_vertices;
+      ++q.irregular_interior_valences[inc.in[v]];
+    }
+  }
+}
+
+inline void measure_quad_singularities(const Quality_vertex_incidences& inc, const std::vector<int>& source_vertex,
+                                       const std::vector<char>& singular, Quad_mesh_quality& q)
+{
+  std::vector<char> matched(singular.size(), 0);
+  for(std::size_t v = 0; v < inc.in.size(); ++v) {
+    if(inc.on_boundary(v) || !quality_irregular(v, inc)) continue;
+    const int s = source_vertex[v];
+    if(s >= 0 && singular[s]) matched[s] = 1;
+    else ++q.irregular_vertices_off_singularities;
+  }
+  for(std::size_t s = 0; s < singular.size(); ++s)
+    q.singularities_without_irregular_vertex += singular[s] && !matched[s];
+  q.singularities_checked = true;
+}
+
+template <class TriangleMesh>
+Quad_mesh_distance quality_distance(const std::vector<Eigen::Vector3d>& points,
+                                    const Quality_input_surface<TriangleMesh>& surface)
+{
+  Quad_mesh_distance d;
+  for(const Eigen::Vector3d& p : points) {
+    const double x = surface.distance(p);
+    d.max = std::max(d.max, x);
+    d.mean += x;
+  }
+  if(!points.empty()) d.mean /= double(points.size());
+  d.relative_max = relative_length(d.max, surface.diagonal());
+  d.relative_mean = relative_length(d.mean, surface.diagonal());
+  return d;
+}
+
+template <class QuadMesh, class VertexIndexMap, class TriangleMesh>
+void measure_quad_distances(const QuadMesh& quads, VertexIndexMap vim, const std::vector<Eigen::Vector3d>& points,
+                            const Quality_input_surface<TriangleMesh>& surface, Quad_mesh_quality& q)
+{
+  std::vector<Eigen::Vector3d> centroids;
+  for(auto f : faces(quads)) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    const std::vector<std::size_t> fv = quality_face_vertices(f, quads, vim);
+    for(std::size_t v : fv) c += points[v];
+    centroids.push_back(c / double(std::max<std::size_t>(fv.size(), 1)));
+  }
+  q.vertex_distance = quality_distance(points, surface);
+  q.centroid_distance = quality_distance(centroids, surface);
+}
+
+/// The scaled Jacobian of the corner `p` whose neighbours are `a` (next) and `b` (previous)
+/// in the face's orientation, against the unit normal `n`: 0 if an edge has length 0.
+inline double scaled_jacobian(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                              const Eigen::Vector3d& n)
+{
+  const double la = (a - p).norm(), lb = (b - p).norm();
+  if(!(la > 0.) || !(lb > 0.)) return 0.;
+  return n.dot((a - p).cross(b - p)) / (la * lb);
+}
+
+/// the scaled Jacobians of the corners of one quad. The normal is that of the input face
+/// closest to a point just inside the corner (1% along the sum of its two edges), so that at a
+/// crease of the input it is the normal of the side the quad lies on.
+template <class TriangleMesh>
+void quad_scaled_jacobians(const std::vector<Eigen::Vector3d>& c, const Quality_input_surface<TriangleMesh>& surface,
+                           std::vector<double>& out)
+{
+  const double probe = 0.01;
+  for(int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d &p = c[i], &a = c[(i + 1) % 4], &b = c[(i + 3) % 4];
+    const Eigen::Vector3d n = surface.normal_near(p + probe * ((a - p) + (b - p)));
+    out.push_back(scaled_jacobian(p, a, b, n));
+  }
+}
+
+inline void summarize_scaled_jacobians(std::vector<double> j, Quad_mesh_quality& q)
+{
+  q.corners = int(j.size());
+  if(j.empty()) return;
+  std::sort(j.begin(), j.end());
+  q.min_scaled_jacobian = j.front();
+  q.scaled_jacobian_percentile_1 = j[std::size_t(std::floor(0.01 * double(j.size() - 1)))];
+  double sum = 0.;
+  for(double x : j) {
+    sum += x;
+    q.inverted_corners += x <= 0.;
+  }
+  q.mean_scaled_jacobian = sum / double(j.size());
+}
+
+template <class QuadMesh, class VertexIndexMap, class TriangleMesh>
+void measure_quad_jacobians(const QuadMesh& quads, VertexIndexMap vim, const std::vector<Eigen::Vector3d>& points,
+                            const Quality_input_surface<TriangleMesh>& surface, Quad_mesh_quality& q)
+{
+  std::vector<double> j;
+  std::vector<Eigen::Vector3d> c;
+  for(auto f : faces(quads)) {
+    const std::vector<std::size_t> fv = quality_face_vertices(f, quads, vim);
+    if(fv.size() != 4) continue;
+    c.clear();
+    for(std::size_t v : fv) c.push_back(points[v]);
+    quad_scaled_jacobians(c, surface, j);
+  }
+  summarize_scaled_jacobians(j, q);
+}
+
+template <class QuadMesh, class VertexIndexMap>
+void measure_quad_edge_lengths(const QuadMesh& quads, VertexIndexMap vim, const std::vector<Eigen::Vector3d>& points,
+                               Quad_mesh_quality& q)
+{
+  std::vector<double> l;
+  for(auto e : edges(quads)) {
+    const auto h = halfedge(e, quads);
+    l.push_back((points[get(vim, target(h, quads))] - points[get(vim, source(h, quads))]).norm());
+  }
+  if(l.empty()) return;
+  const double n = double(l.size());
+  double sum = 0.;
+  for(double x : l) sum += x;
+  q.mean_edge_length = sum / n;
+  double variance = 0.;
+  for(double x : l) variance += (x - q.mean_edge_length) * (x - q.mean_edge_length) / n;
+  q.min_edge_length = *std::min_element(l.begin(), l.end());
+  q.max_edge_length = *std::max_element(l.begin(), l.end());
+  q.edge_length_variation = q.mean_edge_length > 0. ? std::sqrt(variance) / q.mean_edge_length : 0.;
+  q.edge_length_ratio = relative_length(q.max_edge_length, q.min_edge_length);
+}
+
+/// checks the sizes of the singularity arguments of `quad_mesh_quality()`
+template <class QuadMesh, class TriangleMesh>
+void check_quality_singularity_arguments(const QuadMesh& quads, const TriangleMesh& input,
+                                         const std::vector<int>& source_vertex, const std::vector<char>& singular)
+{
+  if(source_vertex.size() != num_vertices(quads))
+    throw std::invalid_argument("quad_mesh_quality: source_vertex needs one entry per quad vertex");
+  if(singular.size() != num_vertices(input))
+    throw std::invalid_argument("quad_mesh_quality: input_vertex_is_singular needs one entry per input vertex");
+  for(int s : source_vertex)
+    if(s < -1 || s >= int(singular.size()))
+      throw std::invalid_argument("quad_mesh_quality: source_vertex holds an index that is not an input vertex");
+}
+
+} // namespace internal
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The measures of quality of the quad mesh `quads` made from the triangle mesh `input`
+/// (SPEC 6, "Quads"): faces, manifoldness and topology against the input's, boundary
+/// vertices off the input's boundary, irregular vertices (and whether they sit at the
+/// singularities), distances of the vertices and face centroids to the input surface (AABB
+/// tree), scaled Jacobians of the quad corners against the input normal, edge lengths; and
+/// the validity of SPEC 5 (`Quad_mesh_quality::valid()`, `Quad_mesh_quality::message()`).
+///
+/// The scaled Jacobian of the corner p of a quad whose next and previous vertices are a and
+/// b is `n . ((a - p) x (b - p)) / (|a - p| |b - p|)`, where n is the unit normal of the
+/// input triangle closest to p (probed at a point 1% inside the corner, which picks the right
+/// side at a crease of the input); 1 for a right angle on the side of the normal, at most 0
+/// for an inverted corner, 0 for a corner with an edge of length 0. Its 1st percentile is the
+/// value of rank floor(0.01 (c - 1)) among the c corners in increasing order.
+///
+/// The irregular vertices are matched with the singularities only when both
+/// `source_vertex` and `input_vertex_is_singular` are given (not empty), e.g. the
+/// `source_vertex` filled by `quad_mesh()` and `Seamless_parametrization::vertex_is_singular`.
+///
+/// \tparam QuadMesh a model of `FaceGraph` with points in its internal vertex point map,
+///         e.g. `CGAL::Surface_mesh`
+/// \tparam TriangleMesh a model of `FaceGraph` with points in its internal vertex point map,
+///         whose faces are triangles
+/// Both meshes must have contiguous indices (for a `CGAL::Surface_mesh`, no removed element
+/// waiting for `collect_garbage()`).
+///
+/// \param quads the quad mesh
+/// \param input the triangle mesh `quads` was made from; not empty
+/// \param source_vertex for every vertex of `quads`, by vertex index (for a
+///        `CGAL::Surface_mesh` without removed elements, the order of `vertices(quads)`),
+///        the index of the input vertex it sits on, or -1; empty if unknown
+/// \param input_vertex_is_singular for every vertex of `input`, by vertex index, whether it
+///        is a singularity of the field (non-zero); empty if unknown
+/// \param tolerance how far from the input surface and boundary a point of `quads` may lie, as a
+///        fraction of the diagonal of the input's bounding box
+/// \throws std::invalid_argument if `input` has no face, if the indices of a mesh are not
+///         contiguous, or if the singularity arguments are given with the wrong sizes or hold
+///         indices that are not input vertices
+template <class QuadMesh, class TriangleMesh>
+Quad_mesh_quality quad_mesh_quality(const QuadMesh& quads, const TriangleMesh& input,
+                                    const std::vector<int>& source_vertex = std::vector<int>(),
+                                    const std::vector<char>& input_vertex_is_singular = std::vector<char>(),
+                                    double tolerance = Quad_mesh_quality::default_tolerance)
+{
+  if(num_faces(input) == 0) throw std::invalid_argument("quad_mesh_quality: the input mesh has no face");
+  const bool with_singularities = !source_vertex.empty() && !input_vertex_is_singular.empty();
+  if(with_singularities)
+    internal::check_quality_singularity_arguments(quads, input, source_vertex, input_vertex_is_singular);
+  Quad_mesh_quality q;
+  q.tolerance = tolerance;
+  const internal::Quality_input_surface<TriangleMesh> surface(input);
+  q.input_diagonal = surface.diagonal();
+  const auto vim = CGAL::get_initialized_vertex_index_map(quads);
+  const std::vector<Eigen::Vector3d> points = internal::quality_points(quads, vim);
+  const internal::Quality_vertex_incidences inc = internal::quality_vertex_incidences(quads, vim);
+  internal::measure_quad_faces(quads, vim, q);
+  internal::measure_quad_topology(quads, input, inc, q);
+  internal::measure_quad_boundary(points, inc, surface, q);
+  internal::measure_quad_valences(inc, q);
+  if(with_singularities) internal::measure_quad_singularities(inc, source_vertex, input_vertex_is_singular, q);
+  internal::measure_quad_distances(quads, vim, points, surface, q);
+  internal::measure_quad_jacobians(quads, vim, points, surface, q);
+  internal::measure_quad_edge_lengths(quads, vim, points, q);
+  return q;
 }
 
 } // namespace Consistent_cross_fields

@@ -55,27 +55,17 @@ face_edge_transports(const internal::Triangle_mesh_arrays& m, const std::vector<
   return r;
 }
 
-/// \ingroup PkgConsistentCrossFieldsRef
-/// The index of every vertex, in quarters (index = value / 4), of the cross field with
-/// power vectors `u`: 0 on boundary vertices and where the fan of faces is not a disk.
-///
-/// Around an interior vertex v, with its faces \f$ f_0 \dots f_{n-1} \f$ counterclockwise,
-/// the field turns by \f$ \Delta_v = \sum_j \frac14 \arg(u_{j+1} / (r_{j,j+1} u_j)) \f$
-/// relative to parallel transport, and \f$ \mathrm{index}(v) = (\Delta_v + K_v)/2\pi \f$
-/// with \f$ K_v \f$ the angle defect. Every edge turn enters two vertices with opposite
-/// signs, so on a closed mesh the indices sum to \f$ \sum K_v / 2\pi = \chi \f$ exactly
-/// (Poincare-Hopf, a test of the package).
-///
-/// \param m the mesh (`Cross_field_shape::mesh()`)
-/// \param transports its connection (`Cross_field_shape::transports()`)
-/// \param u the power vectors of the field, one per face
-/// \return four times the index of every vertex
-inline std::vector<int> singularity_indices(const internal::Triangle_mesh_arrays& m,
-                                            const std::vector<Edge_transport>& transports,
-                                            const std::vector<Complex>& u)
+namespace internal {
+
+/// Walks the fan of faces of every interior vertex counterclockwise and returns, per vertex,
+/// \f$ (\sum_j t(f_j, e_j, f_{j+1}) + 4 K_v) / 2\pi \f$ rounded, with \f$ K_v \f$ the angle
+/// defect and t the turn of the power field across edge \f$ e_j \f$ of \f$ f_j \f$ (the edge
+/// entering v) into the next face: four times the index of v. 0 on boundary vertices and
+/// where the fan of faces is not a disk.
+template <class EdgeTurn>
+std::vector<int> quarter_indices_from_turns(const Triangle_mesh_arrays& m, const EdgeTurn& turn_of)
 {
   const int nv = m.number_of_vertices(), nf = m.number_of_faces();
-  const std::vector<std::array<Complex, 3> > r = face_edge_transports(m, transports);
   std::vector<int> start_face(nv, -1), start_corner(nv, -1), fan_size(nv, 0);
   for(int f = 0; f < nf; ++f)
     for(int i = 0; i < 3; ++i) {
@@ -99,8 +89,7 @@ inline std::vector<int> singularity_indices(const internal::Triangle_mesh_arrays
       const int e = (c + 2) % 3;
       const int g = m.neighbor[f][e];
       if(g < 0) break;
-      const Complex moved = r[f][e] * u[f];
-      if(std::abs(moved) > 0. && std::abs(u[g]) > 0.) turn += std::arg(u[g] / moved);
+      turn += turn_of(f, e, g);
       const int eg = m.neighbor_edge[f][e];
       f = g;
       c = eg; // edge eg of g goes from v to the next corner: v is its first corner
@@ -111,6 +100,34 @@ inline std::vector<int> singularity_indices(const internal::Triangle_mesh_arrays
     index[v] = static_cast<int>(std::lround((turn + 4. * defect) / (2. * M_PI)));
   }
   return index;
+}
+
+} // namespace internal
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The index of every vertex, in quarters (index = value / 4), of the cross field with
+/// power vectors `u`: 0 on boundary vertices and where the fan of faces is not a disk.
+///
+/// Around an interior vertex v, with its faces \f$ f_0 \dots f_{n-1} \f$ counterclockwise,
+/// the field turns by \f$ \Delta_v = \sum_j \frac14 \arg(u_{j+1} / (r_{j,j+1} u_j)) \f$
+/// relative to parallel transport, and \f$ \mathrm{index}(v) = (\Delta_v + K_v)/2\pi \f$
+/// with \f$ K_v \f$ the angle defect. Every edge turn enters two vertices with opposite
+/// signs, so on a closed mesh the indices sum to \f$ \sum K_v / 2\pi = \chi \f$ exactly
+/// (Poincare-Hopf, a test of the package).
+///
+/// \param m the mesh (`Cross_field_shape::mesh()`)
+/// \param transports its connection (`Cross_field_shape::transports()`)
+/// \param u the power vectors of the field, one per face
+/// \return four times the index of every vertex
+inline std::vector<int> singularity_indices(const internal::Triangle_mesh_arrays& m,
+                                            const std::vector<Edge_transport>& transports,
+                                            const std::vector<Complex>& u)
+{
+  const std::vector<std::array<Complex, 3> > r = face_edge_transports(m, transports);
+  return internal::quarter_indices_from_turns(m, [&](int f, int e, int g) {
+    const Complex moved = r[f][e] * u[f];
+    return std::abs(moved) > 0. && std::abs(u[g]) > 0. ? std::arg(u[g] / moved) : 0.;
+  });
 }
 
 } // namespace Consistent_cross_fields

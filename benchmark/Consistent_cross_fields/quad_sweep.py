@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""The quad-mesh sweep of issue 12: every mesh of a list, at several edge lengths, with the
+symmetric design (--symmetry auto) and with alpha_c = 0, through the command-line program.
+Prints one Markdown table row per run (validity, irregular vertices, folds, holes, scaled
+Jacobian, singularities before and after the design's simplification, times).
+
+    python3 benchmark/Consistent_cross_fields/quad_sweep.py build/consistent_cross_fields \\
+        /usr/share/doc/libcgal-dev/data.tar.gz [--meshes cow camel ...] [--fractions 0.01 0.02 0.04]
+
+Not a test: it takes minutes. The meshes are unpacked from libcgal-demo's data to a
+temporary directory."""
+import argparse, json, os, subprocess, tarfile, tempfile, time
+
+DEFAULT_MESHES = ["cow", "camel", "elephant", "homer", "triceratops", "bunny00", "armadillo", "femur",
+                  "mannequin-devil", "knot1", "knot2", "eight", "fandisk", "joint", "mushroom",
+                  "mesh_with_border", "anchor", "rotor", "elk", "hand", "head", "lion-head", "man"]
+
+
+def bbox_diagonal(path):
+    with open(path) as f:
+        words = f.read().split()
+    i = 1 if words[0].endswith("OFF") else 0
+    nv = int(words[i])
+    i += 3
+    lo = [float("inf")] * 3
+    hi = [-float("inf")] * 3
+    for v in range(nv):
+        for k in range(3):
+            x = float(words[i + 3 * v + k])
+            lo[k] = min(lo[k], x)
+            hi[k] = max(hi[k], x)
+    return sum((h - l) ** 2 for l, h in zip(lo, hi)) ** 0.5
+
+
+def run(program, mesh, fraction, alpha_c, workdir):
+    stats = os.path.join(workdir, "run.json")
+    quads = os.path.join(workdir, "run_quads.off")
+    for f in (stats, quads):
+        if os.path.exists(f):
+            os.remove(f)
+    h = fraction * bbox_diagonal(mesh)
+    cmd = [program, "--mesh", mesh, "--quads", quads, "--edge-length", "%.9g" % h, "--stats", stats, "--quiet"]
+    cmd += ["--symmetry", "auto"] if alpha_c > 0 else ["--alpha-c", "0"]
+    t = time.time()
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    seconds = time.time() - t
+    if p.returncode != 0 or not os.path.exists(stats):
+        return {"error": (p.stderr.strip().splitlines() or ["exit %d" % p.returncode])[-1], "seconds": seconds}
+    d = json.load(open(stats))
+    d["seconds"] = seconds
+    return d
+
+
+def row(name, fraction, alpha_c, d):
+    if "error" in d:
+        return "| %s | %g%% | %s | error: %s |" % (name, 100 * fraction, alpha_c, d["error"])
+    q = d["quads"]
+    qual = q.get("quality", {})
+    s = d["singularities"]
+    sj = qual.get("scaled_jacobian", {})
+    quad_time = sum(v for k, v in d["stages"].items() if k.startswith("quads "))
+    return ("| %s | %g%% | %s | %s | %d | %d | %d | %s | %d | %s | %s | %s -> %d | %.2f | %.1f |" % (
+        name, 100 * fraction, alpha_c, "yes" if q["valid"] else "no", q["quads"], q["irregular_vertices"],
+        q["flipped_triangles"], q.get("boundary_loops", "?"), qual.get("inverted_corners", -1),
+        "%.3f" % sj["percentile_1"] if sj.get("percentile_1") is not None else "-",
+        "yes" if qual.get("topology_matches") else "no", s.get("before_simplification", s["count"]), s["count"],
+        quad_time, d["seconds"]))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("program")
+    ap.add_argument("data")
+    ap.add_argument("--meshes", nargs="*", default=DEFAULT_MESHES)
+    ap.add_argument("--fractions", nargs="*", type=float, default=[0.01, 0.02, 0.04])
+    ap.add_argument("--alpha-c", nargs="*", type=float, default=[0.9, 0.0])
+    a = ap.parse_args()
+    work = tempfile.mkdtemp(prefix="quad_sweep_")
+    with tarfile.open(a.data) as t:
+        for m in a.meshes:
+            try:
+                member = t.getmember("data/meshes/%s.off" % m)
+            except KeyError:
+                continue
+            member.name = os.path.basename(member.name)
+            t.extract(member, work)
+    print("| mesh | h | alpha_c | valid | quads | irregular | folded triangles | boundary loops | inverted corners "
+          "| SJ 1st pct | topology | singularities | quad s | run s |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    valid = total = 0
+    for m in a.meshes:
+        path = os.path.join(work, m + ".off")
+        if not os.path.exists(path):
+            continue
+        for ac in a.alpha_c:
+            for fr in a.fractions:
+                d = run(a.program, path, fr, ac, work)
+                total += 1
+                valid += "error" not in d and d["quads"]["valid"]
+                print(row(m, fr, ac, d), flush=True)
+    print("\n%d of %d runs valid" % (valid, total))
+
+
+if __name__ == "__main__":
+    main()

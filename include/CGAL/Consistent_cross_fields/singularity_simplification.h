@@ -1,0 +1,693 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_SINGULARITY_SIMPLIFICATION_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_SINGULARITY_SIMPLIFICATION_H
+
+#include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
+#include <CGAL/Consistent_cross_fields/Pointwise_map.h>
+#include <CGAL/Consistent_cross_fields/singularities.h>
+#include <CGAL/Consistent_cross_fields/internal/Combed_cross_field.h>
+
+#include <CGAL/Real_timer.h>
+
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The parameters of `simplify_singularities()`: the scale of the quads the field is for.
+struct Singularity_simplification_options
+{
+  /// the target edge length h of the quads, in the units of the input mesh (positive)
+  double edge_length = 0.;
+  /// opposite singularities closer than this many edge lengths (geodesic distance along
+  /// the edges of the mesh) are cancelled
+  double cancellation_distance = 3.;
+  /// the field is re-solved on the faces within this many edge lengths of the path between
+  /// a cancelled pair (or a split singularity), and kept elsewhere
+  double relaxation_radius = 1.;
+  /// split every singularity of index beyond \f$ \pm 1/4 \f$ into quarter singularities one
+  /// edge length apart
+  bool split_high_indices = true;
+  /// empty, or a map of the vertices onto themselves that the field respects (a mirror
+  /// symmetry, see `symmetry_vertex_map()`): the cancellations are then chosen in mirror
+  /// couples, a pair together with its image
+  std::vector<int> vertex_symmetry;
+  /// at most this many rounds of pairing and re-solving
+  int rounds = 8;
+};
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// What `simplify_singularities()` did.
+struct Singularity_simplification_report
+{
+  int singularities_before = 0;      ///< singular vertices of the input field
+  int singularities_after = 0;       ///< singular vertices of the result
+  int cancelled_pairs = 0;           ///< opposite pairs cancelled
+  int asymmetric_cancellations = 0;  ///< cancelled pairs whose mirror image could not be cancelled with them
+  /// singularities of the input field without a singularity of the same index at their
+  /// mirror image (with `vertex_symmetry`): where the field itself is not symmetric
+  int singularities_without_mirror = 0;
+  /// the same count on the result
+  int singularities_without_mirror_after = 0;
+  int split_singularities = 0;       ///< quarter singularities split off an index beyond 1/4
+  int relaxed_faces = 0;             ///< faces whose cross was re-solved
+  int index_mismatches = 0;          ///< vertices whose index differs from the planned one (0 if all went well)
+  /// opposite pairs closer than the cancellation distance in the input field
+  int close_pairs_before = 0;
+  /// the same in the result: pairs the mesh cannot cancel (a cancellation whose re-solved
+  /// field would not have the planned indices, for instance at the tip of a feature thinner
+  /// than the mesh resolves, is not made)
+  int close_pairs_after = 0;
+  int rounds = 0;                    ///< rounds that changed the field
+  double seconds = 0.;               ///< the time it took
+};
+
+namespace internal {
+
+/// The vertex graph of a triangle mesh: outgoing half-edges with their left face.
+class Vertex_graph
+{
+public:
+  struct Half_edge
+  {
+    int target;
+    int face;   // the face on the left: edge `edge` of `face` goes from the source to `target`
+    int edge;
+    double length;
+  };
+
+  explicit Vertex_graph(const Triangle_mesh_arrays& m) : m_out(m.number_of_vertices())
+  {
+    for(int f = 0; f < m.number_of_faces(); ++f)
+      for(int i = 0; i < 3; ++i)
+        m_out[m.faces[f][i]].push_back({m.faces[f][(i + 1) % 3], f, i, m.edge(f, i).norm()});
+    // an edge only on the right of v (boundary) is also a way out of v
+    for(int f = 0; f < m.number_of_faces(); ++f)
+      for(int i = 0; i < 3; ++i)
+        if(m.neighbor[f][i] < 0)
+          m_out[m.faces[f][(i + 1) % 3]].push_back({m.faces[f][i], -1, -1, m.edge(f, i).norm()});
+  }
+  const std::vector<Half_edge>& out(int v) const { return m_out[v]; }
+  int number_of_vertices() const { return static_cast<int>(m_out.size()); }
+
+private:
+  std::vector<std::vector<Half_edge> > m_out;
+};
+
+/// Dijkstra's shortest paths from one vertex, within a radius, that pass only through the
+/// vertices `passable` allows (the source and the vertices reached may be any). The arrays
+/// are reused from one search to the next: only the vertices reached are reset.
+class Bounded_dijkstra
+{
+public:
+  explicit Bounded_dijkstra(const Vertex_graph& g)
+      : m_graph(g), m_distance(g.number_of_vertices(), std::numeric_limits<double>::infinity()),
+        m_parent(g.number_of_vertices(), -1)
+  {}
+
+  template <class Passable>
+  const std::vector<int>& run(int source, double radius, const Passable& passable)
+  {
+    for(int v : m_reached) {
+      m_distance[v] = std::numeric_limits<double>::infinity();
+      m_parent[v] = -1;
+    }
+    m_reached.clear();
+    typedef std::pair<double, int> Item;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
+    m_distance[source] = 0.;
+    m_reached.push_back(source);
+    queue.emplace(0., source);
+    while(!queue.empty()) {
+      const auto [d, v] = queue.top();
+      queue.pop();
+      if(d > m_distance[v]) continue;
+      if(v != source && !passable(v)) continue;
+      for(const Vertex_graph::Half_edge& h : m_graph.out(v)) {
+        const double dn = d + h.length;
+        if(dn > radius || !(dn < m_distance[h.target])) continue;
+        if(!std::isfinite(m_distance[h.target])) m_reached.push_back(h.target);
+        m_distance[h.target] = dn;
+        m_parent[h.target] = v;
+        queue.emplace(dn, h.target);
+      }
+    }
+    return m_reached;
+  }
+  double distance(int v) const { return m_distance[v]; }
+  /// the vertices of the path from the source to v, source first (empty if v was not reached)
+  std::vector<int> path_to(int v) const
+  {
+    std::vector<int> p;
+    if(!std::isfinite(m_distance[v])) return p;
+    for(int x = v; x >= 0; x = m_parent[x]) p.push_back(x);
+    std::reverse(p.begin(), p.end());
+    return p;
+  }
+
+private:
+  const Vertex_graph& m_graph;
+  std::vector<double> m_distance;
+  std::vector<int> m_parent;
+  std::vector<int> m_reached;
+};
+
+/// A cross field as one angle per face with fixed period jumps: the energy of a field
+/// \f$ \theta \f$ is \f$ \sum_e w_e (\theta_g - \theta_f - c_{fg})^2 \f$, and its index at v
+/// is \f$ (K_v - \sum_{\text{ccw}} c)/2\pi \f$ whatever \f$ \theta \f$ (as long as every
+/// turn \f$ \theta_g - \theta_f - c_{fg} \f$ stays below 45 degrees). Moving a quarter of
+/// index along a path of edges is adding \f$ \pm\pi/2 \f$ to the c of the edges it crosses.
+class Period_jump_field
+{
+public:
+  Period_jump_field(const Triangle_mesh_arrays& m, const Face_frames& frames,
+                    const std::vector<Edge_transport>& transports, const Combed_cross_field& combed)
+      : m_mesh(m), m_theta(m.number_of_faces()), m_c(m.number_of_faces(), {{0., 0., 0.}}),
+        m_weight(m.number_of_faces(), {{0., 0., 0.}})
+  {
+    const int nf = m.number_of_faces();
+    for(int f = 0; f < nf; ++f) m_theta[f] = std::arg(combed.combed[f]);
+    for(int f = 0; f < nf; ++f)
+      for(int i = 0; i < 3; ++i) {
+        const int g = m.neighbor[f][i];
+        if(g < 0 || g < f || (g == f && m.neighbor_edge[f][i] < i)) continue;
+        const double target =
+            m_theta[f] + frame_change_angle(m, frames, f, i) + 0.5 * M_PI * combed.matching[f][i];
+        const double turn = std::remainder(m_theta[g] - target, 2. * M_PI);
+        m_c[f][i] = m_theta[g] - m_theta[f] - turn;
+        m_c[g][m.neighbor_edge[f][i]] = -m_c[f][i];
+      }
+    for(const Edge_transport& e : transports) {
+      const double w = std::isfinite(e.weight) ? e.weight : 0.;
+      m_weight[e.face][e.edge_in_face] = w;
+      m_weight[e.other_face][m.neighbor_edge[e.face][e.edge_in_face]] = w;
+    }
+  }
+
+  /// moves \f$ \Delta \f$ quarters of index from the last vertex of `path` to its first:
+  /// the index of the first vertex grows by \f$ \Delta \f$, that of the last one shrinks by
+  /// \f$ \Delta \f$ (consecutive vertices must be joined by interior edges)
+  void move_index_along(const Vertex_graph& graph, const std::vector<int>& path, int delta)
+  {
+    for(std::size_t j = 0; j + 1 < path.size(); ++j) {
+      int f = -1, i = -1;
+      for(const Vertex_graph::Half_edge& h : graph.out(path[j]))
+        if(h.target == path[j + 1] && h.face >= 0) {
+          f = h.face;
+          i = h.edge;
+        }
+      if(f < 0 || m_mesh.neighbor[f][i] < 0)
+        throw std::logic_error("move_index_along(): the path leaves the interior edges");
+      // crossing from the right face to the left one is counterclockwise around path[j]
+      m_c[f][i] += 0.5 * M_PI * delta;
+      m_c[m_mesh.neighbor[f][i]][m_mesh.neighbor_edge[f][i]] -= 0.5 * M_PI * delta;
+    }
+  }
+
+  /// four times the index of every vertex, from the period jumps alone
+  std::vector<int> planned_quarter_indices() const
+  {
+    return quarter_indices_from_turns(m_mesh, [&](int f, int e, int) { return -4. * m_c[f][e]; });
+  }
+
+  /// Minimizes the energy over the angles of the faces in `free_faces`, the others held:
+  /// the harmonic fill-in of the field with the current period jumps.
+  void relax(const std::vector<int>& free_faces)
+  {
+    const int nf = m_mesh.number_of_faces();
+    std::vector<int> local(nf, -1);
+    for(std::size_t a = 0; a < free_faces.size(); ++a) local[free_faces[a]] = static_cast<int>(a);
+    const int n = static_cast<int>(free_faces.size());
+    if(n == 0) return;
+    std::vector<Eigen::Triplet<double> > t;
+    t.reserve(4 * n);
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+    for(int a = 0; a < n; ++a) {
+      const int f = free_faces[a];
+      double diagonal = 0.;
+      for(int i = 0; i < 3; ++i) {
+        const int g = m_mesh.neighbor[f][i];
+        const double w = m_weight[f][i];
+        if(g < 0 || w == 0.) continue;
+        diagonal += w;
+        b(a) -= w * m_c[f][i];
+        if(local[g] >= 0)
+          t.emplace_back(a, local[g], -w);
+        else
+          b(a) += w * m_theta[g];
+      }
+      // a tiny pull to the old angle keeps a region without fixed neighbors well posed
+      const double eps = 1e-10 * (1. + diagonal);
+      t.emplace_back(a, a, diagonal + eps);
+      b(a) += eps * m_theta[f];
+    }
+    Eigen::SparseMatrix<double> A(n, n);
+    A.setFromTriplets(t.begin(), t.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > solver(A);
+    if(solver.info() != Eigen::Success) throw std::runtime_error("the relaxation of the cross field failed");
+    const Eigen::VectorXd x = solver.solve(b);
+    for(int a = 0; a < n; ++a) m_theta[free_faces[a]] = x(a);
+  }
+
+  /// the unit cross of every face, in the face frames
+  std::vector<Complex> crosses() const
+  {
+    std::vector<Complex> z(m_theta.size());
+    for(std::size_t f = 0; f < z.size(); ++f) z[f] = std::polar(1., m_theta[f]);
+    return z;
+  }
+
+private:
+  const Triangle_mesh_arrays& m_mesh;
+  std::vector<double> m_theta;
+  std::vector<std::array<double, 3> > m_c;
+  std::vector<std::array<double, 3> > m_weight;
+};
+
+/// One change of the singularities: `delta` quarters of index move from the last vertex of
+/// `path` to its first.
+struct Index_move
+{
+  std::vector<int> path;
+  int delta = 0;
+};
+
+/// Which indices the mesh can carry at each vertex: around an interior vertex of angle
+/// defect \f$ K_v \f$ and n faces, a field of index q/4 turns in all by
+/// \f$ 2\pi q/4 - K_v \f$ against parallel transport, and the index is only what was
+/// planned if every turn across an edge stays below 45 degrees. A vertex admits q when the
+/// turn, spread evenly, is below half of that: at the tip of a thin feature (a defect near
+/// \f$ \pi \f$) a half singularity cannot be split, and at a flat vertex any quarter is fine.
+class Admissible_indices
+{
+public:
+  explicit Admissible_indices(const Triangle_mesh_arrays& m)
+      : m_mesh(m), m_defect(m.number_of_vertices(), 2. * M_PI), m_fan(m.number_of_vertices(), 0)
+  {
+    for(int f = 0; f < m.number_of_faces(); ++f)
+      for(int c = 0; c < 3; ++c) {
+        const Eigen::Vector3d a = m.corner(f, (c + 1) % 3) - m.corner(f, c);
+        const Eigen::Vector3d b = m.corner(f, (c + 2) % 3) - m.corner(f, c);
+        m_defect[m.faces[f][c]] -= std::atan2(a.cross(b).norm(), a.dot(b));
+        ++m_fan[m.faces[f][c]];
+      }
+  }
+  /// true if v can carry the index q/4
+  bool operator()(int v, int q) const
+  {
+    if(m_mesh.vertex_on_boundary[v]) return true;
+    const double turn = 0.5 * M_PI * q - m_defect[v];
+    return std::abs(turn) <= 0.5 * (0.25 * M_PI) * m_fan[v];
+  }
+
+private:
+  const Triangle_mesh_arrays& m_mesh;
+  std::vector<double> m_defect;
+  std::vector<int> m_fan;
+};
+
+/// The mirror image of every singularity under the vertex map `symmetry`: the nearest
+/// singularity of the same index within `radius` of the image, if that choice is mutual;
+/// -1 where there is none (and for regular vertices).
+inline std::vector<int> mirror_singularities(const Triangle_mesh_arrays& m, const Vertex_graph& graph,
+                                             const std::vector<int>& quarters, const std::vector<int>& symmetry,
+                                             double radius)
+{
+  const int nv = m.number_of_vertices();
+  Bounded_dijkstra search(graph);
+  std::vector<int> mirror(nv, -1);
+  for(int s = 0; s < nv; ++s) {
+    if(quarters[s] == 0) continue;
+    double best_d = std::numeric_limits<double>::infinity();
+    for(int v : search.run(symmetry[s], radius, [](int) { return true; }))
+      if(quarters[v] == quarters[s] && search.distance(v) < best_d) {
+        best_d = search.distance(v);
+        mirror[s] = v;
+      }
+  }
+  std::vector<int> mutual(nv, -1);
+  for(int s = 0; s < nv; ++s)
+    if(mirror[s] >= 0 && mirror[mirror[s]] == s) mutual[s] = mirror[s];
+  return mutual;
+}
+
+/// The moves that cancel opposite singularities closer than `radius` (greedily, closest
+/// first; with a symmetry, each pair together with its mirror image) and split indices
+/// beyond a quarter. `quarters` are four times the indices; paths run through interior
+/// vertices.
+inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, const Vertex_graph& graph,
+                                                const std::vector<int>& quarters, double radius,
+                                                double split_distance, const std::vector<int>& symmetry,
+                                                double mirror_radius, const std::vector<char>& frozen,
+                                                Singularity_simplification_report& report)
+{
+  const int nv = m.number_of_vertices();
+  Bounded_dijkstra search(graph);
+  auto interior = [&](int v) { return !m.vertex_on_boundary[v]; };
+  std::vector<int> singular;
+  for(int v = 0; v < nv; ++v)
+    if(quarters[v] != 0) singular.push_back(v);
+
+  const std::vector<int> mirror =
+      symmetry.empty() ? std::vector<int>(nv, -1) : mirror_singularities(m, graph, quarters, symmetry, mirror_radius);
+  if(report.rounds == 0 && !symmetry.empty())
+    for(int s : singular) report.singularities_without_mirror += mirror[s] < 0;
+
+  // the candidate pairs, closest first
+  std::vector<std::tuple<double, int, int> > candidates;
+  for(int s : singular)
+    for(int v : search.run(s, radius, interior))
+      if(v > s && quarters[v] * quarters[s] < 0 && interior(v)) candidates.emplace_back(search.distance(v), s, v);
+  std::sort(candidates.begin(), candidates.end());
+
+  std::vector<Index_move> moves;
+  std::vector<char> used(frozen);
+  const Admissible_indices admissible(m);
+  // `delta` quarters from y to x along a shortest path
+  auto move = [&](int x, int y, int delta, double reach) {
+    search.run(x, reach, interior);
+    Index_move mv;
+    mv.path = search.path_to(y);
+    if(mv.path.size() < 2) return false;
+    mv.delta = delta;
+    moves.push_back(mv);
+    return true;
+  };
+  auto cancel = [&](int a, int b) {
+    const int delta = quarters[a] > 0 ? -1 : 1;
+    if(!admissible(a, quarters[a] + delta) || !admissible(b, quarters[b] - delta)) return false;
+    if(!move(a, b, delta, 2. * radius)) return false;
+    used[a] = used[b] = 1;
+    ++report.cancelled_pairs;
+    return true;
+  };
+  // a pair on the mirror plane and off it: its mirror image `c` moves to the one on the
+  // plane `p`, so that one singularity of the index of c stays there, on the plane
+  auto merge_on_plane = [&](int p, int c) {
+    if(c < 0 || used[c] || !admissible(p, quarters[c]) || !admissible(c, 0)) return false;
+    if(!move(p, c, quarters[c], 2. * radius)) return false;
+    used[c] = 1;
+    return true;
+  };
+  for(const auto& [d, a, b] : candidates) {
+    if(used[a] || used[b]) continue;
+    if(!cancel(a, b)) continue;
+    if(symmetry.empty()) continue;
+    const int ma = mirror[a], mb = mirror[b];
+    if((ma == a && mb == b) || (ma == b && mb == a)) continue; // a symmetric pair
+    if(ma == a && merge_on_plane(a, mb)) continue;
+    if(mb == b && merge_on_plane(b, ma)) continue;
+    if(ma < 0 || mb < 0 || ma == mb || used[ma] || used[mb] || !cancel(ma, mb)) ++report.asymmetric_cancellations;
+  }
+
+  // splits: a quarter at a time moves to the interior regular vertex nearest to
+  // `split_distance` away; with a symmetry, a singularity and its mirror image split in
+  // mirror directions, and one on the plane splits into a mirror couple
+  auto split_target = [&](int s) {
+    int best = -1;
+    double best_gap = std::numeric_limits<double>::infinity();
+    for(int v : search.run(s, 2. * split_distance, interior)) {
+      if(v == s || !interior(v) || quarters[v] != 0 || used[v]) continue;
+      if(!symmetry.empty() && mirror[s] == s && (symmetry[v] == v || used[symmetry[v]] || quarters[symmetry[v]] != 0 ||
+                                                 !interior(symmetry[v])))
+        continue;
+      const double gap = std::abs(search.distance(v) - split_distance);
+      if(gap < best_gap) {
+        best_gap = gap;
+        best = v;
+      }
+    }
+    return best;
+  };
+  auto split_one = [&](int s, int target, int& q) {
+    const int delta = q > 0 ? -1 : 1;
+    if(target < 0 || used[target] || !admissible(s, q + delta) || !admissible(target, -delta) ||
+       !move(s, target, delta, 3. * split_distance))
+      return false;
+    q += delta;
+    used[target] = 1;
+    ++report.split_singularities;
+    return true;
+  };
+  auto can_split = [&](int s, int target, int q) {
+    const int delta = q > 0 ? -1 : 1;
+    if(target < 0 || used[target] || !admissible(s, q + delta) || !admissible(target, -delta)) return false;
+    search.run(s, 3. * split_distance, interior);
+    return std::isfinite(search.distance(target));
+  };
+  std::vector<int> left(quarters);
+  for(int s : singular) {
+    if(used[s] || std::abs(left[s]) < 2 || !interior(s)) continue;
+    const int ms = symmetry.empty() ? -1 : mirror[s];
+    while(std::abs(left[s]) >= 2) {
+      const int t = split_target(s);
+      if(!can_split(s, t, left[s])) break;
+      if(ms == s) {
+        // on the plane: both quarters at once, to t and to its mirror image
+        const int q = left[s];
+        const int delta = q > 0 ? -1 : 1;
+        if(std::abs(q) < 2 || !can_split(s, symmetry[t], q + delta) || symmetry[t] == t) break;
+        split_one(s, t, left[s]);
+        split_one(s, symmetry[t], left[s]);
+      } else if(ms >= 0) {
+        // with its mirror image, in the mirror direction
+        if(used[ms] || left[ms] != left[s] || !can_split(ms, symmetry[t], left[ms])) break;
+        split_one(s, t, left[s]);
+        split_one(ms, symmetry[t], left[ms]);
+      } else {
+        split_one(s, t, left[s]);
+      }
+    }
+    used[s] = 1;
+    if(ms >= 0) used[ms] = 1;
+  }
+  return moves;
+}
+
+/// marks the faces with a vertex within `radius` of one of `seeds`
+inline void mark_faces_near(const Triangle_mesh_arrays& m, const Vertex_graph& graph, const std::vector<int>& seeds,
+                            double radius, std::vector<char>& marked)
+{
+  std::vector<char> near(m.number_of_vertices(), 0);
+  Bounded_dijkstra search(graph);
+  for(int v : seeds)
+    for(int w : search.run(v, radius, [](int) { return true; })) near[w] = 1;
+  for(int f = 0; f < m.number_of_faces(); ++f)
+    if(near[m.faces[f][0]] || near[m.faces[f][1]] || near[m.faces[f][2]]) marked[f] = 1;
+}
+
+inline std::vector<int> marked_faces(const std::vector<char>& marked)
+{
+  std::vector<int> faces;
+  for(std::size_t f = 0; f < marked.size(); ++f)
+    if(marked[f]) faces.push_back(static_cast<int>(f));
+  return faces;
+}
+
+/// the number of opposite singularities closer than `radius` (along interior vertices)
+inline int count_close_opposite_pairs(const Triangle_mesh_arrays& m, const Vertex_graph& graph,
+                                      const std::vector<int>& quarters, double radius)
+{
+  Bounded_dijkstra search(graph);
+  int pairs = 0;
+  for(int v = 0; v < m.number_of_vertices(); ++v) {
+    if(quarters[v] == 0 || m.vertex_on_boundary[v]) continue;
+    for(int w : search.run(v, radius, [&](int x) { return !m.vertex_on_boundary[x]; }))
+      if(w > v && quarters[w] * quarters[v] < 0 && !m.vertex_on_boundary[w]) ++pairs;
+  }
+  return pairs;
+}
+
+/// Applies `moves` to the period jumps of the combed field and re-solves the angles on the
+/// faces within `radius` of their paths; where a turn of the result exceeds 45 degrees
+/// (the index differs from the planned one) the region grows around it, a few times.
+/// Returns the crosses; `region` receives the faces re-solved and `mismatched` the
+/// vertices whose index is still not the planned one.
+inline std::vector<Complex> apply_index_moves(const Cross_field_shape& shape, const Vertex_graph& graph,
+                                              const Combed_cross_field& combed, const std::vector<Index_move>& moves,
+                                              double radius, std::vector<char>& region, std::vector<int>& mismatched)
+{
+  const Triangle_mesh_arrays& m = shape.mesh();
+  const int nv = m.number_of_vertices(), nf = m.number_of_faces();
+  Period_jump_field field(m, shape.frames(), shape.transports(), combed);
+  for(const Index_move& move : moves) field.move_index_along(graph, move.path, move.delta);
+  const std::vector<int> planned = field.planned_quarter_indices();
+  region.assign(nf, 0);
+  std::vector<int> seeds;
+  for(const Index_move& move : moves) seeds.insert(seeds.end(), move.path.begin(), move.path.end());
+  std::vector<Complex> z;
+  for(int attempt = 0; attempt < 3 && !seeds.empty(); ++attempt) {
+    mark_faces_near(m, graph, seeds, radius, region);
+    field.relax(marked_faces(region));
+    z = field.crosses();
+    std::vector<Complex> u(nf);
+    for(int f = 0; f < nf; ++f) u[f] = power_vector(z[f]);
+    const std::vector<int> now = singularity_indices(m, shape.transports(), u);
+    seeds.clear();
+    for(int v = 0; v < nv; ++v)
+      if(now[v] != planned[v]) seeds.push_back(v);
+    radius *= 1.5;
+  }
+  mismatched = seeds;
+  return z;
+}
+
+/// freezes the vertices within `radius` of the mirror image of a frozen vertex, so that a
+/// change that is not made on one side is not made on the other either
+inline void freeze_mirror_images(const Vertex_graph& graph, const std::vector<int>& symmetry, double radius,
+                                 std::vector<char>& frozen)
+{
+  Bounded_dijkstra search(graph);
+  std::vector<int> images;
+  for(std::size_t v = 0; v < frozen.size(); ++v)
+    if(frozen[v]) images.push_back(symmetry[v]);
+  for(int v : images)
+    for(int w : search.run(v, radius, [](int) { return true; })) frozen[w] = 1;
+}
+
+/// freezes the endpoints of the moves whose paths come within `radius` of a mismatched vertex
+inline void freeze_moves_near(const Triangle_mesh_arrays& m, const Vertex_graph& graph,
+                              const std::vector<Index_move>& moves, const std::vector<int>& mismatched,
+                              double radius, std::vector<char>& frozen)
+{
+  std::vector<char> near(m.number_of_vertices(), 0);
+  Bounded_dijkstra search(graph);
+  for(int v : mismatched)
+    for(int w : search.run(v, radius, [](int) { return true; })) near[w] = 1;
+  for(const Index_move& move : moves) {
+    bool close = false;
+    for(int v : move.path) close = close || near[v];
+    if(close) frozen[move.path.front()] = frozen[move.path.back()] = 1;
+  }
+}
+
+} // namespace internal
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The vertex map of a pointwise self-map: every vertex goes to the vertex of largest
+/// weight of its image (for `Singularity_simplification_options::vertex_symmetry`).
+inline std::vector<int> symmetry_vertex_map(const Pointwise_map& self_map)
+{
+  std::vector<int> s(self_map.images.size());
+  for(std::size_t v = 0; v < s.size(); ++v) {
+    const Surface_point& p = self_map.images[v];
+    const int j = static_cast<int>(std::max_element(p.weights.begin(), p.weights.end()) - p.weights.begin());
+    s[v] = p.vertices[j];
+  }
+  return s;
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// Removes the structure of a cross field that is finer than the quads it is for (edge
+/// length h): opposite singularities closer than `cancellation_distance` h are cancelled,
+/// closest first, and indices beyond a quarter split into quarter singularities h apart.
+///
+/// The field is written as one angle per face with fixed period jumps (MIQ's form, Bommes
+/// et al. 2009). Cancelling a pair is changing the period jumps by a quarter turn across
+/// the edges of a shortest path between the two singularities: the indices are then those
+/// planned, exactly, whatever the angles. The angles are re-solved (harmonic fill-in with
+/// the new period jumps) on the faces within `relaxation_radius` h of the paths, and kept
+/// elsewhere, so that what the field was designed for (alignment, consistency) is kept away
+/// from the changes. With `vertex_symmetry`, every cancellation is made together with its
+/// mirror image, so that a symmetric field stays symmetric. Up to `rounds` rounds, as long
+/// as a round changes something.
+///
+/// \param shape the shape the field was designed on
+/// \param crosses one representative of the cross of every face, in the face frames
+/// \param options the edge length and the thresholds
+/// \param report receives the counts before and after
+/// \return the unit crosses of the simplified field, in the face frames
+/// \throws std::invalid_argument on a non-positive edge length, a wrong number of crosses
+///         or a symmetry map of the wrong size or range
+inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shape, const std::vector<Complex>& crosses,
+                                                   const Singularity_simplification_options& options,
+                                                   Singularity_simplification_report& report)
+{
+  const internal::Triangle_mesh_arrays& m = shape.mesh();
+  const int nv = m.number_of_vertices(), nf = m.number_of_faces();
+  if(!(options.edge_length > 0.) || !std::isfinite(options.edge_length))
+    throw std::invalid_argument("simplify_singularities(): the edge length must be positive");
+  if(int(crosses.size()) != nf) throw std::invalid_argument("simplify_singularities(): one cross per face is needed");
+  if(!options.vertex_symmetry.empty()) {
+    if(int(options.vertex_symmetry.size()) != nv)
+      throw std::invalid_argument("simplify_singularities(): the symmetry needs one image per vertex");
+    for(int v : options.vertex_symmetry)
+      if(v < 0 || v >= nv) throw std::invalid_argument("simplify_singularities(): a symmetry image is out of range");
+  }
+  report = Singularity_simplification_report();
+  CGAL::Real_timer timer;
+  timer.start();
+  const double h = options.edge_length * m.scale; // on the unit-area mesh
+  const internal::Vertex_graph graph(m);
+  std::vector<Complex> z = crosses;
+  std::vector<char> relaxed(nf, 0);
+  std::vector<char> frozen(nv, 0);
+  for(int round = 0; round < options.rounds; ++round) {
+    const internal::Combed_cross_field combed =
+        internal::comb_cross_field(m, shape.frames(), shape.transports(), z);
+    if(round == 0) {
+      report.singularities_before = static_cast<int>(nv - std::count(combed.index.begin(), combed.index.end(), 0));
+      report.close_pairs_before =
+          internal::count_close_opposite_pairs(m, graph, combed.index, options.cancellation_distance * h);
+    }
+    // a round whose result does not have the planned indices is made again without the
+    // moves near the vertices that differ: their singularities are frozen where they are
+    Singularity_simplification_report attempt_report;
+    std::vector<Complex> result;
+    std::vector<char> region;
+    bool changed = false;
+    for(int attempt = 0; attempt < 4; ++attempt) {
+      attempt_report = report;
+      const std::vector<internal::Index_move> moves = internal::plan_index_moves(
+          m, graph, combed.index, options.cancellation_distance * h, options.split_high_indices ? h : 0.,
+          options.vertex_symmetry, h, frozen, attempt_report);
+      if(moves.empty()) break;
+      std::vector<int> mismatched;
+      result = internal::apply_index_moves(shape, graph, combed, moves, options.relaxation_radius * h, region,
+                                           mismatched);
+      changed = true;
+      if(mismatched.empty()) break;
+      internal::freeze_moves_near(m, graph, moves, mismatched, options.cancellation_distance * h, frozen);
+      if(!options.vertex_symmetry.empty()) internal::freeze_mirror_images(graph, options.vertex_symmetry, h, frozen);
+      attempt_report.index_mismatches = static_cast<int>(mismatched.size());
+      changed = attempt == 3; // the last attempt is kept as it is
+    }
+    if(!changed) break;
+    report = attempt_report;
+    z.swap(result);
+    for(int f = 0; f < nf; ++f) relaxed[f] = relaxed[f] || region[f];
+    ++report.rounds;
+  }
+  report.relaxed_faces = static_cast<int>(std::count(relaxed.begin(), relaxed.end(), char(1)));
+  std::vector<Complex> u(nf);
+  for(int f = 0; f < nf; ++f) u[f] = power_vector(z[f]);
+  const std::vector<int> final_indices = singularity_indices(m, shape.transports(), u);
+  report.singularities_after = static_cast<int>(nv - std::count(final_indices.begin(), final_indices.end(), 0));
+  report.close_pairs_after =
+      internal::count_close_opposite_pairs(m, graph, final_indices, options.cancellation_distance * h);
+  if(!options.vertex_symmetry.empty()) {
+    const std::vector<int> mirror = internal::mirror_singularities(m, graph, final_indices, options.vertex_symmetry, h);
+    report.singularities_without_mirror_after = 0;
+    for(int v = 0; v < nv; ++v) report.singularities_without_mirror_after += final_indices[v] != 0 && mirror[v] < 0;
+  }
+  if(report.rounds == 0) report.singularities_after = report.singularities_before;
+  report.seconds = timer.time();
+  return z;
+}
+
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif
