@@ -127,11 +127,19 @@ public:
     const double mu0 = 0.1;
     double eps = smallest < mu0 ? 2. * std::sqrt(mu0 * (mu0 - smallest)) : 1e-3;
     double previous = energy(delta, eps, nullptr);
+    // stop when 5 rounds in a row have not reduced the folds: what is left has no room
+    int fewest = folded, stale = 0;
     for(int outer = 0; outer < outer_iterations; ++outer) {
       minimize(delta, eps, inner_iterations);
       const double now = energy(delta, eps, nullptr);
       std::tie(smallest, folded) = smallest_determinant(delta);
       if(folded == 0 && smallest > 1e-6) break;
+      if(folded < fewest) {
+        fewest = folded;
+        stale = 0;
+      } else if(++stale >= 5) {
+        break;
+      }
       const double sigma = (std::max)(1. - now / previous, 0.1);
       const double mu = (1. - sigma) * Untangling_energy::chi(smallest, eps);
       eps = smallest < mu ? 2. * std::sqrt(mu * (mu - smallest)) : 1e-10;
