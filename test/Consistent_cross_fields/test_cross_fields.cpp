@@ -362,6 +362,15 @@ static int index_sum(const std::vector<int>& idx)
   return sum;
 }
 
+// the design of a shape without a map (alpha_c = 0), the other parameters by default
+static CCF::Cross_field design_without_map(const CCF::Cross_field_shape& s)
+{
+  CCF::Design_options o;
+  o.alpha_consistency = 0.;
+  CCF::Design_report r;
+  return CCF::design_symmetric_cross_field(s, CCF::Pointwise_map(), o, r);
+}
+
 // A dipole put into a smooth field by hand (a quarter of index moved along a path of a few
 // edges, the field re-solved around it) is found and removed: the simplified field has the
 // singularities of the original field, and keeps it away from the dipole.
@@ -369,10 +378,7 @@ static void test_simplification_dipole()
 {
   const Mesh m = load("sphere966.off");
   const CCF::Cross_field_shape s(m);
-  CCF::Design_options o;
-  o.alpha_consistency = 0.;
-  CCF::Design_report r;
-  const CCF::Cross_field f = CCF::design_symmetric_cross_field(s, CCF::Pointwise_map(), o, r);
+  const CCF::Cross_field f = design_without_map(s);
   const CCF::internal::Combed_cross_field combed =
       CCF::internal::comb_cross_field(s.mesh(), s.frames(), s.transports(), f.crosses);
   // a regular vertex far from the singularities, and a path of 3 edges from it
@@ -438,10 +444,7 @@ static void test_simplification_no_op()
 {
   const Mesh m = load("sphere966.off");
   const CCF::Cross_field_shape s(m);
-  CCF::Design_options o;
-  o.alpha_consistency = 0.;
-  CCF::Design_report r;
-  const CCF::Cross_field f = CCF::design_symmetric_cross_field(s, CCF::Pointwise_map(), o, r);
+  const CCF::Cross_field f = design_without_map(s);
   CCF::Singularity_simplification_options so;
   so.edge_length = 0.02 * bounding_box_diagonal(m);
   CCF::Singularity_simplification_report sr;

@@ -343,6 +343,18 @@ inline std::vector<int> mirror_singularities(const Triangle_mesh_arrays& m, cons
   return mutual;
 }
 
+/// the number of singularities without a mirror image (0 without a symmetry)
+inline int singularities_without_mirror(const Triangle_mesh_arrays& m, const Vertex_graph& graph,
+                                        const std::vector<int>& quarters, const std::vector<int>& symmetry,
+                                        double radius)
+{
+  if(symmetry.empty()) return 0;
+  const std::vector<int> mirror = mirror_singularities(m, graph, quarters, symmetry, radius);
+  int count = 0;
+  for(std::size_t v = 0; v < quarters.size(); ++v) count += quarters[v] != 0 && mirror[v] < 0;
+  return count;
+}
+
 /// The moves that cancel opposite singularities closer than `radius` (greedily, closest
 /// first; with a symmetry, each pair together with its mirror image) and split indices
 /// beyond a quarter. `quarters` are four times the indices; paths run through interior
@@ -362,8 +374,6 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
 
   const std::vector<int> mirror =
       symmetry.empty() ? std::vector<int>(nv, -1) : mirror_singularities(m, graph, quarters, symmetry, mirror_radius);
-  if(report.rounds == 0 && !symmetry.empty())
-    for(int s : singular) report.singularities_without_mirror += mirror[s] < 0;
 
   // the candidate pairs, closest first
   std::vector<std::tuple<double, int, int> > candidates;
@@ -641,6 +651,8 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
       report.singularities_before = static_cast<int>(nv - std::count(combed.index.begin(), combed.index.end(), 0));
       report.close_pairs_before =
           internal::count_close_opposite_pairs(m, graph, combed.index, options.cancellation_distance * h);
+      report.singularities_without_mirror = internal::singularities_without_mirror(m, graph, combed.index,
+                                                                                  options.vertex_symmetry, h);
     }
     // a round whose result does not have the planned indices is made again without the
     // moves near the vertices that differ: their singularities are frozen where they are
@@ -677,11 +689,8 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
   report.singularities_after = static_cast<int>(nv - std::count(final_indices.begin(), final_indices.end(), 0));
   report.close_pairs_after =
       internal::count_close_opposite_pairs(m, graph, final_indices, options.cancellation_distance * h);
-  if(!options.vertex_symmetry.empty()) {
-    const std::vector<int> mirror = internal::mirror_singularities(m, graph, final_indices, options.vertex_symmetry, h);
-    report.singularities_without_mirror_after = 0;
-    for(int v = 0; v < nv; ++v) report.singularities_without_mirror_after += final_indices[v] != 0 && mirror[v] < 0;
-  }
+  report.singularities_without_mirror_after =
+      internal::singularities_without_mirror(m, graph, final_indices, options.vertex_symmetry, h);
   if(report.rounds == 0) report.singularities_after = report.singularities_before;
   report.seconds = timer.time();
   return z;
