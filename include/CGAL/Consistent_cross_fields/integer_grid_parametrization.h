@@ -249,7 +249,11 @@ inline std::array<std::array<double, 2>, 3> hat_gradients(const Triangle_mesh_ar
 ///    their neighbors by \f$ 1 + |\text{distortion}| \f$ and re-solve the continuous
 ///    unknowns within 4 rings of the folds, the others held (integers stay fixed); keep the
 ///    round with the fewest folds, stop when two rounds in a row do not reduce them.
-/// 6. The parameters are snapped to multiples of \f$ 2^{-24} \f$ and every copy rebuilt from
+/// 6. Untangling (`Parametrization_options::untangle`): what the stiffening leaves folded is
+///    unfolded by L-BFGS on a regularized barrier energy (Garanzha et al. 2021) over the
+///    continuous unknowns within 3, 6 and 12 rings of the folds, as long as a larger region
+///    helps; the integers, seams and boundary lines stay exact.
+/// 7. The parameters are snapped to multiples of \f$ 2^{-24} \f$ and every copy rebuilt from
 ///    one per vertex through the exact transitions, so that the result satisfies the
 ///    exactness contract of `Seamless_parametrization`.
 ///
