@@ -1228,10 +1228,9 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       q.report = CCF::quad_mesh(k == 0 ? shape : *shape2, fields[std::size_t(k)], q.mesh, qo, &source);
       CGAL::Real_timer quality_timer;
       quality_timer.start();
-      std::vector<char> singular(fields[std::size_t(k)].indices.size());
-      for(std::size_t v = 0; v < singular.size(); ++v) singular[v] = fields[std::size_t(k)].indices[v] != 0;
+      // the irregular vertices belong at the singularities of the final layout
       if(q.mesh.number_of_faces() > 0)
-        q.quality = CCF::quad_mesh_quality(q.mesh, k == 0 ? mesh : mesh2, source, singular);
+        q.quality = CCF::quad_mesh_quality(q.mesh, k == 0 ? mesh : mesh2, source, q.report.singular_vertices);
       q.report.stage_seconds.emplace_back("quality", quality_timer.time());
     } catch(const std::bad_alloc&) {
       throw;
@@ -1332,6 +1331,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       s << "{\"edge_length\": " << json_number(r.edge_length) << ", \"quads\": " << f << ", \"vertices\": " << v
         << ", \"irregular_vertices\": " << r.extraction.irregular_vertices
         << ", \"flipped_triangles\": " << r.parametrization.flipped_triangles
+        << ", \"degenerate_triangles\": " << r.parametrization.degenerate_triangles
+        << ", \"merged_vertices\": " << r.merged_vertices << ", \"rejected_merges\": " << r.rejected_groups
         << ", \"failed_traces\": " << r.extraction.failed_traces
         << ", \"dropped_faces\": " << r.extraction.dropped_faces
         << ", \"singularities\": " << r.parametrization.singularities

@@ -8,11 +8,18 @@
 //   quad_torus  torus of revolution with a flat seamless parametrization
 //   quad_cube   surface of a cube: 8 singular corners of valence 3, grid points on edges
 //   quad_flip   the plane with a fold, with a mirrored face, with the boundary off the
-//               iso-lines, and with garbage parameters: reported, output still manifold
+//               iso-lines, and with garbage parameters: reported, output still manifold;
+//               the hole around a fold is closed with quads
 //   quad_aligned  planes and cubes whose vertices and edges lie on the iso-lines
 //   quad_cone   a disk around a cone vertex of valence 3, 5, 6 (and 4)
 //   quad_fuzz   random planes, cubes and cones (valid), and random folded planes (invalid)
 //   quad_large  a plane with about 100k triangles and 25k quads (timing)
+//   quad_degenerate  two grid vertices rounded onto one grid point (zero-area faces between
+//               them): the extraction alone leaves a hole, after the collapse of the
+//               coincident vertices it gives the whole grid; a collapse that would pinch a
+//               strip is refused
+//   quad_holes  quadrangulation of polygons (hexagon, octagon, a non-convex octagon, odd and
+//               degenerate ones) and the closing of holes cut into quad grids
 //   quad_quality  quad_mesh_quality() on hand-made quad meshes (grids, sheared, reversed,
 //               folded, lifted, with holes, a cube, a bow tie) and on extracted ones; also
 //               run on every plane and cube extracted by the cases above
@@ -24,7 +31,9 @@
 
 #include <CGAL/Consistent_cross_fields/quad_extraction.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
+#include <CGAL/Consistent_cross_fields/internal/Coincident_vertex_collapse.h>
 #include <CGAL/Consistent_cross_fields/internal/Parametrization_untangler.h>
+#include <CGAL/Consistent_cross_fields/internal/Quad_hole_filling.h>
 
 #include <array>
 #include <chrono>
@@ -549,8 +558,9 @@ static int case_flip()
     VERIFY(!res.r.valid());
     VERIFY(!res.r.message().empty());
     VERIFY(res.r.flipped_triangles == flipped);
-    VERIFY(res.r.quads < n * n);
-    VERIFY(res.r.quads >= n * n - 12);
+    // the hole around the fold is closed with quads: nothing is left open
+    VERIFY(res.r.filled_holes >= 1 && res.r.open_holes == 0);
+    VERIFY(res.r.quads >= n * n - 12 && res.r.quads <= n * n + 2);
   }
   {
     // the boundary off the iso-lines: traces leave the surface
@@ -1024,6 +1034,242 @@ static int case_quality()
 // The untangler of the parametrization: a regular grid whose interior parameters are
 // scrambled (many triangles fold) comes back without a fold, the boundary held exactly, and
 // a grid already fine is left as it is.
+
+// ------------------------------------------------------------------------------------------
+// degenerate regions: coincident vertices merged before the extraction
+
+// a k x l grid of unit cells in the parameter domain (vertex (i, j) at uv (i, j), point
+// (i, j, 0) / k), each cell split along the same diagonal
+static Input make_unit_grid(int k, int l)
+{
+  Input in;
+  auto id = [k](int i, int j) { return j * (k + 1) + i; };
+  for(int j = 0; j <= l; ++j)
+    for(int i = 0; i <= k; ++i) in.m.points.push_back(Eigen::Vector3d(double(i) / k, double(j) / k, 0.));
+  for(int j = 0; j < l; ++j)
+    for(int i = 0; i < k; ++i) {
+      in.m.faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      in.m.faces.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  CCF::internal::finish_triangle_mesh_arrays(in.m);
+  for(const auto& t : in.m.faces) {
+    std::array<UV, 3> uv;
+    for(int c = 0; c < 3; ++c) uv[c] = {double(t[c] % (k + 1)), double(t[c] / (k + 1))};
+    in.p.uv.push_back(uv);
+  }
+  in.p.vertex_is_singular.assign(in.m.number_of_vertices(), 0);
+  return in;
+}
+
+// the parameter of vertex v set to `to` in every face around it
+static void move_parameter(Input& in, int v, const UV& to)
+{
+  for(int f = 0; f < in.m.number_of_faces(); ++f)
+    for(int c = 0; c < 3; ++c)
+      if(in.m.faces[f][c] == v) in.p.uv[f][c] = to;
+}
+
+static int case_degenerate()
+{
+  const int k = 6;
+  for(unsigned seed : {0u, 1u, 2u}) {
+    Input in = make_unit_grid(k, k);
+    // vertex (3, 2) onto the grid point of its neighbor (2, 2): the two faces of their edge
+    // have zero area, every other face keeps a positive one
+    const int a = 2 * (k + 1) + 2, b = 2 * (k + 1) + 3;
+    move_parameter(in, b, {2., 2.});
+    std::mt19937 rng(seed);
+    if(seed > 0) randomize_charts(in, rng);
+    VERIFY(set_rotations(in));
+    int zero = 0;
+    for(int f = 0; f < in.m.number_of_faces(); ++f) {
+      const double A = in.p.doubled_parameter_area(f);
+      VERIFY(A >= 0.);
+      zero += A == 0.;
+    }
+    VERIFY(zero == 2);
+    std::cout << "seed " << seed << ", without the collapse:" << std::endl;
+    const Result raw = extract(in);
+    check_output(raw);
+    VERIFY(!raw.r.valid());
+    CCF::internal::Coincident_vertex_collapse c;
+    VERIFY(CCF::internal::collapse_coincident_vertices(in.m, in.p, c));
+    VERIFY(c.merged_vertices == 1 && c.removed_faces == 2 && c.rejected_groups == 0);
+    VERIFY(c.representative[b] == a && c.representative[a] == a);
+    VERIFY(c.mesh.number_of_faces() == in.m.number_of_faces() - 2);
+    VERIFY(int(c.face_origin.size()) == c.mesh.number_of_faces());
+    VERIFY(CCF::internal::euler_characteristic(c.mesh) == CCF::internal::euler_characteristic(in.m));
+    for(int f = 0; f < c.mesh.number_of_faces(); ++f) {
+      VERIFY(c.parametrization.doubled_parameter_area(f) > 0.);
+      for(int i = 0; i < 3; ++i) VERIFY(c.mesh.faces[f][i] != b);
+    }
+    // the merged vertex is flat: 2 pi of parameter angle around it, not singular
+    VERIFY(!c.parametrization.vertex_is_singular[a]);
+    std::cout << "  with the collapse:" << std::endl;
+    Input merged;
+    merged.m = c.mesh;
+    merged.p = c.parametrization;
+    const Result res = extract(merged);
+    check_output(res);
+    VERIFY(res.r.valid());
+    VERIFY(res.r.quads == k * k);
+    VERIFY(res.r.grid_points == (k + 1) * (k + 1));
+    VERIFY(res.r.irregular_vertices == 4); // the corners of the square
+  }
+  // a strip one cell wide: merging the two ends of a rung would pinch it into two pieces
+  // joined at a vertex; the collapse is refused and nothing changes
+  {
+    const int n = 4;
+    Input in = make_unit_grid(n, 1);
+    move_parameter(in, (n + 1) + 2, {2., 0.});
+    CCF::internal::Coincident_vertex_collapse c;
+    VERIFY(!CCF::internal::collapse_coincident_vertices(in.m, in.p, c));
+  }
+  return 0;
+}
+
+// ------------------------------------------------------------------------------------------
+// holes closed with quads
+
+static double polygon_area(const std::vector<Eigen::Vector3d>& p)
+{
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  for(std::size_t i = 0; i < p.size(); ++i) a += p[i].cross(p[(i + 1) % p.size()]);
+  return 0.5 * a.norm();
+}
+
+static void check_quadrangulation(const std::vector<Eigen::Vector3d>& p, int expected_quads, double min_worst)
+{
+  double worst = 0.;
+  const auto quads = CCF::internal::best_polygon_quadrangulation(p, [](int, int) { return true; }, worst);
+  std::cout << "  polygon of " << p.size() << " vertices: " << quads.size() << " quads, worst corner " << worst
+            << std::endl;
+  VERIFY(int(quads.size()) == expected_quads);
+  if(expected_quads == 0) return;
+  VERIFY(worst >= min_worst);
+  // the quads tile the polygon: their areas add up, every polygon edge is used once and every
+  // diagonal twice, with opposite orientations
+  double area = 0.;
+  std::map<std::pair<int, int>, int> use;
+  for(const auto& q : quads) {
+    area += polygon_area({p[q[0]], p[q[1]], p[q[2]], p[q[3]]});
+    for(int i = 0; i < 4; ++i) ++use[{q[i], q[(i + 1) % 4]}];
+  }
+  VERIFY(std::abs(area - polygon_area(p)) < 1e-9 * polygon_area(p));
+  const int n = int(p.size());
+  for(int i = 0; i < n; ++i) {
+    const bool once = use[{i, (i + 1) % n}] == 1 && use.count({(i + 1) % n, i}) == 0;
+    VERIFY(once);
+  }
+  for(const auto& [e, c] : use) {
+    if(e.second == (e.first + 1) % n) continue; // a polygon edge
+    const auto back = use.find({e.second, e.first});
+    const bool twice = c == 1 && back != use.end() && back->second == 1;
+    VERIFY(twice);
+  }
+}
+
+static std::vector<Eigen::Vector3d> regular_polygon(int n)
+{
+  std::vector<Eigen::Vector3d> p;
+  for(int i = 0; i < n; ++i) p.push_back(Eigen::Vector3d(std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0.));
+  return p;
+}
+
+// a 5 x 5 grid of quads with the cells of `cells` (i + 5 j) removed, the outer boundary
+// marked as the input's; returns the report of the closing
+static CCF::internal::Quad_hole_filling_report fill_grid(const std::vector<int>& cells, Mesh& q)
+{
+  q = grid_mesh(5, 5);
+  std::vector<Mesh::Face_index> f(faces(q).begin(), faces(q).end());
+  for(int c : cells) CGAL::Euler::remove_face(halfedge(f[c], q), q);
+  auto on_boundary = [&](Mesh::Vertex_index v) {
+    const K::Point_3& p = q.point(v);
+    return p.x() == 0. || p.x() == 1. || p.y() == 0. || p.y() == 1.;
+  };
+  return CCF::internal::fill_quad_mesh_holes(q, on_boundary);
+}
+
+static int count_border_cycles(const Mesh& q)
+{
+  int loops = 0;
+  std::vector<char> seen(num_halfedges(q), 0);
+  for(auto h : halfedges(q)) {
+    if(!CGAL::is_border(h, q) || seen[h.idx()]) continue;
+    ++loops;
+    for(auto x : CGAL::halfedges_around_face(h, q)) seen[x.idx()] = 1;
+  }
+  return loops;
+}
+
+static int case_holes()
+{
+  check_quadrangulation(regular_polygon(4), 1, 0.99);
+  check_quadrangulation(regular_polygon(6), 2, 0.8);
+  check_quadrangulation(regular_polygon(8), 3, 0.6);
+  check_quadrangulation(regular_polygon(12), 5, 0.3);
+  check_quadrangulation(regular_polygon(5), 0, 0.);
+  // an L-shaped octagon (three unit squares): the three squares, all corners right angles
+  const std::vector<Eigen::Vector3d> L = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0},
+                                          {1, 2, 0}, {0, 2, 0}, {0, 1, 0}, {0, 0.5, 0}};
+  check_quadrangulation({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}, {0, 1, 0}}, 3,
+                        0.999);
+  check_quadrangulation(L, 3, 0.);
+  // a hexagon whose vertices repeat a point: no quad may use it twice
+  {
+    std::vector<Eigen::Vector3d> p = regular_polygon(6);
+    double worst = 0.;
+    const auto quads = CCF::internal::best_polygon_quadrangulation(
+        p, [](int i, int j) { return !((i == 0 && j == 3) || (i == 3 && j == 0)); }, worst);
+    VERIFY(quads.size() == 2);
+    for(const auto& q : quads)
+      VERIFY(!(std::count(q.begin(), q.end(), 0) && std::count(q.begin(), q.end(), 3)));
+  }
+  // holes in a grid: one cell (a loop of 4), two cells (6), an L of three (8); a cell on the
+  // outer boundary is not a hole
+  struct Case { std::vector<int> cells; int quads, filled, open; };
+  for(const Case& c : {Case{{12}, 1, 1, 0}, Case{{12, 13}, 2, 1, 0}, Case{{12, 13, 17}, 3, 1, 0},
+                       Case{{6, 18}, 2, 2, 0}, Case{{2}, 0, 0, 0}}) {
+    Mesh q;
+    const auto r = fill_grid(c.cells, q);
+    std::cout << "  grid without " << c.cells.size() << " cell(s): " << r.filled_holes << " hole(s) closed with "
+              << r.added_quads << " quad(s), " << r.open_holes << " open" << std::endl;
+    VERIFY(r.added_quads == c.quads && r.filled_holes == c.filled && r.open_holes == c.open);
+    VERIFY(CGAL::is_valid_polygon_mesh(q) && CGAL::is_quad_mesh(q));
+    VERIFY(int(q.number_of_faces()) == 25 - int(c.cells.size()) + c.quads); // num_faces() counts removed faces
+    VERIFY(count_border_cycles(q) == 1);
+    // the new quads are oriented as the old ones: all normals +z
+    for(auto f : faces(q)) {
+      std::vector<Eigen::Vector3d> p;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, q), q)) p.push_back(E(q.point(v)));
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      for(std::size_t i = 0; i < p.size(); ++i) n += p[i].cross(p[(i + 1) % p.size()]);
+      VERIFY(n.z() > 0.);
+    }
+  }
+  // a hole of odd length stays open: cut a triangle-shaped notch by splitting a boundary
+  // edge of a one-cell hole (5 vertices around it)
+  {
+    Mesh q = grid_mesh(5, 5);
+    std::vector<Mesh::Face_index> f(faces(q).begin(), faces(q).end());
+    CGAL::Euler::remove_face(halfedge(f[12], q), q);
+    Mesh::Halfedge_index h = halfedge(f[7], q);
+    while(!CGAL::is_border(opposite(h, q), q)) h = next(h, q);
+    const K::Point_3 mid = CGAL::midpoint(q.point(source(h, q)), q.point(target(h, q)));
+    const Mesh::Halfedge_index hn = CGAL::Euler::split_edge(h, q); // a pentagon next to a hole of 5 vertices
+    q.point(target(hn, q)) = mid;
+    auto on_boundary = [&](Mesh::Vertex_index v) {
+      const K::Point_3& p = q.point(v);
+      return p.x() == 0. || p.x() == 1. || p.y() == 0. || p.y() == 1.;
+    };
+    const auto r = CCF::internal::fill_quad_mesh_holes(q, on_boundary);
+    std::cout << "  a hole of 5 vertices: " << r.filled_holes << " closed, " << r.open_holes << " open" << std::endl;
+    VERIFY(r.open_holes == 1 && r.filled_holes == 0 && r.added_quads == 0);
+    VERIFY(count_border_cycles(q) == 2);
+  }
+  return 0;
+}
+
 static int case_untangle()
 {
   namespace CI = CGAL::Consistent_cross_fields::internal;
@@ -1117,7 +1363,8 @@ int main(int argc, char** argv)
     {"quad_plane", case_plane}, {"quad_torus", case_torus}, {"quad_cube", case_cube},
     {"quad_flip", case_flip}, {"quad_large", case_large},
     {"quad_aligned", case_aligned}, {"quad_cone", case_cone}, {"quad_fuzz", case_fuzz},
-    {"quad_quality", case_quality}, {"quad_untangle", case_untangle}};
+    {"quad_quality", case_quality}, {"quad_untangle", case_untangle},
+    {"quad_degenerate", case_degenerate}, {"quad_holes", case_holes}};
   if(argc < 2 || (cases.count(argv[1]) == 0 && std::string(argv[1]) != "all")) {
     std::cerr << "usage: " << argv[0] << " <case> [data directory]; cases: all";
     for(const auto& c : cases) std::cerr << " " << c.first;

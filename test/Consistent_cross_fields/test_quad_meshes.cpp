@@ -3,6 +3,8 @@
 //   quads_closed      genus 0, 1 and 2: all quads, manifold, closed, Euler characteristic of
 //                     the input, on the input surface, irregular vertices exactly at the
 //                     singularities, about area / h^2 quads
+//   quads_organic     the cow (thin ears, horns, hooves) at the default edge length: closed,
+//                     manifold, all quads, Euler characteristic 2, whatever the folds
 //   quads_boundary    meshes with boundary: the same, and the boundary of the quad mesh lies
 //                     on the input's boundary
 //   quads_symmetric   a mirror-symmetric shape with its symmetry map: the quad mesh is close
@@ -70,12 +72,17 @@ struct Quad_result
   CCF::Cross_field field;
 };
 
-/// the symmetric design across the plane normal to `axis` (or none), then the quad mesh
-static Quad_result quads_of(const Mesh& m, double alpha_c, double edge_length = 0., int axis = 0)
+/// the symmetric design across the plane normal to `axis` (or none), then the quad mesh;
+/// with `at_quad_scale`, the field is designed at the scale of the quads as the program does
+/// (`Design_options::edge_length`)
+static Quad_result quads_of(const Mesh& m, double alpha_c, double edge_length = 0., int axis = 0,
+                            bool at_quad_scale = false)
 {
   const CCF::Cross_field_shape shape(m);
   CCF::Design_options o;
   o.alpha_consistency = alpha_c;
+  if(at_quad_scale)
+    o.edge_length = edge_length > 0. ? edge_length : CCF::Quad_mesh_options::default_edge_length_fraction * diagonal(m);
   CCF::Design_report r;
   const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, axis));
   Quad_result q;
@@ -148,6 +155,31 @@ static void test_quads_closed()
     const Mesh m = load(name);
     check_quad_mesh(m, quads_of(m, 0.), name);
   }
+}
+
+// An organic shape with thin features (ears, horns, hooves, tail) at the default edge
+// length: whatever the parametrization leaves (folds, degenerate regions), the quad mesh is
+// closed like the input, all quads, manifold, with the input's Euler characteristic; and the
+// report does not call it valid if the parametrization folds.
+static void test_quads_organic()
+{
+  const Mesh m = load("cow.off");
+  const Quad_result q = quads_of(m, 0., 0., 0, true);
+  const CCF::Quad_mesh_report& r = q.report;
+  std::cout << "cow.off: " << q.quads.number_of_faces() << " quads; " << r.parametrization.flipped_triangles
+            << " flipped and " << r.parametrization.degenerate_triangles << " degenerate triangles, "
+            << r.merged_vertices << " merged vertices, " << r.extraction.filled_holes << " holes closed with "
+            << r.extraction.hole_quads << " quads, " << r.extraction.open_holes << " left open" << std::endl;
+  VERIFY(CGAL::is_quad_mesh(q.quads) && CGAL::is_valid_polygon_mesh(q.quads), "cow: a valid quad mesh");
+  std::vector<Mesh::Halfedge_index> nm;
+  PMP::non_manifold_vertices(q.quads, std::back_inserter(nm));
+  VERIFY(nm.empty(), "cow: manifold");
+  VERIFY(CGAL::is_closed(q.quads) && r.extraction.open_holes == 0, "cow: closed, no hole left");
+  VERIFY(int(q.quads.number_of_vertices() + q.quads.number_of_faces()) - int(q.quads.number_of_edges()) == 2,
+        "cow: Euler characteristic 2");
+  if(r.parametrization.flipped_triangles > 0) VERIFY(!r.valid(), "cow: a folded parametrization is not valid");
+  // two singularities rounded onto one grid point are merged, not left as a fold
+  VERIFY(r.parametrization.degenerate_triangles == 0 || r.merged_vertices > 0, "cow: degenerate regions merged");
 }
 
 static void test_quads_boundary()
@@ -360,6 +392,7 @@ int main(int argc, char** argv)
 {
   return run_test_case(argc, argv,
                        {{"quads_closed", test_quads_closed},
+                        {"quads_organic", test_quads_organic},
                         {"quads_boundary", test_quads_boundary},
                         {"quads_symmetric", test_quads_symmetric},
                         {"quads_pair", test_quads_pair},

@@ -72,7 +72,11 @@ struct Parametrization_report
   int inconsistent_constraints = 0; ///< constraints that contradict the others (0 if valid)
   int seam_mismatches = 0;       ///< copies of a vertex whose values break an exact transition (0 if valid)
   int non_unimodular_constraints = 0; ///< integer constraints without a unit coefficient (may stay fractional)
-  int flipped_triangles = 0;     ///< faces of non-positive parameter area at the end
+  int flipped_triangles = 0;     ///< faces of non-positive parameter area at the end, other than the degenerate ones
+  /// faces with two corners on the same point of the parameter domain (two singularities
+  /// rounded onto one grid point): a degenerate region, not a fold; `quad_mesh()` merges
+  /// those corners before the extraction
+  int degenerate_triangles = 0;
   int stiffening_steps = 0;      ///< re-solves of the local stiffening
   int flipped_before_untangling = 0; ///< faces still folded after the stiffening, before the untangling
   double energy = 0.;            ///< \f$ \sum_f A_f |\nabla x_f - X_f/h|^2 \f$, A_f on the unit-area mesh
@@ -649,6 +653,23 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
     return (uv[1][0] - uv[0][0]) * (uv[2][1] - uv[0][1]) - (uv[1][1] - uv[0][1]) * (uv[2][0] - uv[0][0]);
   };
   Eigen::VectorXd x = N * y + d;
+  // Faces with two corners on one grid point, both held there by the integers alone: their
+  // area is zero whatever the continuous unknowns do. They are a degenerate region of the
+  // map, not a fold (two singularities rounded onto one grid point), and are collapsed
+  // before the extraction; the stiffening and the untangling leave them alone.
+  std::vector<char> degenerate(nf, 0);
+  {
+    std::vector<char> pinned(nw, 1); // wedges whose values depend on the integers alone
+    for(int r = 0; r < 2 * nw; ++r)
+      for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(Nr, r); it; ++it)
+        if(!is_fixed_integer[it.col()]) pinned[r / 2] = 0;
+    for(int f = 0; f < nf; ++f)
+      for(int i = 0; i < 3; ++i) {
+        const int a = cm.wedge[3 * f + i], b = cm.wedge[3 * f + (i + 1) % 3];
+        if(pinned[a] && pinned[b] && std::abs(x(2 * a) - x(2 * b)) < 1e-6 && std::abs(x(2 * a + 1) - x(2 * b + 1)) < 1e-6)
+          degenerate[f] = 1;
+      }
+  }
   {
     // the stiffened solution with the fewest fold-overs wins; stop when two rounds in a row
     // do not reduce them
@@ -658,7 +679,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
       std::vector<double> distortion(nf, 0.);
       int flips = 0;
       for(int f = 0; f < nf; ++f) {
-        if(area[f] == 0.) continue;
+        if(area[f] == 0. || degenerate[f]) continue;
         const auto uv = corner_values(x, f);
         // the Jacobian in the frame, times h: the identity rotated for a perfect face
         double J[2][2] = {{0., 0.}, {0., 0.}};
@@ -714,7 +735,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
       folded.assign(nf, 0);
       int count = 0;
       for(int f = 0; f < nf; ++f)
-        if(area[f] > 0. && !(doubled_area(corner_values(x, f)) > 0.)) count += folded[f] = 1;
+        if(area[f] > 0. && !degenerate[f] && !(doubled_area(corner_values(x, f)) > 0.)) count += folded[f] = 1;
       return count;
     };
     std::vector<char> folded;
@@ -727,7 +748,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
       region_unknowns(folded, rings_, local, map, support);
       std::vector<internal::Untangling_face> uf;
       for(int f = 0; f < nf; ++f) {
-        if(!support[f] || area[f] == 0.) continue;
+        if(!support[f] || area[f] == 0. || degenerate[f]) continue;
         internal::Untangling_face u;
         u.wedge = {cm.wedge[3 * f], cm.wedge[3 * f + 1], cm.wedge[3 * f + 2]};
         u.gradient = grads[f];
@@ -806,8 +827,13 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
       p.uv[f][i] = value[cm.wedge[3 * f + i]];
       if(m.neighbor[f][i] >= 0) p.edge_rotation[f][i] = ((-cm.matching[f][i]) % 4 + 4) % 4;
     }
-  for(int f = 0; f < nf; ++f)
-    if(!(p.doubled_parameter_area(f) > 0.)) ++report.flipped_triangles;
+  for(int f = 0; f < nf; ++f) {
+    if(p.doubled_parameter_area(f) > 0.) continue;
+    bool coincident = false;
+    for(int i = 0; i < 3; ++i) coincident = coincident || p.uv[f][i] == p.uv[f][(i + 1) % 3];
+    if(coincident) ++report.degenerate_triangles;
+    else ++report.flipped_triangles;
+  }
   lap("exact values");
   return p;
 }

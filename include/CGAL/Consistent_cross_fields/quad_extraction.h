@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
+#include <CGAL/Consistent_cross_fields/internal/Quad_hole_filling.h>
 #include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -47,6 +48,11 @@ struct Quad_extraction_report
   int flipped_triangles = 0;  ///< input faces of non-positive parameter area (skipped)
   int failed_traces = 0;      ///< directions whose iso-line trace failed (see `extract_quad_mesh()`)
   int dropped_faces = 0;      ///< face loops that were not written: open, not quads, or not manifold
+  /// holes (boundary loops away from the input's boundary, left by the failures above)
+  /// closed with quads between their vertices, and the quads added for them
+  int filled_holes = 0;
+  int hole_quads = 0;
+  int open_holes = 0;         ///< holes left open: odd length, too long, or no quadrangulation without inversion
 
   /// no failed trace, no dropped face, no flipped triangle
   bool valid() const { return failed_traces == 0 && dropped_faces == 0 && flipped_triangles == 0; }
@@ -63,6 +69,9 @@ struct Quad_extraction_report
     add(flipped_triangles, "flipped triangle(s) skipped");
     add(failed_traces, "iso-line trace(s) failed");
     add(dropped_faces, "face loop(s) dropped");
+    if(filled_holes > 0)
+      add(filled_holes, ("hole(s) closed with " + std::to_string(hole_quads) + " quad(s)").c_str());
+    add(open_holes, "hole(s) left open");
     return s;
   }
 };
@@ -100,7 +109,7 @@ public:
   Quad_extraction_report report;
 
   // results, read by extract_quad_mesh()
-  struct Out_vertex { Eigen::Vector3d position; int source; };
+  struct Out_vertex { Eigen::Vector3d position; int source; bool on_boundary; };
   std::vector<Out_vertex> out_vertices;
   std::vector<std::array<int, 4> > out_quads;
 
@@ -713,9 +722,12 @@ private:
         }
       if(nused == 0) continue;
       const int source = gp_kind_[gp] == ON_VERTEX ? gp_ref_[gp] : -1;
+      const bool on_boundary = gp_kind_[gp] == ON_VERTEX ? m_.vertex_on_boundary[gp_ref_[gp]] != 0
+                               : gp_kind_[gp] == ON_EDGE ? m_.neighbor[gp_ref_[gp] / 3][gp_ref_[gp] % 3] < 0
+                                                          : false;
       if(nused == deg) {
         for(int k = 0; k < deg; ++k) out_of[b + k] = static_cast<int>(out_vertices.size());
-        out_vertices.push_back({gp_pos_[gp], source});
+        out_vertices.push_back({gp_pos_[gp], source, on_boundary});
         out_valence.push_back(-deg);
         continue;
       }
@@ -723,7 +735,7 @@ private:
         const int k = (start + s) % deg;
         if(!used[b + k]) continue;
         if(!used[b + (k + deg - 1) % deg]) {
-          out_vertices.push_back({gp_pos_[gp], source});
+          out_vertices.push_back({gp_pos_[gp], source, on_boundary});
           out_valence.push_back(1);
         }
         out_of[b + k] = static_cast<int>(out_vertices.size()) - 1;
@@ -825,10 +837,26 @@ Quad_extraction_report extract_quad_mesh(const internal::Triangle_mesh_arrays& m
     }
     ++r.quads;
   }
+  // the holes that the failures left, closed with quads where possible
+  {
+    const auto vim = CGAL::get_initialized_vertex_index_map(quads);
+    std::vector<char> on_boundary(vd.size(), 0);
+    for(std::size_t i = 0; i < vd.size(); ++i) on_boundary[get(vim, vd[i])] = x.out_vertices[i].on_boundary;
+    const internal::Quad_hole_filling_report fill = internal::fill_quad_mesh_holes(
+        quads, [&](vertex_descriptor v) { return on_boundary[get(vim, v)] != 0; });
+    r.filled_holes = fill.filled_holes;
+    r.hole_quads = fill.added_quads;
+    r.open_holes = fill.open_holes;
+    r.quads += fill.added_quads;
+  }
   r.grid_points = static_cast<int>(vd.size());
   for(std::size_t i = 0; i < vd.size(); ++i) {
-    const int val = x.out_valence[i];
-    if(val < 0 ? val != -4 : val != 3) ++r.irregular_vertices;
+    if(halfedge(vd[i], quads) == GT::null_halfedge()) { // no quad could be added around it
+      ++r.irregular_vertices;
+      continue;
+    }
+    const int val = static_cast<int>(degree(vd[i], quads));
+    if(is_border(vd[i], quads) ? val != 3 : val != 4) ++r.irregular_vertices;
   }
   if(source_vertex) {
     source_vertex->resize(vd.size());

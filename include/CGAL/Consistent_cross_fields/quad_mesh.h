@@ -6,6 +6,7 @@
 
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/integer_grid_parametrization.h>
+#include <CGAL/Consistent_cross_fields/internal/Coincident_vertex_collapse.h>
 #include <CGAL/Consistent_cross_fields/quad_extraction.h>
 
 #include <CGAL/Real_timer.h>
@@ -43,8 +44,17 @@ struct Quad_mesh_report
   Quad_extraction_report extraction;      ///< the report of `extract_quad_mesh()`
   /// irregular interior vertices of the quad mesh that do not sit on a singular vertex
   int irregular_vertices_off_singularities = 0;
-  /// singular vertices of the field with no irregular quad vertex on them
+  /// singular vertices of the final layout with no irregular quad vertex on them
   int singularities_without_irregular_vertex = 0;
+  /// input vertices merged into another one because the rounding put them on the same grid
+  /// point (a degenerate region of the map: its faces are removed before the extraction and
+  /// the merged vertex carries the sum of the indices)
+  int merged_vertices = 0;
+  int removed_faces = 0;   ///< faces of zero parameter area removed with the merged vertices
+  int rejected_groups = 0; ///< groups of coincident vertices not merged: the merge would change the topology
+  /// per input vertex: singular in the final layout (after the merges), where the quad mesh
+  /// must have its irregular vertices
+  std::vector<char> singular_vertices;
   std::vector<std::pair<std::string, double> > stage_seconds; ///< in the order they ran
 
   /// an all-quad mesh of the whole surface, with irregular vertices at the singularities
@@ -142,10 +152,24 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
   for(const auto& s : report.parametrization.stage_seconds) report.stage_seconds.push_back(s);
   timer.reset();
 
+  // degenerate regions: singular vertices rounded onto one grid point become one vertex
+  internal::Coincident_vertex_collapse collapse;
+  const bool collapsed = internal::collapse_coincident_vertices(m, p, collapse);
+  const internal::Triangle_mesh_arrays& mx = collapsed ? collapse.mesh : m;
+  const Seamless_parametrization& px = collapsed ? collapse.parametrization : p;
+  if(collapsed) {
+    report.merged_vertices = collapse.merged_vertices;
+    report.removed_faces = collapse.removed_faces;
+    report.rejected_groups = collapse.rejected_groups;
+  }
+  report.stage_seconds.emplace_back("degenerate regions", timer.time());
+  timer.reset();
+
   if(options.progress) options.progress("extracting the quads", 0.);
   std::vector<int> source;
-  report.extraction = extract_quad_mesh(m, p, quads, &source);
+  report.extraction = extract_quad_mesh(mx, px, quads, &source);
   report.stage_seconds.emplace_back("extraction", timer.time());
+  report.singular_vertices = px.vertex_is_singular;
 
   // irregular vertices against singularities
   std::vector<char> singular_seen(m.number_of_vertices(), 0);
@@ -154,12 +178,12 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
     const int s = source[i++];
     if(is_border(v, quads)) continue;
     const bool irregular = degree(v, quads) != 4;
-    const bool singular = s >= 0 && p.vertex_is_singular[s];
+    const bool singular = s >= 0 && px.vertex_is_singular[s];
     if(irregular && !singular) ++report.irregular_vertices_off_singularities;
     if(irregular && singular) singular_seen[s] = 1;
   }
   for(int v = 0; v < m.number_of_vertices(); ++v)
-    if(p.vertex_is_singular[v] && !singular_seen[v]) ++report.singularities_without_irregular_vertex;
+    if(px.vertex_is_singular[v] && !singular_seen[v]) ++report.singularities_without_irregular_vertex;
   if(source_vertex) source_vertex->swap(source);
   return report;
 }

@@ -50,31 +50,13 @@ struct Triangle_mesh_arrays
   Eigen::Vector3d to_world(const Eigen::Vector3d& p) const { return center + p / scale; }
 };
 
-/// Fills the arrays from plain coordinates and faces (0-based), then computes adjacency and
-/// the normalization. Throws `std::invalid_argument` if an oriented edge is used twice
-/// (non-manifold or inconsistently oriented input).
-inline void finish_triangle_mesh_arrays(Triangle_mesh_arrays& m)
+/// Computes `neighbor`, `neighbor_edge` and `vertex_on_boundary` from `faces`. Throws
+/// `std::invalid_argument` if an oriented edge is used twice (non-manifold or inconsistently
+/// oriented faces). Vertices that no face uses are allowed (and not on the boundary).
+inline void compute_adjacency(Triangle_mesh_arrays& m)
 {
   const int nf = m.number_of_faces();
   const int nv = m.number_of_vertices();
-  // area-weighted centroid and total area
-  double area = 0.;
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for(int f = 0; f < nf; ++f) {
-    const Eigen::Vector3d& a = m.corner(f, 0);
-    const Eigen::Vector3d& b = m.corner(f, 1);
-    const Eigen::Vector3d& d = m.corner(f, 2);
-    const double af = 0.5 * (b - a).cross(d - a).norm();
-    area += af;
-    c += af * (a + b + d) / 3.;
-  }
-  if(!(area > 0.) || !std::isfinite(area))
-    throw std::invalid_argument("the mesh has zero or non-finite total area");
-  c /= area;
-  m.center = c;
-  m.scale = 1. / std::sqrt(area);
-  for(Eigen::Vector3d& p : m.points) p = (p - c) * m.scale;
-
   // adjacency through a vertex-sorted list of oriented edges
   std::vector<int> first(nv + 1, 0);
   for(const auto& t : m.faces)
@@ -119,6 +101,32 @@ inline void finish_triangle_mesh_arrays(Triangle_mesh_arrays& m)
         m.vertex_on_boundary[m.faces[f][i]] = 1;
         m.vertex_on_boundary[m.faces[f][(i + 1) % 3]] = 1;
       }
+}
+
+/// Fills the arrays from plain coordinates and faces (0-based), then computes adjacency and
+/// the normalization. Throws `std::invalid_argument` if an oriented edge is used twice
+/// (non-manifold or inconsistently oriented input).
+inline void finish_triangle_mesh_arrays(Triangle_mesh_arrays& m)
+{
+  const int nf = m.number_of_faces();
+  // area-weighted centroid and total area
+  double area = 0.;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for(int f = 0; f < nf; ++f) {
+    const Eigen::Vector3d& a = m.corner(f, 0);
+    const Eigen::Vector3d& b = m.corner(f, 1);
+    const Eigen::Vector3d& d = m.corner(f, 2);
+    const double af = 0.5 * (b - a).cross(d - a).norm();
+    area += af;
+    c += af * (a + b + d) / 3.;
+  }
+  if(!(area > 0.) || !std::isfinite(area))
+    throw std::invalid_argument("the mesh has zero or non-finite total area");
+  c /= area;
+  m.center = c;
+  m.scale = 1. / std::sqrt(area);
+  for(Eigen::Vector3d& p : m.points) p = (p - c) * m.scale;
+  compute_adjacency(m);
 }
 
 /// Reads a FaceGraph through its vertex point map and index maps.
