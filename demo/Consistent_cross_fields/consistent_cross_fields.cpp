@@ -1333,6 +1333,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"flipped_triangles\": " << r.parametrization.flipped_triangles
         << ", \"degenerate_triangles\": " << r.parametrization.degenerate_triangles
         << ", \"merged_vertices\": " << r.merged_vertices << ", \"rejected_merges\": " << r.rejected_groups
+        << ", \"holes_closed\": " << r.extraction.filled_holes << ", \"hole_quads\": " << r.extraction.hole_quads
+        << ", \"holes_left_open\": " << r.extraction.open_holes
         << ", \"failed_traces\": " << r.extraction.failed_traces
         << ", \"dropped_faces\": " << r.extraction.dropped_faces
         << ", \"singularities\": " << r.parametrization.singularities
