@@ -7,6 +7,7 @@
 #define CGAL_CONSISTENT_CROSS_FIELDS_QUALITY_MEASURES_H
 
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
+#include <CGAL/Consistent_cross_fields/internal/Border_cycles.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -357,21 +358,7 @@ Quality_vertex_incidences quality_vertex_incidences(const PolygonMesh& m, Vertex
 template <class PolygonMesh>
 int count_boundary_loops(const PolygonMesh& m)
 {
-  const auto him = CGAL::get_initialized_halfedge_index_map(m);
-  std::vector<char> seen(num_halfedges(m), 0);
-  auto index = [&](typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h) {
-    const std::size_t i = get(him, h);
-    if(i >= seen.size())
-      throw std::invalid_argument("quad_mesh_quality: halfedge indices are not contiguous (call collect_garbage())");
-    return i;
-  };
-  int loops = 0;
-  for(auto h : halfedges(m)) {
-    if(!CGAL::is_border(h, m) || seen[index(h)]) continue;
-    ++loops;
-    for(auto g = h; !seen[index(g)]; g = next(g, m)) seen[index(g)] = 1;
-  }
-  return loops;
+  return static_cast<int>(border_cycles(m, "quad_mesh_quality").size());
 }
 
 template <class PolygonMesh>

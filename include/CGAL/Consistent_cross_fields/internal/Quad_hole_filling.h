@@ -13,10 +13,11 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_QUAD_HOLE_FILLING_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_QUAD_HOLE_FILLING_H
 
+#include <CGAL/Consistent_cross_fields/internal/Border_cycles.h>
+
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
-#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/number_utils.h>
 
 #include <Eigen/Core>
@@ -127,16 +128,7 @@ Quad_hole_filling_report fill_quad_mesh_holes(PolygonMesh& quads, const OnInputB
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
   Quad_hole_filling_report report;
   // the border cycles, found before any face is added
-  std::vector<halfedge_descriptor> loops;
-  {
-    const auto hidx = CGAL::get_initialized_halfedge_index_map(quads);
-    std::vector<char> seen(num_halfedges(quads), 0);
-    for(halfedge_descriptor h : halfedges(quads)) {
-      if(!is_border(h, quads) || seen[get(hidx, h)]) continue;
-      loops.push_back(h);
-      for(halfedge_descriptor x : CGAL::halfedges_around_face(h, quads)) seen[get(hidx, x)] = 1;
-    }
-  }
+  const std::vector<halfedge_descriptor> loops = border_cycles(quads, "extract_quad_mesh");
   auto point = [&](vertex_descriptor v) {
     const auto& q = get(CGAL::vertex_point, quads, v);
     return Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
