@@ -122,9 +122,6 @@ public:
     build_faces();
   }
 
-  /// valence of each output vertex: -valence for an interior vertex, +valence on the boundary
-  std::vector<int> out_valence;
-
 private:
   const Triangle_mesh_arrays& m_;
   const Seamless_parametrization& p_;
@@ -728,18 +725,13 @@ private:
       if(nused == deg) {
         for(int k = 0; k < deg; ++k) out_of[b + k] = static_cast<int>(out_vertices.size());
         out_vertices.push_back({gp_pos_[gp], source, on_boundary});
-        out_valence.push_back(-deg);
         continue;
       }
       for(int s = 0; s < deg; ++s) {
         const int k = (start + s) % deg;
         if(!used[b + k]) continue;
-        if(!used[b + (k + deg - 1) % deg]) {
-          out_vertices.push_back({gp_pos_[gp], source, on_boundary});
-          out_valence.push_back(1);
-        }
+        if(!used[b + (k + deg - 1) % deg]) out_vertices.push_back({gp_pos_[gp], source, on_boundary});
         out_of[b + k] = static_cast<int>(out_vertices.size()) - 1;
-        ++out_valence.back();
       }
     }
     out_quads.reserve(quads.size());
