@@ -1335,6 +1335,13 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"merged_vertices\": " << r.merged_vertices << ", \"rejected_merges\": " << r.rejected_groups
         << ", \"holes_closed\": " << r.extraction.filled_holes << ", \"hole_quads\": " << r.extraction.hole_quads
         << ", \"holes_left_open\": " << r.extraction.open_holes
+        << ", \"removed_doublets\": " << r.removed_doublets
+        << ", \"relaxation\": {\"sweeps\": " << r.relaxation.sweeps
+        << ", \"moved_vertices\": " << r.relaxation.moved_vertices
+        << ", \"inverted_corners_before\": " << r.relaxation.inverted_corners_before
+        << ", \"inverted_corners_after\": " << r.relaxation.inverted_corners_after
+        << ", \"min_scaled_jacobian_before\": " << json_number(r.relaxation.min_scaled_jacobian_before)
+        << ", \"min_scaled_jacobian_after\": " << json_number(r.relaxation.min_scaled_jacobian_after) << "}"
         << ", \"failed_traces\": " << r.extraction.failed_traces
         << ", \"dropped_faces\": " << r.extraction.dropped_faces
         << ", \"singularities\": " << r.parametrization.singularities

@@ -23,6 +23,12 @@
 //   quad_quality  quad_mesh_quality() on hand-made quad meshes (grids, sheared, reversed,
 //               folded, lifted, with holes, a cube, a bow tie) and on extracted ones; also
 //               run on every plane and cube extracted by the cases above
+//   quad_relax  the relaxation of the quad vertices: randomly sheared and folded grids of a
+//               plane become fold-free with the connectivity and the boundary unchanged, an
+//               anchored vertex stays within its radius, a regular grid stays, a perturbed
+//               cube stays on the cube and gets no worse
+//   quad_doublets  a valence-2 vertex splitting a quad of a grid is removed, the two
+//               vertices it joined carry its singularity; boundary corners stay
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -33,7 +39,9 @@
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/internal/Coincident_vertex_collapse.h>
 #include <CGAL/Consistent_cross_fields/internal/Parametrization_untangler.h>
+#include <CGAL/Consistent_cross_fields/internal/Quad_doublets.h>
 #include <CGAL/Consistent_cross_fields/internal/Quad_hole_filling.h>
+#include <CGAL/Consistent_cross_fields/internal/Quad_mesh_relaxation.h>
 
 #include <array>
 #include <chrono>
@@ -1357,6 +1365,180 @@ static int case_untangle()
   return failures;
 }
 
+// ------------------------------------------------------------------------------------------
+// the relaxation of the quad vertices (internal/Quad_mesh_relaxation.h) and the removal of
+// doublets (internal/Quad_doublets.h)
+
+// a Surface_mesh triangle mesh as the arrays the relaxation projects onto
+static CCF::internal::Triangle_mesh_arrays arrays_of(const Mesh& tm)
+{
+  CCF::internal::Triangle_mesh_arrays m;
+  for(auto v : vertices(tm)) m.points.emplace_back(tm.point(v).x(), tm.point(v).y(), tm.point(v).z());
+  for(auto f : faces(tm)) {
+    std::array<int, 3> t;
+    int i = 0;
+    for(auto v : vertices_around_face(halfedge(f, tm), tm)) t[i++] = int(v);
+    m.faces.push_back(t);
+  }
+  CCF::internal::finish_triangle_mesh_arrays(m);
+  return m;
+}
+
+static std::vector<std::vector<int> > face_lists(const Mesh& q)
+{
+  std::vector<std::vector<int> > out;
+  for(auto f : faces(q)) {
+    out.emplace_back();
+    for(auto v : vertices_around_face(halfedge(f, q), q)) out.back().push_back(int(v));
+  }
+  return out;
+}
+
+static int case_relax()
+{
+  const int n = 8;
+  Grid_options tri;
+  tri.triangles = true;
+  const Mesh input = grid_mesh(3 * n, 3 * n, tri);
+  const CCF::internal::Triangle_mesh_arrays m = arrays_of(input);
+  const double h = 1. / n;
+  for(unsigned seed = 1; seed <= 5; ++seed) {
+    // interior vertices moved at random by up to 0.45 h: sheared and inverted corners
+    Mesh q = grid_mesh(n, n);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> d(-0.45 * h, 0.45 * h);
+    for(auto v : vertices(q))
+      if(!is_border(v, q)) q.point(v) = K::Point_3(q.point(v).x() + d(rng), q.point(v).y() + d(rng), 0.);
+    const Mesh start = q;
+    const auto faces_before = face_lists(q);
+    const CCF::Quad_mesh_quality before = CCF::quad_mesh_quality(q, input);
+    std::vector<char> moved;
+    const CCF::Quad_relaxation_report r = CCF::internal::relax_quad_mesh(q, m, std::vector<char>(), 50, &moved);
+    const CCF::Quad_mesh_quality after = CCF::quad_mesh_quality(q, input);
+    std::cout << "seed " << seed << ": inverted corners " << before.inverted_corners << " -> " << after.inverted_corners
+              << ", worst corner " << before.min_scaled_jacobian << " -> " << after.min_scaled_jacobian << " (report "
+              << r.min_scaled_jacobian_before << " -> " << r.min_scaled_jacobian_after << "), " << r.sweeps
+              << " sweeps, " << r.moved_vertices << " vertices moved" << std::endl;
+    VERIFY(before.inverted_corners > 0 || before.min_scaled_jacobian < 0.5); // the test means something
+    VERIFY(r.inverted_corners_before == before.inverted_corners);
+    VERIFY(r.inverted_corners_after == after.inverted_corners);
+    VERIFY(after.inverted_corners == 0);
+    VERIFY(after.min_scaled_jacobian > 0.8);
+    VERIFY(after.min_scaled_jacobian > before.min_scaled_jacobian);
+    VERIFY(after.valid()); // on the plane, boundary on the boundary
+    VERIFY(face_lists(q) == faces_before); // the connectivity does not change
+    for(auto v : vertices(q)) {
+      VERIFY(q.point(v).z() == 0.); // on the surface
+      if(is_border(v, q)) VERIFY(q.point(v) == start.point(v)); // boundary vertices stay
+      if(!is_border(v, q)) VERIFY(moved[std::size_t(v)] == (q.point(v) != start.point(v)));
+    }
+  }
+  {
+    // an anchored vertex (an irregular one) moves at most its radius
+    Mesh q = grid_mesh(n, n);
+    const Mesh::Vertex_index a(std::size_t(3 * (n + 1) + 3));
+    q.point(a) = K::Point_3(q.point(a).x() + 0.4 * h, q.point(a).y() + 0.4 * h, 0.);
+    const K::Point_3 a0 = q.point(a);
+    double shortest = HUGE_VAL;
+    for(auto w : vertices_around_target(a, q)) shortest = std::min(shortest, std::sqrt(CGAL::squared_distance(a0, q.point(w))));
+    std::vector<char> anchored(num_vertices(q), 0);
+    anchored[std::size_t(a)] = 1;
+    CCF::internal::relax_quad_mesh(q, m, anchored, 50, nullptr, 0.25);
+    const double moved = std::sqrt(CGAL::squared_distance(a0, q.point(a)));
+    std::cout << "anchored vertex moved " << moved / shortest << " of its shortest edge (at most 0.25)" << std::endl;
+    VERIFY(moved > 0. && moved <= 0.25 * shortest * (1. + 1e-12));
+  }
+  {
+    // a regular grid is left as it is
+    Mesh q = grid_mesh(n, n);
+    const Mesh start = q;
+    const CCF::Quad_relaxation_report r = CCF::internal::relax_quad_mesh(q, m, std::vector<char>(), 50);
+    double largest = 0.;
+    for(auto v : vertices(q)) largest = std::max(largest, std::sqrt(CGAL::squared_distance(q.point(v), start.point(v))));
+    std::cout << "regular grid: " << r.moved_vertices << " vertices moved, by at most " << largest / h << " h" << std::endl;
+    VERIFY(largest < 1e-9 * h);
+  }
+  {
+    // the surface of a cube: the vertices stay on it, the corners (valence 3, anchored) where
+    // they are within an edge, nothing gets worse
+    Mesh q = cube_mesh(4, false);
+    const Mesh input_cube = cube_mesh(12, true);
+    const CCF::internal::Triangle_mesh_arrays mc = arrays_of(input_cube);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> d(-0.08, 0.08);
+    std::vector<char> anchored(num_vertices(q), 0);
+    for(auto v : vertices(q)) {
+      anchored[std::size_t(v)] = degree(v, q) != 4;
+      if(degree(v, q) != 4) continue;
+      // moved within the side it lies on (the coordinate at 0 or 1 stays)
+      const K::Point_3 p = q.point(v);
+      double c[3] = {p.x(), p.y(), p.z()};
+      bool on_edge = 0;
+      int fixed_axes = 0;
+      for(double& x : c) fixed_axes += (x == 0. || x == 1.);
+      on_edge = fixed_axes > 1;
+      if(!on_edge)
+        for(double& x : c)
+          if(x != 0. && x != 1.) x += d(rng);
+      q.point(v) = K::Point_3(c[0], c[1], c[2]);
+    }
+    const CCF::Quad_mesh_quality before = CCF::quad_mesh_quality(q, input_cube);
+    CCF::internal::relax_quad_mesh(q, mc, anchored, 30);
+    const CCF::Quad_mesh_quality after = CCF::quad_mesh_quality(q, input_cube);
+    std::cout << "cube: worst corner " << before.min_scaled_jacobian << " -> " << after.min_scaled_jacobian
+              << ", off the surface " << after.vertex_distance.relative_max << std::endl;
+    VERIFY(after.vertex_distance.relative_max <= 1e-9);
+    VERIFY(after.min_scaled_jacobian >= before.min_scaled_jacobian);
+    VERIFY(after.inverted_corners == 0);
+    VERIFY(after.topology_matches);
+  }
+  return failures;
+}
+
+static int case_doublets()
+{
+  const int n = 4;
+  Mesh q = grid_mesh(n, n);
+  // split the quad (b, c, a, d) at (1, 1) by a vertex x joined to its opposite corners a and b
+  const auto id = [&](int i, int j) { return Mesh::Vertex_index(std::size_t(j * (n + 1) + i)); };
+  const Mesh::Vertex_index b = id(1, 1), c = id(2, 1), a = id(2, 2), d = id(1, 2);
+  Mesh::Face_index f0;
+  for(auto f : faces(q)) {
+    std::vector<Mesh::Vertex_index> fv;
+    for(auto v : vertices_around_face(halfedge(f, q), q)) fv.push_back(v);
+    if(std::find(fv.begin(), fv.end(), b) != fv.end() && std::find(fv.begin(), fv.end(), a) != fv.end()) f0 = f;
+  }
+  CGAL::Euler::remove_face(halfedge(f0, q), q);
+  q.collect_garbage();
+  const Mesh::Vertex_index x = q.add_vertex(K::Point_3(1.5 / n, 1.5 / n, 0.));
+  VERIFY(q.add_face(x, b, c, a) != Mesh::null_face());
+  VERIFY(q.add_face(x, a, d, b) != Mesh::null_face());
+  VERIFY(degree(x, q) == 2 && degree(a, q) == 5 && degree(b, q) == 5);
+  std::vector<int> source(num_vertices(q), -1);
+  source[std::size_t(x)] = 3;
+  std::vector<char> singular(10, 0);
+  singular[3] = 1;
+  const int removed = CCF::internal::remove_quad_mesh_doublets(q, source, singular);
+  VERIFY(removed == 1);
+  VERIFY(num_faces(q) == std::size_t(n * n) && num_vertices(q) == std::size_t((n + 1) * (n + 1)));
+  VERIFY(source.size() == num_vertices(q));
+  for(auto v : vertices(q)) {
+    // the grid again: every interior vertex of valence 4, the corners of valence 2 kept
+    VERIFY(degree(v, q) == (is_border(v, q) ? (degree(v, q) == 2 ? 2u : 3u) : 4u));
+    const bool carries = source[std::size_t(v)] == 3;
+    VERIFY(carries == (v == a || v == b)); // the two vertices of the split singularity
+  }
+  VERIFY(CGAL::is_valid_polygon_mesh(q) && CGAL::is_quad_mesh(q));
+  // a grid has no doublet: its corners are on the boundary
+  {
+    Mesh g = grid_mesh(n, n);
+    std::vector<int> src(num_vertices(g), -1);
+    VERIFY(CCF::internal::remove_quad_mesh_doublets(g, src, singular) == 0); // corners are not doublets
+    VERIFY(num_faces(g) == std::size_t(n * n));
+  }
+  return failures;
+}
+
 int main(int argc, char** argv)
 {
   const std::map<std::string, std::function<int()> > cases = {
@@ -1364,7 +1546,8 @@ int main(int argc, char** argv)
     {"quad_flip", case_flip}, {"quad_large", case_large},
     {"quad_aligned", case_aligned}, {"quad_cone", case_cone}, {"quad_fuzz", case_fuzz},
     {"quad_quality", case_quality}, {"quad_untangle", case_untangle},
-    {"quad_degenerate", case_degenerate}, {"quad_holes", case_holes}};
+    {"quad_degenerate", case_degenerate}, {"quad_holes", case_holes},
+    {"quad_relax", case_relax}, {"quad_doublets", case_doublets}};
   if(argc < 2 || (cases.count(argv[1]) == 0 && std::string(argv[1]) != "all")) {
     std::cerr << "usage: " << argv[0] << " <case> [data directory]; cases: all";
     for(const auto& c : cases) std::cerr << " " << c.first;

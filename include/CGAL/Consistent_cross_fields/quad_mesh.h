@@ -7,6 +7,8 @@
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/integer_grid_parametrization.h>
 #include <CGAL/Consistent_cross_fields/internal/Coincident_vertex_collapse.h>
+#include <CGAL/Consistent_cross_fields/internal/Quad_doublets.h>
+#include <CGAL/Consistent_cross_fields/internal/Quad_mesh_relaxation.h>
 #include <CGAL/Consistent_cross_fields/quad_extraction.h>
 
 #include <CGAL/Real_timer.h>
@@ -30,6 +32,12 @@ struct Quad_mesh_options
   double edge_length = 0.;
   /// see `Parametrization_options`
   int stiffening_iterations = 8;
+  /// sweeps of the relaxation of the quad vertices after the extraction (0: none). The
+  /// regular interior vertices move along the input surface towards the position a regular
+  /// grid would give them, a move being kept only if the worst corner of the quads around
+  /// the vertex does not get worse; irregular and boundary vertices stay where the
+  /// extraction put them, and the connectivity does not change.
+  int relaxation_sweeps = 20;
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
 };
@@ -42,6 +50,7 @@ struct Quad_mesh_report
   double edge_length = 0.;                 ///< the target edge length used, in mesh units
   Parametrization_report parametrization; ///< the report of `integer_grid_parametrization()`
   Quad_extraction_report extraction;      ///< the report of `extract_quad_mesh()`
+  Quad_relaxation_report relaxation;      ///< the relaxation of the quad vertices
   /// irregular interior vertices of the quad mesh that do not sit on a singular vertex
   int irregular_vertices_off_singularities = 0;
   /// singular vertices of the final layout with no irregular quad vertex on them
@@ -52,6 +61,10 @@ struct Quad_mesh_report
   int merged_vertices = 0;
   int removed_faces = 0;   ///< faces of zero parameter area removed with the merged vertices
   int rejected_groups = 0; ///< groups of coincident vertices not merged: the merge would change the topology
+  /// interior quad vertices of valence 2 removed, each merging its two quads into one: the
+  /// +1/2 singularity it was becomes two +1/4 (valence 3) vertices one edge apart, which
+  /// both carry it
+  int removed_doublets = 0;
   /// per input vertex: singular in the final layout (after the merges), where the quad mesh
   /// must have its irregular vertices
   std::vector<char> singular_vertices;
@@ -96,6 +109,26 @@ struct Quad_mesh_report
     return 0.;
   }
 };
+
+namespace internal {
+
+/// the vertices of valence other than 4 (3 on the boundary), and those no face uses
+template <class PolygonMesh>
+int count_irregular_vertices(const PolygonMesh& quads)
+{
+  int n = 0;
+  for(auto v : vertices(quads)) {
+    if(halfedge(v, quads) == boost::graph_traits<PolygonMesh>::null_halfedge()) {
+      ++n;
+      continue;
+    }
+    const int val = static_cast<int>(degree(v, quads));
+    n += CGAL::is_border(v, quads) ? val != 3 : val != 4;
+  }
+  return n;
+}
+
+} // namespace internal
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The quad mesh of a cross field (SPEC 5): the seamless integer-grid parametrization of
@@ -168,8 +201,29 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
   if(options.progress) options.progress("extracting the quads", 0.);
   std::vector<int> source;
   report.extraction = extract_quad_mesh(mx, px, quads, &source);
-  report.stage_seconds.emplace_back("extraction", timer.time());
   report.singular_vertices = px.vertex_is_singular;
+  report.removed_doublets = internal::remove_quad_mesh_doublets(quads, source, px.vertex_is_singular);
+  if(report.removed_doublets > 0) report.extraction.irregular_vertices = internal::count_irregular_vertices(quads);
+  report.stage_seconds.emplace_back("extraction", timer.time());
+
+  // the shape of the quads: the vertices move along the surface, those that carry a
+  // singularity (irregular, or on a singular vertex) within an edge of where they are
+  timer.reset();
+  if(options.relaxation_sweeps > 0) {
+    if(options.progress) options.progress("relaxing the quads", 0.);
+    const auto qvim = CGAL::get_initialized_vertex_index_map(quads);
+    std::vector<char> anchored(source.size(), 0);
+    for(auto v : vertices(quads)) {
+      const std::size_t i = get(qvim, v);
+      anchored[i] = degree(v, quads) != 4 || (source[i] >= 0 && px.vertex_is_singular[source[i]]);
+    }
+    std::vector<char> moved;
+    // projected onto the whole input surface, with the faces the merges removed
+    report.relaxation = internal::relax_quad_mesh(quads, m, anchored, options.relaxation_sweeps, &moved);
+    for(std::size_t v = 0; v < moved.size(); ++v)
+      if(moved[v] && !anchored[v]) source[v] = -1; // no longer on that input vertex
+  }
+  report.stage_seconds.emplace_back("relaxation", timer.time());
 
   // irregular vertices against singularities
   std::vector<char> singular_seen(m.number_of_vertices(), 0);
