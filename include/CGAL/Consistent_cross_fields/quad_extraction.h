@@ -740,6 +740,22 @@ private:
   }
 };
 
+/// the vertices of valence other than 4 (3 on the boundary), and those no face uses
+template <class PolygonMesh>
+int count_irregular_vertices(const PolygonMesh& quads)
+{
+  int n = 0;
+  for(auto v : vertices(quads)) {
+    if(halfedge(v, quads) == boost::graph_traits<PolygonMesh>::null_halfedge()) {
+      ++n;
+      continue;
+    }
+    const int val = static_cast<int>(degree(v, quads));
+    n += CGAL::is_border(v, quads) ? val != 3 : val != 4;
+  }
+  return n;
+}
+
 } // namespace internal
 
 /// \ingroup PkgConsistentCrossFieldsRef
@@ -842,14 +858,7 @@ Quad_extraction_report extract_quad_mesh(const internal::Triangle_mesh_arrays& m
     r.quads += fill.added_quads;
   }
   r.grid_points = static_cast<int>(vd.size());
-  for(std::size_t i = 0; i < vd.size(); ++i) {
-    if(halfedge(vd[i], quads) == GT::null_halfedge()) { // no quad could be added around it
-      ++r.irregular_vertices;
-      continue;
-    }
-    const int val = static_cast<int>(degree(vd[i], quads));
-    if(is_border(vd[i], quads) ? val != 3 : val != 4) ++r.irregular_vertices;
-  }
+  r.irregular_vertices = internal::count_irregular_vertices(quads);
   if(source_vertex) {
     source_vertex->resize(vd.size());
     for(std::size_t i = 0; i < vd.size(); ++i) (*source_vertex)[i] = x.out_vertices[i].source;

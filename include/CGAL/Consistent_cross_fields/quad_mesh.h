@@ -33,10 +33,11 @@ struct Quad_mesh_options
   /// see `Parametrization_options`
   int stiffening_iterations = 8;
   /// sweeps of the relaxation of the quad vertices after the extraction (0: none). The
-  /// regular interior vertices move along the input surface towards the position a regular
-  /// grid would give them, a move being kept only if the worst corner of the quads around
-  /// the vertex does not get worse; irregular and boundary vertices stay where the
-  /// extraction put them, and the connectivity does not change.
+  /// interior vertices move along the input surface towards the position a regular grid
+  /// would give them, a move being kept only if it inverts no corner and the worst corner of
+  /// the quads around the vertex does not get worse; the vertices that carry a singularity
+  /// move at most one edge length, boundary vertices stay where the extraction put them,
+  /// and the connectivity does not change.
   int relaxation_sweeps = 20;
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
@@ -109,26 +110,6 @@ struct Quad_mesh_report
     return 0.;
   }
 };
-
-namespace internal {
-
-/// the vertices of valence other than 4 (3 on the boundary), and those no face uses
-template <class PolygonMesh>
-int count_irregular_vertices(const PolygonMesh& quads)
-{
-  int n = 0;
-  for(auto v : vertices(quads)) {
-    if(halfedge(v, quads) == boost::graph_traits<PolygonMesh>::null_halfedge()) {
-      ++n;
-      continue;
-    }
-    const int val = static_cast<int>(degree(v, quads));
-    n += CGAL::is_border(v, quads) ? val != 3 : val != 4;
-  }
-  return n;
-}
-
-} // namespace internal
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The quad mesh of a cross field (SPEC 5): the seamless integer-grid parametrization of

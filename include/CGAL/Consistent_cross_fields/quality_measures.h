@@ -8,6 +8,7 @@
 
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/internal/Border_cycles.h>
+#include <CGAL/Consistent_cross_fields/internal/Scaled_jacobian.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -555,27 +556,15 @@ void measure_quad_distances(const QuadMesh& quads, VertexIndexMap vim, const std
   q.centroid_distance = quality_distance(centroids, surface);
 }
 
-/// The scaled Jacobian of the corner `p` whose neighbours are `a` (next) and `b` (previous)
-/// in the face's orientation, against the unit normal `n`: 0 if an edge has length 0.
-inline double scaled_jacobian(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                              const Eigen::Vector3d& n)
-{
-  const double la = (a - p).norm(), lb = (b - p).norm();
-  if(!(la > 0.) || !(lb > 0.)) return 0.;
-  return n.dot((a - p).cross(b - p)) / (la * lb);
-}
-
 /// the scaled Jacobians of the corners of one quad. The normal is that of the input face
-/// closest to a point just inside the corner (1% along the sum of its two edges), so that at a
-/// crease of the input it is the normal of the side the quad lies on.
+/// closest to `corner_probe_point()`, just inside the corner.
 template <class TriangleMesh>
 void quad_scaled_jacobians(const std::vector<Eigen::Vector3d>& c, const Quality_input_surface<TriangleMesh>& surface,
                            std::vector<double>& out)
 {
-  const double probe = 0.01;
   for(int i = 0; i < 4; ++i) {
     const Eigen::Vector3d &p = c[i], &a = c[(i + 1) % 4], &b = c[(i + 3) % 4];
-    const Eigen::Vector3d n = surface.normal_near(p + probe * ((a - p) + (b - p)));
+    const Eigen::Vector3d n = surface.normal_near(corner_probe_point(p, a, b));
     out.push_back(scaled_jacobian(p, a, b, n));
   }
 }

@@ -17,6 +17,7 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_QUAD_MESH_RELAXATION_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_QUAD_MESH_RELAXATION_H
 
+#include <CGAL/Consistent_cross_fields/internal/Scaled_jacobian.h>
 #include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
 
 #include <CGAL/AABB_traits.h>
@@ -46,7 +47,7 @@ namespace Consistent_cross_fields {
 /// \ingroup PkgConsistentCrossFieldsRef
 /// What the relaxation of the quad vertices in `quad_mesh()` did (see
 /// `Quad_mesh_options::relaxation_sweeps`). The corners are measured as in
-/// `quad_mesh_quality()`, with the normal of the input face under each quad vertex.
+/// `quad_mesh_quality()`, against the normal of the input face just inside each corner.
 struct Quad_relaxation_report
 {
   int sweeps = 0;                 ///< sweeps over the vertices that ran
@@ -88,31 +89,27 @@ public:
   Surface_projector& operator=(const Surface_projector&) = delete;
 
   /// the closest point of the surface to `p` and the unit normal of its face (zero if that
-  /// face is degenerate)
-  std::pair<Eigen::Vector3d, Eigen::Vector3d> project(const Eigen::Vector3d& p) const
+  /// face is degenerate); `face`, if given, receives the index of that face
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> project(const Eigen::Vector3d& p, std::size_t* face = nullptr) const
   {
-    return result(m_tree.closest_point_and_primitive(point(p)));
+    return result(m_tree.closest_point_and_primitive(point(p)), face);
   }
   /// the same, starting the search from `hint`, a point of face `hint_face` (a nearby point of
   /// the surface: faster than a search from scratch)
   std::pair<Eigen::Vector3d, Eigen::Vector3d> project(const Eigen::Vector3d& p, const Eigen::Vector3d& hint,
                                                       std::size_t hint_face, std::size_t* face = nullptr) const
   {
-    const auto hit = m_tree.closest_point_and_primitive(point(p), std::make_pair(point(hint), m_triangles.cbegin() + hint_face));
-    if(face) *face = static_cast<std::size_t>(hit.second - m_triangles.begin());
-    return result(hit);
-  }
-  std::size_t face_of(const Eigen::Vector3d& p) const
-  {
-    return static_cast<std::size_t>(m_tree.closest_point_and_primitive(point(p)).second - m_triangles.begin());
+    return result(m_tree.closest_point_and_primitive(point(p), std::make_pair(point(hint), m_triangles.cbegin() + hint_face)),
+                  face);
   }
 
 private:
   static K::Point_3 point(const Eigen::Vector3d& p) { return K::Point_3(p.x(), p.y(), p.z()); }
   template <class Hit>
-  std::pair<Eigen::Vector3d, Eigen::Vector3d> result(const Hit& hit) const
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> result(const Hit& hit, std::size_t* face) const
   {
     const std::size_t f = static_cast<std::size_t>(hit.second - m_triangles.begin());
+    if(face) *face = f;
     return {Eigen::Vector3d(hit.first.x(), hit.first.y(), hit.first.z()), m_normals[f]};
   }
 
@@ -136,23 +133,19 @@ struct Relaxed_quads
   std::vector<Eigen::Vector3d> anchor; ///< where an anchored vertex started
   std::vector<double> radius;          ///< how far from `anchor` it may go (infinite if not anchored)
 
-  /// the normal of the input face under a point just inside corner `k` of quad `q` (1% along
-  /// the sum of its edges, as in `quad_mesh_quality()`)
+  /// the normal of the input face under `corner_probe_point()` of corner `k` of quad `q`, as in
+  /// `quad_mesh_quality()`
   Eigen::Vector3d probe_normal(int q, int k, const Surface_projector& surface) const
   {
     const std::array<int, 4>& f = quads[q];
     const Eigen::Vector3d& p = x[f[k]];
-    return surface.project(p + 0.01 * ((x[f[(k + 1) % 4]] - p) + (x[f[(k + 3) % 4]] - p)), p, face[f[k]]).second;
+    return surface.project(corner_probe_point(p, x[f[(k + 1) % 4]], x[f[(k + 3) % 4]]), p, face[f[k]]).second;
   }
   /// the scaled Jacobian of corner `k` of quad `q`, against the normal at that corner
   double corner(int q, int k) const
   {
     const std::array<int, 4>& f = quads[q];
-    const Eigen::Vector3d& p = x[f[k]];
-    const Eigen::Vector3d a = x[f[(k + 1) % 4]] - p, b = x[f[(k + 3) % 4]] - p;
-    const double l = a.norm() * b.norm();
-    if(!(l > 0.)) return 0.;
-    return corner_normal[4 * q + k].dot(a.cross(b)) / l;
+    return scaled_jacobian(x[f[k]], x[f[(k + 1) % 4]], x[f[(k + 3) % 4]], corner_normal[4 * q + k]);
   }
   /// the corners of the quads around `v`: the worst, their sum, and how many are inverted
   void measure_around(int v, double& worst, double& sum, int& inverted) const
@@ -256,6 +249,16 @@ struct Corners_around
   int inverted;
 };
 
+/// The corners whose probe normal depends on where vertex `v` is: in the `i`-th quad around
+/// it, for d = 0, 1, 2, its own corner and those of its next and previous neighbours (index
+/// 4 q + k into `Relaxed_quads::corner_normal`).
+inline int dependent_corner(const Relaxed_quads& r, int v, std::size_t i, int d)
+{
+  static constexpr int offset[3] = {0, 1, 3};
+  const std::pair<int, int>& qk = r.around[v][i];
+  return 4 * qk.first + (qk.second + offset[d]) % 4;
+}
+
 /// One attempt to move vertex `v` to `candidate` (projected onto the surface). It is kept if
 /// it does not add an inverted corner around `v`, and either raises the worst corner or
 /// raises the sum of the corners while keeping the worst above `min(worst, good_corner)`;
@@ -287,14 +290,12 @@ inline bool try_move(Relaxed_quads& r, int v, const Eigen::Vector3d& candidate, 
   const std::size_t nq = (std::min)(r.around[v].size(), std::size_t(8));
   r.x[v] = proj.first;
   r.n[v] = proj.second;
-  for(std::size_t i = 0; i < nq; ++i) {
-    const int q = r.around[v][i].first, k = r.around[v][i].second;
+  for(std::size_t i = 0; i < nq; ++i)
     for(int d = 0; d < 3; ++d) {
-      const int c = (k + (d == 0 ? 0 : d == 1 ? 1 : 3)) % 4;
-      saved[3 * i + d] = r.corner_normal[4 * q + c];
-      r.corner_normal[4 * q + c] = r.probe_normal(q, c, surface);
+      const int c = dependent_corner(r, v, i, d);
+      saved[3 * i + d] = r.corner_normal[c];
+      r.corner_normal[c] = r.probe_normal(c / 4, c % 4, surface);
     }
-  }
   Corners_around next;
   r.measure_around(v, next.worst, next.sum, next.inverted);
   const double floor = (std::min)(now.worst, good_corner);
@@ -306,10 +307,8 @@ inline bool try_move(Relaxed_quads& r, int v, const Eigen::Vector3d& candidate, 
   r.x[v] = old_x;
   r.n[v] = old_n;
   r.face[v] = old_face;
-  for(std::size_t i = 0; i < nq; ++i) {
-    const int q = r.around[v][i].first, k = r.around[v][i].second;
-    for(int d = 0; d < 3; ++d) r.corner_normal[4 * q + (k + (d == 0 ? 0 : d == 1 ? 1 : 3)) % 4] = saved[3 * i + d];
-  }
+  for(std::size_t i = 0; i < nq; ++i)
+    for(int d = 0; d < 3; ++d) r.corner_normal[dependent_corner(r, v, i, d)] = saved[3 * i + d];
   return false;
 }
 
@@ -388,8 +387,7 @@ Quad_relaxation_report relax_quad_mesh(PolygonMesh& quads, const Triangle_mesh_a
     const Surface_projector surface(m);
     r.face.resize(r.x.size());
     for(std::size_t v = 0; v < r.x.size(); ++v) {
-      r.face[v] = surface.face_of(r.x[v]);
-      const std::pair<Eigen::Vector3d, Eigen::Vector3d> proj = surface.project(r.x[v]);
+      const std::pair<Eigen::Vector3d, Eigen::Vector3d> proj = surface.project(r.x[v], &r.face[v]);
       if(r.movable[v]) r.x[v] = proj.first; // the extraction's point, up to rounding
       r.n[v] = proj.second;
     }
