@@ -29,6 +29,17 @@
 //               cube stays on the cube and gets no worse
 //   quad_doublets  a valence-2 vertex splitting a quad of a grid is removed, the two
 //               vertices it joined carry its singularity; boundary corners stay
+//   igp_constraints  the stages of integer_grid_parametrization() alone, on a flat square and
+//               on a cube: the unknowns, and the seam, boundary and pin constraints, which
+//               x = N y + d satisfies exactly for any y
+//   igp_rounding  the greedy rounding (CHOLMOD's Schur path and chunked solves, on the square,
+//               the cube and a system of 150 integers): the integers integral (to 1e-9), the
+//               others the minimizer with the integers fixed (a direct solve), both ways alike
+//   igp_degenerate  degenerate_faces() marks exactly the faces with two corners held on one
+//               grid point by the integers alone (a constructed case, a coarse cube)
+//   igp_stiffening  the local stiffening never returns more folds than it was given (and
+//               removes those of a shaken patch); the untangling never adds folds
+//   igp_exact   the exact values satisfy every seam transition exactly, on multiples of 2^-24
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -38,6 +49,7 @@
 #include <CGAL/Consistent_cross_fields/quad_extraction.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/internal/Coincident_vertex_collapse.h>
+#include <CGAL/Consistent_cross_fields/internal/Integer_grid_stages.h>
 #include <CGAL/Consistent_cross_fields/internal/Parametrization_untangler.h>
 #include <CGAL/Consistent_cross_fields/internal/Quad_doublets.h>
 #include <CGAL/Consistent_cross_fields/internal/Quad_hole_filling.h>
@@ -1539,6 +1551,577 @@ static int case_doublets()
   return failures;
 }
 
+// ------------------------------------------------------------------------------------------
+// the stages of integer_grid_parametrization() alone (internal/Integer_grid_system.h and
+// internal/Integer_grid_stages.h), on a flat square (boundary iso-lines, no seam) and on the
+// surface of a cube (8 singular corners, seams with rotations)
+
+namespace CI = CGAL::Consistent_cross_fields::internal;
+
+#ifdef CGAL_CONSISTENT_CROSS_FIELDS_USE_CHOLMOD
+typedef Eigen::CholmodSupernodalLLT<CCF::Sparse_matrix> Igp_solver;
+#else
+typedef Eigen::SimplicialLDLT<CCF::Sparse_matrix> Igp_solver;
+#endif
+typedef Eigen::SimplicialLDLT<CCF::Sparse_matrix> Igp_chunked_solver; // never the CHOLMOD Schur path
+
+// one mesh with its cut, unknowns and constraints (filled in place: the energy refers to cm)
+struct Igp_problem
+{
+  CI::Triangle_mesh_arrays m;
+  CCF::Face_frames frames;
+  CI::Cut_mesh cm;
+  CI::Grid_unknowns u;
+  CI::Grid_constraints c;
+  double h = 1.;
+};
+
+// crosses: per face, a world direction of the cross
+static void igp_setup(Igp_problem& P, const std::function<Eigen::Vector3d(int)>& direction, double h)
+{
+  P.frames = CCF::Face_frames(P.m);
+  std::vector<CCF::Complex> crosses(P.m.number_of_faces());
+  for(int f = 0; f < P.m.number_of_faces(); ++f) crosses[f] = P.frames.to_complex(f, direction(f));
+  P.cm = CI::cut_mesh(P.m, P.frames, CCF::power_connection(P.m, P.frames), crosses);
+  P.u = CI::grid_unknowns(P.m, P.cm);
+  P.c = CI::eliminate_grid_constraints(P.m, P.frames, P.cm, P.u);
+  P.h = h;
+}
+
+// the unit square as a k x k grid of triangles, the field at angle theta to the x axis, the
+// square about 5.3 edge lengths wide
+static void igp_square(Igp_problem& P, int k, double theta)
+{
+  for(int j = 0; j <= k; ++j)
+    for(int i = 0; i <= k; ++i) P.m.points.emplace_back(double(i) / k, double(j) / k, 0.);
+  for(int j = 0; j < k; ++j)
+    for(int i = 0; i < k; ++i) {
+      const int a = j * (k + 1) + i, b = a + 1, c = a + k + 1, d = c + 1;
+      P.m.faces.push_back({a, b, d});
+      P.m.faces.push_back({a, d, c});
+    }
+  CI::finish_triangle_mesh_arrays(P.m);
+  igp_setup(P, [&](int) { return Eigen::Vector3d(std::cos(theta), std::sin(theta), 0.); }, 1. / 5.3);
+}
+
+// the surface of the cube, k x k squares per side, the field along the axes, a side about
+// 3.4 edge lengths
+static void igp_cube(Igp_problem& P, int k)
+{
+  P.m = arrays_of(cube_mesh(k, true));
+  const double side = 1. / std::sqrt(6.); // on the unit-area mesh
+  CCF::Face_frames frames(P.m);
+  igp_setup(P,
+            [&](int f) {
+              const Eigen::Vector3d n = frames.normal(f);
+              for(int a = 0; a < 3; ++a)
+                if(std::abs(n(a)) < 0.5) return Eigen::Vector3d(Eigen::Vector3d::Unit(a));
+              return Eigen::Vector3d(1., 0., 0.);
+            },
+            side / 3.4);
+}
+
+// free unknowns: random integers where they are integer, random multiples of 2^-8 elsewhere,
+// so that every x = N y + d below is computed exactly
+static Eigen::VectorXd igp_random_unknowns(const CI::Grid_constraints& c, std::mt19937& rng)
+{
+  std::uniform_int_distribution<int> I(-20, 20), R(-20 * 256, 20 * 256);
+  Eigen::VectorXd y(c.number_of_free_unknowns());
+  for(int j = 0; j < y.size(); ++j) y(j) = c.is_integer[j] ? double(I(rng)) : std::ldexp(double(R(rng)), -8);
+  return y;
+}
+
+// checks the seam, boundary and pin constraints on x exactly; returns the seam constraints
+// checked and counts those with a rotation
+static int igp_check_constraints(const Igp_problem& P, const Eigen::VectorXd& x, int& rotated)
+{
+  const CI::Triangle_mesh_arrays& m = P.m;
+  const int nf = m.number_of_faces();
+  int seams = 0;
+  for(int j = 0; j < P.u.number_of_variables; ++j)
+    if(P.u.is_integer[j]) VERIFY(x(j) == std::nearbyint(x(j)));
+  for(int f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i) {
+      const int g = m.neighbor[f][i], t = P.u.edge_variable[f][i];
+      if(g >= 0 && P.cm.cut[f][i] && (f < g || (f == g && i < m.neighbor_edge[f][i]))) VERIFY(t >= 0);
+      if(t < 0) continue;
+      if(g < 0) {
+        // the boundary: one coordinate of both ends on the integer line t
+        const int a = CI::boundary_constant_coordinate(m, P.frames, P.cm, f, i);
+        for(int corner : {3 * f + i, 3 * f + (i + 1) % 3}) VERIFY(x(2 * P.cm.wedge[corner] + a) == x(t));
+        continue;
+      }
+      const int j = m.neighbor_edge[f][i];
+      const auto R = CI::rotation_matrix(-P.cm.matching[f][i]);
+      rotated += P.cm.matching[f][i] % 4 != 0;
+      for(const auto& [cf, cg] : {std::make_pair(3 * f + i, 3 * g + (j + 1) % 3),
+                                  std::make_pair(3 * f + (i + 1) % 3, 3 * g + j)}) {
+        const int wf = P.cm.wedge[cf], wg = P.cm.wedge[cg];
+        VERIFY(P.u.wedge_vertex[wf] == P.u.wedge_vertex[wg]);
+        for(int a = 0; a < 2; ++a)
+          VERIFY(x(2 * wg + a) == R[a][0] * x(2 * wf) + R[a][1] * x(2 * wf + 1) + x(t + a));
+        ++seams;
+      }
+    }
+  return seams;
+}
+
+static int case_igp_constraints()
+{
+  std::mt19937 rng(7);
+  for(int mesh = 0; mesh < 2; ++mesh) {
+    Igp_problem P;
+    if(mesh == 0) igp_square(P, 8, 0.2);
+    else igp_cube(P, 3);
+    const int nf = P.m.number_of_faces();
+    // the layout: wedges, then translations and lines, integer where they should be
+    VERIFY(P.u.number_of_wedges == P.cm.number_of_wedges);
+    for(int x = 0; x < 3 * nf; ++x) VERIFY(P.u.wedge_vertex[P.cm.wedge[x]] == P.m.faces[x / 3][x % 3]);
+    int lines = 0, translations = 0, singular_wedges = 0;
+    for(int f = 0; f < nf; ++f)
+      for(int i = 0; i < 3; ++i)
+        if(P.u.edge_variable[f][i] >= 0) (P.m.neighbor[f][i] < 0 ? lines : translations) += 1;
+    for(int w = 0; w < P.u.number_of_wedges; ++w) {
+      const bool singular = P.cm.index[P.u.wedge_vertex[w]] != 0;
+      singular_wedges += singular;
+      VERIFY(bool(P.u.is_integer[2 * w]) == singular && bool(P.u.is_integer[2 * w + 1]) == singular);
+    }
+    VERIFY(P.u.number_of_variables == 2 * P.u.number_of_wedges + lines + 2 * translations);
+    for(int j = 2 * P.u.number_of_wedges; j < P.u.number_of_variables; ++j) VERIFY(P.u.is_integer[j]);
+    VERIFY(P.c.inconsistent_constraints == 0 && P.c.non_unimodular_constraints == 0);
+    VERIFY(P.c.number_of_free_unknowns() < P.u.number_of_variables);
+    // the constraints hold exactly for any values of the free unknowns
+    const Eigen::VectorXd y1 = igp_random_unknowns(P.c, rng), y2 = igp_random_unknowns(P.c, rng);
+    const Eigen::VectorXd x1 = P.c.parameters(y1), x2 = P.c.parameters(y2);
+    int rotated = 0;
+    const int seams = igp_check_constraints(P, x1, rotated);
+    igp_check_constraints(P, x2, rotated);
+    // one pinned wedge per component (one here): at the origin whatever y is, singular on
+    // the cube, on the boundary of the square
+    int pinned = 0;
+    for(int w = 0; w < P.u.number_of_wedges; ++w)
+      if(x1(2 * w) == 0. && x1(2 * w + 1) == 0. && x2(2 * w) == 0. && x2(2 * w + 1) == 0.) {
+        ++pinned;
+        const int v = P.u.wedge_vertex[w];
+        VERIFY(mesh == 0 ? bool(P.m.vertex_on_boundary[v]) : P.cm.index[v] != 0);
+      }
+    VERIFY(pinned == 1);
+    std::cout << (mesh == 0 ? "square" : "cube") << ": " << P.u.number_of_wedges << " wedges, " << lines
+              << " boundary lines, " << translations << " cut edges (" << seams << " seam constraints, "
+              << rotated / 2 << " with a rotation), " << singular_wedges << " singular wedges, "
+              << P.c.number_of_free_unknowns() << " free unknowns" << std::endl;
+    if(mesh == 0) {
+      VERIFY(lines == 4 * 8 && translations == 0 && singular_wedges == 0);
+    } else {
+      int singular = 0, total = 0;
+      for(int i : P.cm.index) {
+        singular += i != 0;
+        total += i;
+      }
+      VERIFY(singular == 8 && total == 8); // the 8 corners, +1/4 each
+      VERIFY(seams > 0 && rotated > 0 && lines == 0);
+    }
+  }
+  return failures;
+}
+
+// the unknowns of y other than `integers`, solved directly with those held
+static Eigen::VectorXd igp_minimizer_with_integers_fixed(const CCF::Sparse_matrix& K, const Eigen::VectorXd& rhs,
+                                                         const std::vector<char>& is_integer, const Eigen::VectorXd& y)
+{
+  const int n = int(K.cols());
+  std::vector<int> index(n, -1), free;
+  for(int j = 0; j < n; ++j)
+    if(!is_integer[j]) {
+      index[j] = int(free.size());
+      free.push_back(j);
+    }
+  std::vector<Eigen::Triplet<double> > t;
+  Eigen::VectorXd b(free.size());
+  for(std::size_t a = 0; a < free.size(); ++a) b(a) = rhs(free[a]);
+  for(int j = 0; j < n; ++j)
+    for(CCF::Sparse_matrix::InnerIterator it(K, j); it; ++it) {
+      if(index[it.row()] < 0) continue;
+      if(index[j] >= 0) t.emplace_back(index[it.row()], index[j], it.value());
+      else b(index[it.row()]) -= it.value() * y(j);
+    }
+  CCF::Sparse_matrix Kc(free.size(), free.size());
+  Kc.setFromTriplets(t.begin(), t.end());
+  Eigen::SimplicialLDLT<CCF::Sparse_matrix> solver(Kc);
+  const Eigen::VectorXd yc = solver.solve(b);
+  Eigen::VectorXd out = y;
+  for(std::size_t a = 0; a < free.size(); ++a) out(free[a]) = yc(a);
+  return out;
+}
+
+// The greedy rounding fixes one integer unknown at a time and conditions C on it; the
+// conditioning leaves residues of the order of 1e-16 in the columns of the unknowns fixed
+// before, so that the integers come out integral to within a few ulps (the exact values snap
+// them): hence the tolerance of 1e-9.
+static bool igp_integral(double v) { return std::abs(v - std::nearbyint(v)) <= 1e-9; }
+
+// the greedy rounding of K y = rhs through both ways to C: every integer integral, the others
+// the minimizer with the integers fixed (to 1e-9), the same integers both ways
+static void igp_check_rounding(const CCF::Sparse_matrix& K, const Eigen::VectorXd& rhs,
+                               const std::vector<int>& integers, const std::vector<char>& is_integer,
+                               const std::string& name)
+{
+  const int ni = int(integers.size());
+  std::vector<Eigen::VectorXd> results;
+  for(int path = 0; path < 2; ++path) {
+    CI::Greedy_rounding_report report;
+    int progress_calls = 0;
+    const Eigen::VectorXd y =
+        path == 0 ? CI::greedy_rounding<Igp_solver>(K, rhs, integers, report)
+                  : CI::greedy_rounding<Igp_chunked_solver>(K, rhs, integers, report, [&](double t) {
+                      VERIFY(t > 0. && t <= 0.5);
+                      ++progress_calls;
+                    });
+    VERIFY(y.size() == K.cols() && y.allFinite());
+    double off = 0.;
+    for(int j : integers) {
+      VERIFY(igp_integral(y(j)));
+      off = (std::max)(off, std::abs(y(j) - std::nearbyint(y(j))));
+    }
+    VERIFY(report.steps == (ni > 0 ? 2 : 1));
+    VERIFY(report.max_rounding_distance >= 0. && report.max_rounding_distance <= 0.5);
+    if(path == 1) VERIFY(progress_calls == (ni + 63) / 64);
+    // the continuous unknowns minimize the energy with the integers fixed
+    const Eigen::VectorXd direct = igp_minimizer_with_integers_fixed(K, rhs, is_integer, y);
+    const double error = (y - direct).cwiseAbs().maxCoeff();
+    std::cout << name << ", " << (path == 0 ? "default solver" : "chunked solves") << ": " << ni
+              << " integer unknowns, rounded by at most " << report.max_rounding_distance << ", integral to "
+              << off << ", " << error << " from the direct minimizer" << std::endl;
+    VERIFY(error <= 1e-9);
+    results.push_back(y);
+  }
+  for(int j : integers) VERIFY(std::nearbyint(results[0](j)) == std::nearbyint(results[1](j)));
+}
+
+static int case_igp_rounding()
+{
+  std::mt19937 rng(11);
+  for(int mesh = 0; mesh < 2; ++mesh) {
+    Igp_problem P;
+    if(mesh == 0) igp_square(P, 8, 0.2);
+    else igp_cube(P, 6);
+    const CI::Grid_energy energy(P.m, P.frames, P.cm, P.u.number_of_variables, P.h);
+    // the energy and its quadratic form agree: E(x) = x^T L x - 2 b^T x + const
+    {
+      CCF::Sparse_matrix L;
+      Eigen::VectorXd b;
+      energy.assemble(L, b);
+      const Eigen::VectorXd x1 = P.c.parameters(igp_random_unknowns(P.c, rng));
+      const Eigen::VectorXd x2 = P.c.parameters(igp_random_unknowns(P.c, rng));
+      const double q1 = x1.dot(L * x1) - 2. * b.dot(x1), q2 = x2.dot(L * x2) - 2. * b.dot(x2);
+      const double e1 = energy.energy(x1), e2 = energy.energy(x2);
+      VERIFY(std::abs((e1 - e2) - (q1 - q2)) <= 1e-9 * (std::abs(e1) + std::abs(e2)));
+    }
+    CCF::Sparse_matrix K;
+    Eigen::VectorXd rhs;
+    energy.reduced_system(P.c.N, P.c.d, K, rhs);
+    VERIFY(!P.c.integers.empty());
+    igp_check_rounding(K, rhs, P.c.integers, P.c.is_integer, mesh == 0 ? "square" : "cube");
+  }
+  // a system with 150 integer unknowns (C in 3 chunks): a path graph's Laplacian plus a
+  // diagonal, every other unknown integer
+  {
+    const int n = 300;
+    std::uniform_real_distribution<double> U(-10., 10.), W(0.5, 2.);
+    std::vector<Eigen::Triplet<double> > t;
+    for(int j = 0; j < n; ++j) t.emplace_back(j, j, 0.01);
+    for(int j = 0; j + 1 < n; ++j) {
+      const double w = W(rng);
+      t.emplace_back(j, j, w);
+      t.emplace_back(j + 1, j + 1, w);
+      t.emplace_back(j, j + 1, -w);
+      t.emplace_back(j + 1, j, -w);
+    }
+    CCF::Sparse_matrix K(n, n);
+    K.setFromTriplets(t.begin(), t.end());
+    Eigen::VectorXd rhs(n);
+    for(int j = 0; j < n; ++j) rhs(j) = U(rng);
+    std::vector<int> integers;
+    std::vector<char> is_integer(n, 0);
+    for(int j = 0; j < n; j += 2) {
+      integers.push_back(j);
+      is_integer[j] = 1;
+    }
+    igp_check_rounding(K, rhs, integers, is_integer, "path graph");
+    // no integer unknown: one solve, the plain minimizer
+    CI::Greedy_rounding_report report;
+    const Eigen::VectorXd y = CI::greedy_rounding<Igp_chunked_solver>(K, rhs, {}, report);
+    VERIFY(report.steps == 1 && report.max_rounding_distance == 0.);
+    VERIFY((K * y - rhs).cwiseAbs().maxCoeff() <= 1e-9);
+  }
+  return failures;
+}
+
+static int case_igp_degenerate()
+{
+  // 9 wedges, one free unknown per variable; wedges 0-5 integer, 6-8 continuous, and the u
+  // of wedge 5 also depends on the continuous unknown 12 (the u of wedge 6)
+  const int nw = 9;
+  CI::Grid_constraints c;
+  std::vector<Eigen::Triplet<double> > t;
+  for(int j = 0; j < 2 * nw; ++j) t.emplace_back(j, j, 1.);
+  t.emplace_back(10, 12, 1.);
+  c.N.resize(2 * nw, 2 * nw);
+  c.N.setFromTriplets(t.begin(), t.end());
+  c.Nr = c.N;
+  c.d = Eigen::VectorXd::Zero(2 * nw);
+  c.is_integer.assign(2 * nw, 0);
+  for(int j = 0; j < 12; ++j) {
+    c.is_integer[j] = 1;
+    c.integers.push_back(j);
+  }
+  std::vector<UV> at(nw);
+  at[0] = {2., 3.};
+  at[1] = {2., 3.};        // wedges 0 and 1 on one grid point
+  at[2] = {4., 3.};
+  at[3] = {4. + 1e-7, 3.}; // within 1e-6 of wedge 2
+  at[4] = {4., 3. + 2e-6}; // not within 1e-6 of wedge 2
+  at[5] = {2., 3.};        // on wedge 0's point, but not held by the integers alone
+  at[6] = {2., 3.};        // on wedge 0's point, continuous
+  at[7] = {0.5, 0.5};
+  at[8] = {1.5, 0.5};
+  Eigen::VectorXd x(2 * nw);
+  for(int w = 0; w < nw; ++w) {
+    x(2 * w) = at[w][0];
+    x(2 * w + 1) = at[w][1];
+  }
+  const std::vector<std::array<int, 3> > faces = {
+    {0, 1, 7}, // two pinned corners on one point: degenerate
+    {1, 7, 0}, // the same, across the edge from corner 2 to corner 0
+    {2, 3, 8}, // 1e-7 apart: degenerate
+    {2, 4, 8}, // 2e-6 apart: not
+    {0, 5, 7}, // wedge 5 moves with a continuous unknown: not
+    {0, 6, 7}, // wedge 6 is continuous: not
+    {0, 2, 4}, // three pinned corners on three points: not
+    {6, 7, 8}};
+  const std::vector<char> expected = {1, 1, 1, 0, 0, 0, 0, 0};
+  std::vector<int> wedge;
+  for(const auto& f : faces) wedge.insert(wedge.end(), f.begin(), f.end());
+  VERIFY(CI::degenerate_faces(wedge, nw, c, x) == expected);
+
+  // on a cube of one square per side (every vertex a singular corner, so every wedge held by
+  // the integers alone) with edge lengths of one to two sides, corners round onto one grid
+  // point or one apart at least: the faces with two corners on one point are marked, and
+  // their exact parameters coincide
+  int marked = 0, unmarked = 0;
+  for(double sides : {0.8, 1.3, 2.}) {
+    Igp_problem P;
+    P.m = arrays_of(cube_mesh(1, true));
+    CCF::Face_frames frames(P.m);
+    igp_setup(P,
+              [&](int f) {
+                const Eigen::Vector3d n = frames.normal(f);
+                for(int a = 0; a < 3; ++a)
+                  if(std::abs(n(a)) < 0.5) return Eigen::Vector3d(Eigen::Vector3d::Unit(a));
+                return Eigen::Vector3d(1., 0., 0.);
+              },
+              sides / std::sqrt(6.));
+    VERIFY(P.c.integers.size() == P.c.is_integer.size());
+    const CI::Grid_energy energy(P.m, P.frames, P.cm, P.u.number_of_variables, P.h);
+    CCF::Sparse_matrix K;
+    Eigen::VectorXd rhs;
+    energy.reduced_system(P.c.N, P.c.d, K, rhs);
+    CI::Greedy_rounding_report report;
+    const Eigen::VectorXd y = CI::greedy_rounding<Igp_solver>(K, rhs, P.c.integers, report);
+    const Eigen::VectorXd xc = P.c.parameters(y);
+    const std::vector<char> degenerate = CI::degenerate_faces(P.cm.wedge, P.u.number_of_wedges, P.c, xc);
+    CI::Exact_parametrization_report exact;
+    const CCF::Seamless_parametrization p = CI::exact_parametrization(P.m, P.cm, xc, exact);
+    int here = 0;
+    for(int f = 0; f < P.m.number_of_faces(); ++f) {
+      bool coincident = false;
+      for(int i = 0; i < 3; ++i) {
+        const int a = P.cm.wedge[3 * f + i], b = P.cm.wedge[3 * f + (i + 1) % 3];
+        const double d = (std::max)(std::abs(xc(2 * a) - xc(2 * b)), std::abs(xc(2 * a + 1) - xc(2 * b + 1)));
+        VERIFY(d <= 1e-9 || d >= 1. - 1e-9); // integer points
+        coincident = coincident || d <= 1e-9;
+      }
+      VERIFY(bool(degenerate[f]) == coincident);
+      if(degenerate[f]) VERIFY(p.doubled_parameter_area(f) == 0.);
+      here += degenerate[f];
+    }
+    VERIFY(exact.degenerate_triangles >= here);
+    marked += here;
+    unmarked += P.m.number_of_faces() - here;
+    std::cout << "cube of one square per side, edge length " << sides << " sides: " << here << " of "
+              << P.m.number_of_faces() << " faces degenerate" << std::endl;
+  }
+  VERIFY(marked > 0 && unmarked > 0);
+  return failures;
+}
+
+static int case_igp_stiffening()
+{
+  std::mt19937 rng(5);
+  for(int mesh = 0; mesh < 2; ++mesh) {
+    Igp_problem P;
+    if(mesh == 0) igp_square(P, 10, 0.2);
+    else igp_cube(P, 6);
+    const int nf = P.m.number_of_faces();
+    CI::Grid_energy energy(P.m, P.frames, P.cm, P.u.number_of_variables, P.h);
+    CCF::Sparse_matrix K;
+    Eigen::VectorXd rhs;
+    energy.reduced_system(P.c.N, P.c.d, K, rhs);
+    CI::Greedy_rounding_report report;
+    const Eigen::VectorXd y0 = CI::greedy_rounding<Igp_solver>(K, rhs, P.c.integers, report);
+    const std::vector<char> none(nf, 0);
+    const std::vector<char> degenerate =
+        CI::degenerate_faces(P.cm.wedge, P.u.number_of_wedges, P.c, P.c.parameters(y0));
+    VERIFY(degenerate == none);
+    auto folds = [&](const Eigen::VectorXd& y) {
+      std::vector<double> distortion;
+      const int n = CI::fold_distortions(energy, P.cm.wedge, degenerate, P.c.parameters(y), P.h, distortion);
+      std::vector<char> folded;
+      VERIFY(CI::folded_faces(energy, P.cm.wedge, degenerate, P.c.parameters(y), folded) <= n);
+      return n;
+    };
+    VERIFY(folds(y0) == 0);
+    const CI::Grid_regions regions(P.m, P.cm, P.u, P.c);
+    // a region: continuous unknowns only, numbered consistently, its faces in the support
+    {
+      std::vector<char> one(nf, 0);
+      one[nf / 2] = 1;
+      const CI::Grid_region r = regions.region(one, 1);
+      VERIFY(!r.unknowns.empty() && r.support[nf / 2]);
+      for(std::size_t k = 0; k < r.unknowns.size(); ++k)
+        VERIFY(!P.c.is_integer[r.unknowns[k]] && r.local_index[r.unknowns[k]] == int(k));
+    }
+    // the continuous unknowns of the wedges around one vertex (and a few rings) shaken
+    for(double amplitude : {0.8, 3.}) {
+      std::vector<char> marked(nf, 0);
+      marked[nf / 3] = 1;
+      const CI::Grid_region shaken = regions.region(marked, 2);
+      Eigen::VectorXd y = y0;
+      std::normal_distribution<double> g(0., amplitude);
+      for(int j : shaken.unknowns) y(j) += g(rng);
+      const int given = folds(y);
+      VERIFY(given > 0);
+      // no round: nothing changes
+      {
+        CI::Grid_energy e2 = energy;
+        Eigen::VectorXd z = y;
+        int steps = 0;
+        VERIFY(CI::stiffen_folds<Igp_solver>(P.m, P.cm, P.c, regions, degenerate, P.h, 0, e2, z, steps) == given);
+        VERIFY(z == y && steps == 0);
+      }
+      for(int iterations : {1, 8}) {
+        CI::Grid_energy e2 = energy;
+        Eigen::VectorXd z = y;
+        int steps = 0, calls = 0;
+        const int left = CI::stiffen_folds<Igp_solver>(P.m, P.cm, P.c, regions, degenerate, P.h, iterations, e2, z,
+                                                       steps, [&](double) { ++calls; });
+        std::cout << (mesh == 0 ? "square" : "cube") << ", amplitude " << amplitude << ", " << iterations
+                  << " round(s): " << given << " folds -> " << left << " (" << steps << " re-solves)" << std::endl;
+        VERIFY(left <= given);
+        VERIFY(left == folds(z)); // the count is that of the solution returned
+        VERIFY(steps >= 1 && steps <= iterations && calls == steps);
+        for(int j : P.c.integers) VERIFY(z(j) == y(j)); // the integers stay
+        bool stiffer = false;
+        for(int f = 0; f < nf; ++f) {
+          VERIFY(e2.weight(f) >= 1.);
+          stiffer = stiffer || e2.weight(f) > 1.;
+        }
+        VERIFY(stiffer);
+        // the shaken region lies inside an exact minimizer: the local re-solves remove the folds
+        if(amplitude < 1. && iterations == 8) VERIFY(left == 0);
+      }
+      // the untangling never adds folds, and holds the integers
+      {
+        Eigen::VectorXd z = y;
+        const int left = CI::untangle_folds(energy, P.cm, P.c, regions, degenerate, P.h, z);
+        std::cout << "  untangled: " << given << " folds -> " << left << std::endl;
+        VERIFY(left <= given && left == folds(z));
+        if(amplitude < 1.) VERIFY(left == 0);
+        for(int j : P.c.integers) VERIFY(z(j) == y(j));
+      }
+    }
+  }
+  return failures;
+}
+
+// checks the exactness contract of a Seamless_parametrization of P; returns the largest
+// distance of a corner to x
+static double igp_check_exact(const Igp_problem& P, const CCF::Seamless_parametrization& p, const Eigen::VectorXd& x)
+{
+  const CI::Triangle_mesh_arrays& m = P.m;
+  double distance = 0.;
+  int transitions = 0;
+  for(int f = 0; f < m.number_of_faces(); ++f)
+    for(int i = 0; i < 3; ++i) {
+      for(double v : p.uv[f][i]) {
+        VERIFY(std::ldexp(v, 24) == std::nearbyint(std::ldexp(v, 24)) && std::abs(v) < std::ldexp(1., 28));
+        if(p.vertex_is_singular[m.faces[f][i]]) VERIFY(v == std::nearbyint(v));
+      }
+      const int w = P.cm.wedge[3 * f + i];
+      distance = (std::max)(distance, (std::max)(std::abs(p.uv[f][i][0] - x(2 * w)), std::abs(p.uv[f][i][1] - x(2 * w + 1))));
+      const int g = m.neighbor[f][i];
+      if(g < 0) continue;
+      const int j = m.neighbor_edge[f][i], r = p.edge_rotation[f][i];
+      VERIFY(r >= 0 && r < 4 && (r + p.edge_rotation[g][j]) % 4 == 0);
+      // x_g = R^r x_f + t at both ends, t integer
+      const auto ra = CCF::Seamless_parametrization::rotate(p.uv[f][i], r);
+      const auto rb = CCF::Seamless_parametrization::rotate(p.uv[f][(i + 1) % 3], r);
+      const UV& ga = p.uv[g][(j + 1) % 3];
+      const UV& gb = p.uv[g][j];
+      for(int a = 0; a < 2; ++a) {
+        const double t = ga[a] - ra[a];
+        VERIFY(t == std::nearbyint(t) && gb[a] - rb[a] == t);
+      }
+      ++transitions;
+    }
+  VERIFY(transitions > 0);
+  return distance;
+}
+
+static int case_igp_exact()
+{
+  std::mt19937 rng(3);
+  for(int mesh = 0; mesh < 2; ++mesh) {
+    Igp_problem P;
+    if(mesh == 0) igp_square(P, 8, 0.2);
+    else igp_cube(P, 4);
+    const CI::Grid_energy energy(P.m, P.frames, P.cm, P.u.number_of_variables, P.h);
+    CCF::Sparse_matrix K;
+    Eigen::VectorXd rhs;
+    energy.reduced_system(P.c.N, P.c.d, K, rhs);
+    CI::Greedy_rounding_report report;
+    const Eigen::VectorXd y = CI::greedy_rounding<Igp_solver>(K, rhs, P.c.integers, report);
+    const Eigen::VectorXd x = P.c.parameters(y);
+    // the rounded solution, then one whose seams are off by up to 1e-3 at every regular
+    // vertex (the singular ones stay integer)
+    std::uniform_real_distribution<double> noise(-1e-3, 1e-3);
+    Eigen::VectorXd noisy = x;
+    for(int w = 0; w < P.u.number_of_wedges; ++w)
+      if(P.cm.index[P.u.wedge_vertex[w]] == 0)
+        for(int a = 0; a < 2; ++a) noisy(2 * w + a) += noise(rng);
+    const std::array<const Eigen::VectorXd*, 2> inputs = {&x, &noisy};
+    for(const Eigen::VectorXd* input : inputs) {
+      CI::Exact_parametrization_report exact;
+      exact.seam_mismatches = -1;
+      const CCF::Seamless_parametrization p = CI::exact_parametrization(P.m, P.cm, *input, exact);
+      VERIFY(p.number_of_faces() == P.m.number_of_faces());
+      VERIFY(exact.seam_mismatches == 0);
+      const double distance = igp_check_exact(P, p, *input);
+      VERIFY(distance <= (input == &x ? 1e-6 : 2e-2));
+      int flipped = 0;
+      for(int f = 0; f < p.number_of_faces(); ++f) flipped += !(p.doubled_parameter_area(f) > 0.);
+      VERIFY(exact.flipped_triangles + exact.degenerate_triangles == flipped);
+      VERIFY(flipped == 0);
+      for(int v = 0; v < P.m.number_of_vertices(); ++v) VERIFY(bool(p.vertex_is_singular[v]) == (P.cm.index[v] != 0));
+      std::cout << (mesh == 0 ? "square" : "cube") << (input == &x ? "" : ", noisy") << ": exact within "
+                << distance << " of the input" << std::endl;
+    }
+    // values off the dyadic grid are snapped: the snapped root is within 2^-25
+    VERIFY(CI::snap_to_dyadic(0.1, 24) != 0.1 && std::abs(CI::snap_to_dyadic(0.1, 24) - 0.1) <= std::ldexp(1., -25));
+  }
+  return failures;
+}
+
 int main(int argc, char** argv)
 {
   const std::map<std::string, std::function<int()> > cases = {
@@ -1547,7 +2130,10 @@ int main(int argc, char** argv)
     {"quad_aligned", case_aligned}, {"quad_cone", case_cone}, {"quad_fuzz", case_fuzz},
     {"quad_quality", case_quality}, {"quad_untangle", case_untangle},
     {"quad_degenerate", case_degenerate}, {"quad_holes", case_holes},
-    {"quad_relax", case_relax}, {"quad_doublets", case_doublets}};
+    {"quad_relax", case_relax}, {"quad_doublets", case_doublets},
+    {"igp_constraints", case_igp_constraints}, {"igp_rounding", case_igp_rounding},
+    {"igp_degenerate", case_igp_degenerate}, {"igp_stiffening", case_igp_stiffening},
+    {"igp_exact", case_igp_exact}};
   if(argc < 2 || (cases.count(argv[1]) == 0 && std::string(argv[1]) != "all")) {
     std::cerr << "usage: " << argv[0] << " <case> [data directory]; cases: all";
     for(const auto& c : cases) std::cerr << " " << c.first;

@@ -1,0 +1,537 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The stages of `integer_grid_parametrization()` that solve the system of
+// Integer_grid_system.h: greedy rounding (4), degenerate faces and local stiffening (5),
+// untangling (6) and the exact values (7).
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_INTEGER_GRID_STAGES_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_INTEGER_GRID_STAGES_H
+
+#include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
+#include <CGAL/Consistent_cross_fields/Sparse_solver_traits.h>
+#include <CGAL/Consistent_cross_fields/internal/Integer_grid_system.h>
+#include <CGAL/Consistent_cross_fields/internal/Integer_last_cholesky.h>
+#include <CGAL/Consistent_cross_fields/internal/Parametrization_untangler.h>
+#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+namespace internal {
+
+// ------------------------------------------------------------------------------------------
+// 4. greedy rounding
+
+/// What the greedy rounding did.
+struct Greedy_rounding_report
+{
+  int steps = 0;                     ///< solves with the factorization (1, or 2 with integers)
+  double max_rounding_distance = 0.; ///< how far the rounded unknowns moved, at most
+};
+
+/// Minimizes \f$ \frac12 y^T K y - \text{rhs}^T y \f$ with the unknowns `integers` rounded
+/// greedily, one at a time, on the inverse C of K restricted to them: the unknown closest
+/// to an integer is fixed there, which moves the others by \f$ (v - y_j) C_{:,j} / C_{jj} \f$
+/// and conditions C on it, \f$ C \leftarrow C - C_{:,j} C_{j,:} / C_{jj} \f$. One
+/// factorization in all: with CHOLMOD (`EigenSolver` its supernodal LLT) the integer unknowns
+/// are ordered last and C is the inverse of the trailing block of the factor; otherwise C
+/// is solved for 64 columns at a time, `progress` told of the fraction done (up to 1/2).
+/// At the end the continuous unknowns are the minimizer with the integers fixed, through
+/// their multipliers. The integers are integral to within a few ulps only: the conditioning
+/// leaves residues of the order of \f$ 10^{-16} \f$ in the columns of the unknowns fixed
+/// before (the exact values of stage 7 snap them). Throws `std::runtime_error` if the
+/// factorization or the solve fails.
+template <class EigenSolver>
+Eigen::VectorXd greedy_rounding(const Sparse_matrix& K, const Eigen::VectorXd& rhs, const std::vector<int>& integers,
+                                Greedy_rounding_report& report,
+                                const std::function<void(double)>& progress = std::function<void(double)>())
+{
+  const int nfree = static_cast<int>(K.cols());
+  const int ni = static_cast<int>(integers.size());
+  report = Greedy_rounding_report();
+  Eigen::VectorXd y;
+  Eigen::MatrixXd C(ni, ni);
+  std::function<Eigen::VectorXd(const Eigen::VectorXd&)> solve_K;
+  EigenSolver solver;
+#ifdef CGAL_CONSISTENT_CROSS_FIELDS_USE_CHOLMOD
+  // with CHOLMOD, the integer unknowns are ordered last and C is the inverse of the
+  // trailing block of the factor, L22 L22^T (the Schur complement): no solve per column
+  Integer_last_cholesky schur;
+  const bool use_schur = std::is_same<EigenSolver, Eigen::CholmodSupernodalLLT<Sparse_matrix> >::value && ni > 0 &&
+                         schur.factor(K, integers);
+#else
+  const bool use_schur = false;
+#endif
+  if(use_schur) {
+#ifdef CGAL_CONSISTENT_CROSS_FIELDS_USE_CHOLMOD
+    solve_K = [&schur](const Eigen::VectorXd& b) { return schur.solve(b); };
+    C = schur.inverse_on_last();
+#endif
+  } else {
+    solver.compute(K);
+    if(solver.info() != Eigen::Success) throw std::runtime_error("the factorization of the parametrization system failed");
+    solve_K = [&solver](const Eigen::VectorXd& b) { return Eigen::VectorXd(solver.solve(b)); };
+    const int chunk = 64;
+    for(int c0 = 0; c0 < ni; c0 += chunk) {
+      const int c = (std::min)(chunk, ni - c0);
+      Eigen::MatrixXd E = Eigen::MatrixXd::Zero(nfree, c);
+      for(int k = 0; k < c; ++k) E(integers[c0 + k], k) = 1.;
+      const Eigen::MatrixXd X = solver.solve(E);
+      for(int k = 0; k < c; ++k)
+        for(int a = 0; a < ni; ++a) C(a, c0 + k) = X(integers[a], k);
+      if(progress) progress(0.5 * double(c0 + c) / ni);
+    }
+  }
+  y = solve_K(rhs);
+  if(!y.allFinite()) throw std::runtime_error("the parametrization solve failed");
+  ++report.steps;
+  if(ni == 0) return y;
+  const Eigen::MatrixXd M0 = C;
+  Eigen::VectorXd yi(ni), y0i(ni);
+  for(int a = 0; a < ni; ++a) y0i(a) = yi(a) = y(integers[a]);
+  std::vector<char> done(ni, 0);
+  for(int step = 0; step < ni; ++step) {
+    int best = -1;
+    double best_distance = 2.;
+    for(int a = 0; a < ni; ++a)
+      if(!done[a]) {
+        const double dist = std::abs(yi(a) - std::nearbyint(yi(a)));
+        if(dist < best_distance) {
+          best_distance = dist;
+          best = a;
+        }
+      }
+    const double v = std::nearbyint(yi(best));
+    report.max_rounding_distance = (std::max)(report.max_rounding_distance, best_distance);
+    done[best] = 1;
+    const double cjj = C(best, best);
+    if(cjj > 1e-14 * (1. + C.diagonal().cwiseAbs().maxCoeff())) {
+      const Eigen::VectorXd cj = C.col(best);
+      yi += ((v - yi(best)) / cjj) * cj;
+      C.noalias() -= (cj / cjj) * cj.transpose();
+    }
+    yi(best) = v;
+  }
+  // the multipliers of the fixed unknowns, then the minimizer: K y = rhs + E lambda
+  const Eigen::VectorXd lambda = M0.ldlt().solve(yi - y0i);
+  Eigen::VectorXd r2 = rhs;
+  for(int a = 0; a < ni; ++a) r2(integers[a]) += lambda(a);
+  y = solve_K(r2);
+  for(int a = 0; a < ni; ++a) y(integers[a]) = yi(a);
+  ++report.steps;
+  return y;
+}
+
+// ------------------------------------------------------------------------------------------
+// 5. degenerate faces and local stiffening
+
+/// The parameters of the three corners of f in the variables x (`wedge` per corner 3f+i).
+inline std::array<std::array<double, 2>, 3> corner_parameters(const std::vector<int>& wedge, const Eigen::VectorXd& x,
+                                                              int f)
+{
+  std::array<std::array<double, 2>, 3> uv;
+  for(int i = 0; i < 3; ++i) {
+    const int w = wedge[3 * f + i];
+    uv[i] = {x(2 * w), x(2 * w + 1)};
+  }
+  return uv;
+}
+
+/// Twice the signed area of the triangle uv.
+inline double doubled_area(const std::array<std::array<double, 2>, 3>& uv)
+{
+  return (uv[1][0] - uv[0][0]) * (uv[2][1] - uv[0][1]) - (uv[1][1] - uv[0][1]) * (uv[2][0] - uv[0][0]);
+}
+
+/// The faces with two corners on one point (within \f$ 10^{-6} \f$ in both coordinates)
+/// whose wedges both depend on the integer free unknowns alone: their area is zero whatever
+/// the continuous unknowns do. They are a degenerate region of the map, not a fold (two
+/// singularities rounded onto one grid point), collapsed before the extraction; the
+/// stiffening and the untangling leave them alone. `wedge` per corner 3f+i, x the variables
+/// \f$ N y + d \f$ of `c`.
+inline std::vector<char> degenerate_faces(const std::vector<int>& wedge, int number_of_wedges,
+                                          const Grid_constraints& c, const Eigen::VectorXd& x)
+{
+  const int nf = static_cast<int>(wedge.size()) / 3, nw = number_of_wedges;
+  std::vector<char> degenerate(nf, 0);
+  std::vector<char> pinned(nw, 1); // wedges whose values depend on the integers alone
+  for(int r = 0; r < 2 * nw; ++r)
+    for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(c.Nr, r); it; ++it)
+      if(!c.is_integer[it.col()]) pinned[r / 2] = 0;
+  for(int f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i) {
+      const int a = wedge[3 * f + i], b = wedge[3 * f + (i + 1) % 3];
+      if(pinned[a] && pinned[b] && std::abs(x(2 * a) - x(2 * b)) < 1e-6 && std::abs(x(2 * a + 1) - x(2 * b + 1)) < 1e-6)
+        degenerate[f] = 1;
+    }
+  return degenerate;
+}
+
+/// A region of the local re-solves: the continuous free unknowns that move, and the faces
+/// whose energy they change.
+struct Grid_region
+{
+  std::vector<int> unknowns;    ///< the free unknowns that move, in the order found
+  std::vector<int> local_index; ///< per free unknown: its index in `unknowns`, or -1
+  std::vector<char> support;    ///< per face: a face around a vertex that one of them moves
+};
+
+/// Builds the regions of the local re-solves on a cut mesh and its constraints (which it
+/// refers to).
+class Grid_regions
+{
+public:
+  Grid_regions(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_unknowns& u, const Grid_constraints& c)
+      : m_m(m), m_cm(cm), m_u(u), m_c(c), m_vertex_faces(m.number_of_vertices())
+  {
+    for(int f = 0; f < m.number_of_faces(); ++f)
+      for(int i = 0; i < 3; ++i) m_vertex_faces[m.faces[f][i]].push_back(f);
+  }
+
+  /// The continuous free unknowns of the wedges of the faces within `rings` rings (through
+  /// vertices) of the `marked` faces, and the faces around every vertex that one of them
+  /// moves (through any row of N, a seam moves the copies on both sides).
+  Grid_region region(const std::vector<char>& marked, int rings) const
+  {
+    const int nf = m_m.number_of_faces();
+    const int nfree = m_c.number_of_free_unknowns();
+    std::vector<char> in(marked);
+    for(int r = 0; r < rings; ++r) {
+      std::vector<char> grown(in);
+      for(int f = 0; f < nf; ++f)
+        if(in[f])
+          for(int i = 0; i < 3; ++i)
+            for(int g : m_vertex_faces[m_m.faces[f][i]]) grown[g] = 1;
+      in.swap(grown);
+    }
+    Grid_region region;
+    region.local_index.assign(nfree, -1);
+    for(int f = 0; f < nf; ++f) {
+      if(!in[f]) continue;
+      for(int i = 0; i < 3; ++i) {
+        const int w = m_cm.wedge[3 * f + i];
+        for(int a = 0; a < 2; ++a)
+          for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(m_c.Nr, 2 * w + a); it; ++it)
+            if(!m_c.is_integer[it.col()] && region.local_index[it.col()] < 0) {
+              region.local_index[it.col()] = static_cast<int>(region.unknowns.size());
+              region.unknowns.push_back(static_cast<int>(it.col()));
+            }
+      }
+    }
+    region.support.assign(nf, 0);
+    for(int j : region.unknowns)
+      for(Sparse_matrix::InnerIterator it(m_c.N, j); it; ++it)
+        if(it.row() < 2 * m_u.number_of_wedges)
+          for(int g : m_vertex_faces[m_u.wedge_vertex[it.row() / 2]]) region.support[g] = 1;
+    return region;
+  }
+
+private:
+  const Triangle_mesh_arrays& m_m;
+  const Cut_mesh& m_cm;
+  const Grid_unknowns& m_u;
+  const Grid_constraints& m_c;
+  std::vector<std::vector<int> > m_vertex_faces;
+};
+
+/// Re-solves the unknowns of region r for the (weighted) energy, every other unknown of y
+/// held: an exact block Gauss-Seidel step, the rows of the region assembled from its whole
+/// support. Throws `std::runtime_error` if the factorization fails.
+template <class EigenSolver>
+void solve_local(const Grid_energy& energy, const Grid_constraints& c, const Grid_region& r, Eigen::VectorXd& y)
+{
+  const std::vector<int>& local = r.unknowns;
+  const std::vector<int>& map = r.local_index;
+  if(local.empty()) return;
+  Sparse_matrix K;
+  Eigen::VectorXd rhs;
+  energy.reduced_system(c.N, c.d, K, rhs, &r.support);
+  Eigen::VectorXd y_rest = y;
+  for(int j : local) y_rest(j) = 0.;
+  const Eigen::VectorXd K_rest = K * y_rest;
+  std::vector<Eigen::Triplet<double> > t;
+  for(int j : local)
+    for(Sparse_matrix::InnerIterator it(K, j); it; ++it)
+      if(map[it.row()] >= 0) t.emplace_back(map[it.row()], map[j], it.value());
+  const int nl = static_cast<int>(local.size());
+  Sparse_matrix Kl(nl, nl);
+  Kl.setFromTriplets(t.begin(), t.end());
+  Eigen::VectorXd bl(nl);
+  for(int a = 0; a < nl; ++a) bl(a) = rhs(local[a]) - K_rest(local[a]);
+  EigenSolver solver;
+  solver.compute(Kl);
+  if(solver.info() != Eigen::Success)
+    throw std::runtime_error("the factorization of the stiffened parametrization system failed");
+  const Eigen::VectorXd yl = solver.solve(bl);
+  for(int a = 0; a < nl; ++a) y(local[a]) = yl(a);
+}
+
+/// Counts the folded faces of x (non-positive Jacobian or parameter area), degenerate ones
+/// and faces of zero area aside, and sets their distortion,
+/// \f$ 1 + |\det J| + |J|_F \f$ with J the Jacobian in the face frame times h (0 elsewhere).
+inline int fold_distortions(const Grid_energy& energy, const std::vector<int>& wedge,
+                            const std::vector<char>& degenerate, const Eigen::VectorXd& x, double h,
+                            std::vector<double>& distortion)
+{
+  const int nf = energy.number_of_faces();
+  distortion.assign(nf, 0.);
+  int flips = 0;
+  for(int f = 0; f < nf; ++f) {
+    if(energy.area(f) == 0. || degenerate[f]) continue;
+    const auto uv = corner_parameters(wedge, x, f);
+    const auto& grads = energy.gradients(f);
+    // the Jacobian in the frame, times h: the identity rotated for a perfect face
+    double J[2][2] = {{0., 0.}, {0., 0.}};
+    for(int a = 0; a < 2; ++a)
+      for(int i = 0; i < 3; ++i) {
+        J[a][0] += uv[i][a] * grads[i][0] * h;
+        J[a][1] += uv[i][a] * grads[i][1] * h;
+      }
+    const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+    if(det <= 0. || !(doubled_area(uv) > 0.)) {
+      distortion[f] = 1. + std::abs(det) + std::sqrt(J[0][0] * J[0][0] + J[0][1] * J[0][1] + J[1][0] * J[1][0] +
+                                                     J[1][1] * J[1][1]);
+      ++flips;
+    }
+  }
+  return flips;
+}
+
+/// MIQ's local stiffening of the free unknowns y: while faces fold over, multiply the
+/// weights of the folded faces by \f$ 1 + \text{distortion} \f$ and those of their
+/// neighbors by \f$ 1 + \text{distortion}/2 \f$ (the largest), and re-solve the continuous
+/// unknowns within 4 rings of the folds (`solve_local()`), at most `iterations` times. y
+/// becomes the round with the fewest folds (the given one included), which the function
+/// returns; it stops when two rounds in a row do not reduce them. `steps` counts the
+/// re-solves, `progress` is told of the rounds done (over `iterations`).
+template <class EigenSolver>
+int stiffen_folds(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_constraints& c,
+                  const Grid_regions& regions, const std::vector<char>& degenerate, double h, int iterations,
+                  Grid_energy& energy, Eigen::VectorXd& y, int& steps,
+                  const std::function<void(double)>& progress = std::function<void(double)>())
+{
+  const int nf = m.number_of_faces();
+  const int rings = 4;
+  Eigen::VectorXd x = c.parameters(y);
+  Eigen::VectorXd best_y = y;
+  int best_flips = -1, stale = 0;
+  for(int it = 0; it <= iterations; ++it) {
+    std::vector<double> distortion;
+    const int flips = fold_distortions(energy, cm.wedge, degenerate, x, h, distortion);
+    if(best_flips < 0 || flips < best_flips) {
+      best_flips = flips;
+      best_y = y;
+      stale = 0;
+    } else if(++stale >= 2) {
+      break;
+    }
+    if(flips == 0 || it == iterations) break;
+    std::vector<double> grow(nf, 0.);
+    for(int f = 0; f < nf; ++f) {
+      if(distortion[f] == 0.) continue;
+      grow[f] = (std::max)(grow[f], distortion[f]);
+      for(int i = 0; i < 3; ++i) {
+        const int g = m.neighbor[f][i];
+        if(g >= 0) grow[g] = (std::max)(grow[g], 0.5 * distortion[f]);
+      }
+    }
+    energy.stiffen(grow);
+    if(progress) progress(double(it + 1) / iterations);
+    std::vector<char> folded(nf, 0);
+    for(int f = 0; f < nf; ++f) folded[f] = distortion[f] > 0.;
+    solve_local<EigenSolver>(energy, c, regions.region(folded, rings), y);
+    x = c.parameters(y);
+    ++steps;
+  }
+  y = best_y;
+  return best_flips;
+}
+
+// ------------------------------------------------------------------------------------------
+// 6. untangling
+
+/// Marks the faces of non-positive parameter area in x, degenerate ones and faces of zero
+/// area aside; returns their number.
+inline int folded_faces(const Grid_energy& energy, const std::vector<int>& wedge, const std::vector<char>& degenerate,
+                        const Eigen::VectorXd& x, std::vector<char>& folded)
+{
+  const int nf = energy.number_of_faces();
+  folded.assign(nf, 0);
+  int count = 0;
+  for(int f = 0; f < nf; ++f)
+    if(energy.area(f) > 0. && !degenerate[f] && !(doubled_area(corner_parameters(wedge, x, f)) > 0.))
+      count += folded[f] = 1;
+  return count;
+}
+
+/// Unfolds the folded faces of the free unknowns y with `Parametrization_untangler` (a
+/// barrier energy; the integers, seams and boundary lines held exactly) on the continuous
+/// unknowns within 3, 6 and 12 rings of the folds, as long as the larger region reduces
+/// them. Returns the folds left (`folded_faces()`).
+inline int untangle_folds(const Grid_energy& energy, const Cut_mesh& cm, const Grid_constraints& c,
+                          const Grid_regions& regions, const std::vector<char>& degenerate, double h, Eigen::VectorXd& y)
+{
+  const int nf = energy.number_of_faces();
+  Eigen::VectorXd x = c.parameters(y);
+  std::vector<char> folded;
+  int folds = folded_faces(energy, cm.wedge, degenerate, x, folded);
+  for(int rings = 3, before = folds + 1; folds > 0 && folds < before && rings <= 12; rings *= 2) {
+    before = folds;
+    Grid_region r = regions.region(folded, rings);
+    std::vector<Untangling_face> uf;
+    for(int f = 0; f < nf; ++f) {
+      if(!r.support[f] || energy.area(f) == 0. || degenerate[f]) continue;
+      Untangling_face u;
+      u.wedge = {cm.wedge[3 * f], cm.wedge[3 * f + 1], cm.wedge[3 * f + 2]};
+      u.gradient = energy.gradients(f);
+      u.area = energy.area(f);
+      u.cos_angle = cm.combed[f].real();
+      u.sin_angle = cm.combed[f].imag();
+      uf.push_back(u);
+    }
+    const Parametrization_untangler untangler(c.N, c.d, y, std::move(r.unknowns), std::move(uf), h);
+    untangler.untangle(y);
+    x = c.parameters(y);
+    folds = folded_faces(energy, cm.wedge, degenerate, x, folded);
+  }
+  return folds;
+}
+
+// ------------------------------------------------------------------------------------------
+// 7. exact values
+
+/// What the exact values are like.
+struct Exact_parametrization_report
+{
+  int seam_mismatches = 0;      ///< copies of a vertex whose values break an exact transition
+  int flipped_triangles = 0;    ///< faces of non-positive parameter area, other than the degenerate ones
+  int degenerate_triangles = 0; ///< faces of non-positive parameter area with two corners on one point
+};
+
+/// The copies of every vertex joined across its cut edges: per wedge, (the copy in the
+/// neighbor g, f, i) for every interior cut edge i of f it is an endpoint of, both sides.
+inline std::vector<std::vector<std::array<int, 3> > > wedge_links(const Triangle_mesh_arrays& m, const Cut_mesh& cm)
+{
+  const int nf = m.number_of_faces();
+  std::vector<std::vector<std::array<int, 3> > > links(cm.number_of_wedges);
+  for(int f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i) {
+      const int g = m.neighbor[f][i];
+      if(g < 0 || !cm.cut[f][i]) continue;
+      const int j = m.neighbor_edge[f][i];
+      for(const auto& [cf, cg] : {std::make_pair(3 * f + i, 3 * g + (j + 1) % 3),
+                                  std::make_pair(3 * f + (i + 1) % 3, 3 * g + j)})
+        links[cm.wedge[cf]].push_back({cm.wedge[cg], f, i});
+    }
+  return links;
+}
+
+/// The integer translation t of the cut edge i of f, \f$ x_g = R^{-k} x_f + t \f$ at corner
+/// i of f, rounded from the variables x.
+inline std::array<double, 2> seam_translation(const Triangle_mesh_arrays& m, const Cut_mesh& cm,
+                                              const Eigen::VectorXd& x, int f, int i)
+{
+  const int g = m.neighbor[f][i], j = m.neighbor_edge[f][i];
+  const int wf = cm.wedge[3 * f + i], wg = cm.wedge[3 * g + (j + 1) % 3];
+  const std::array<double, 2> xf = {x(2 * wf), x(2 * wf + 1)};
+  const auto rx = Seamless_parametrization::rotate(xf, -cm.matching[f][i]);
+  return std::array<double, 2>{std::nearbyint(x(2 * wg) - rx[0]), std::nearbyint(x(2 * wg + 1) - rx[1])};
+}
+
+/// The exact value of every wedge: per vertex, the first copy snapped to a multiple of
+/// \f$ 2^{-b} \f$, the others reached depth first through `links` by the exact transitions
+/// with the translations of `seam_translation()`.
+inline std::vector<std::array<double, 2> > exact_wedge_values(const Triangle_mesh_arrays& m, const Cut_mesh& cm,
+                                                              const std::vector<std::vector<std::array<int, 3> > >& links,
+                                                              const Eigen::VectorXd& x, int b)
+{
+  const int nw = cm.number_of_wedges;
+  std::vector<std::array<double, 2> > value(nw);
+  std::vector<char> done(nw, 0);
+  for(int w0 = 0; w0 < nw; ++w0) {
+    if(done[w0]) continue;
+    value[w0] = {snap_to_dyadic(x(2 * w0), b), snap_to_dyadic(x(2 * w0 + 1), b)};
+    done[w0] = 1;
+    std::vector<int> stack(1, w0);
+    while(!stack.empty()) {
+      const int w = stack.back();
+      stack.pop_back();
+      for(const auto& [w2, f, i] : links[w]) {
+        if(done[w2]) continue;
+        // link (f, i) maps the copy in f to the copy in g
+        const auto t = seam_translation(m, cm, x, f, i);
+        const auto rx = Seamless_parametrization::rotate(value[w], -cm.matching[f][i]);
+        value[w2] = {rx[0] + t[0], rx[1] + t[1]};
+        done[w2] = 1;
+        stack.push_back(w2);
+      }
+    }
+  }
+  return value;
+}
+
+/// The links whose transition the wedge values break, around regular and singular
+/// vertices alike (0 when they are exact).
+inline int count_seam_mismatches(const Triangle_mesh_arrays& m, const Cut_mesh& cm,
+                                 const std::vector<std::vector<std::array<int, 3> > >& links,
+                                 const Eigen::VectorXd& x, const std::vector<std::array<double, 2> >& value)
+{
+  int mismatches = 0;
+  for(int w = 0; w < cm.number_of_wedges; ++w)
+    for(const auto& [w2, f, i] : links[w]) {
+      const auto t = seam_translation(m, cm, x, f, i);
+      const auto rx = Seamless_parametrization::rotate(value[w], -cm.matching[f][i]);
+      if(value[w2][0] != rx[0] + t[0] || value[w2][1] != rx[1] + t[1]) ++mismatches;
+    }
+  return mismatches;
+}
+
+/// Stage 7: the `Seamless_parametrization` of the variables x, exact (`exact_wedge_values()`
+/// with \f$ b = \f$ `Seamless_parametrization::fraction_bits`), with the report of its seam
+/// mismatches and of its flipped and degenerate faces.
+inline Seamless_parametrization exact_parametrization(const Triangle_mesh_arrays& m, const Cut_mesh& cm,
+                                                      const Eigen::VectorXd& x, Exact_parametrization_report& report)
+{
+  const int nf = m.number_of_faces(), nv = m.number_of_vertices();
+  report = Exact_parametrization_report();
+  const auto links = wedge_links(m, cm);
+  const auto value = exact_wedge_values(m, cm, links, x, Seamless_parametrization::fraction_bits);
+  report.seam_mismatches = count_seam_mismatches(m, cm, links, x, value);
+
+  Seamless_parametrization p;
+  p.uv.resize(nf);
+  p.edge_rotation.assign(nf, {{0, 0, 0}});
+  p.vertex_is_singular.assign(nv, 0);
+  for(int v = 0; v < nv; ++v) p.vertex_is_singular[v] = cm.index[v] != 0;
+  for(int f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i) {
+      p.uv[f][i] = value[cm.wedge[3 * f + i]];
+      if(m.neighbor[f][i] >= 0) p.edge_rotation[f][i] = ((-cm.matching[f][i]) % 4 + 4) % 4;
+    }
+  for(int f = 0; f < nf; ++f) {
+    if(p.doubled_parameter_area(f) > 0.) continue;
+    bool coincident = false;
+    for(int i = 0; i < 3; ++i) coincident = coincident || p.uv[f][i] == p.uv[f][(i + 1) % 3];
+    if(coincident) ++report.degenerate_triangles;
+    else ++report.flipped_triangles;
+  }
+  return p;
+}
+
+} // namespace internal
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif
