@@ -1332,6 +1332,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"irregular_vertices\": " << r.extraction.irregular_vertices
         << ", \"flipped_triangles\": " << r.parametrization.flipped_triangles
         << ", \"degenerate_triangles\": " << r.parametrization.degenerate_triangles
+        << ", \"folded_before_untangling\": " << r.parametrization.flipped_before_untangling
         << ", \"merged_vertices\": " << r.merged_vertices << ", \"rejected_merges\": " << r.rejected_groups
         << ", \"holes_closed\": " << r.extraction.filled_holes << ", \"hole_quads\": " << r.extraction.hole_quads
         << ", \"holes_left_open\": " << r.extraction.open_holes
@@ -1363,7 +1364,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
           << ", \"asymmetric_cancellations\": " << r.asymmetric_cancellations
           << ", \"without_mirror_before\": " << r.singularities_without_mirror
           << ", \"without_mirror_after\": " << r.singularities_without_mirror_after
-          << ", \"split\": " << r.split_singularities << ", \"relaxed_faces\": " << r.relaxed_faces
+          << ", \"split\": " << r.split_singularities << ", \"asymmetric_splits\": " << r.asymmetric_splits
+          << ", \"relaxed_faces\": " << r.relaxed_faces
           << ", \"close_pairs_before\": " << r.close_pairs_before << ", \"close_pairs_after\": " << r.close_pairs_after
           << ", \"index_mismatches\": " << r.index_mismatches;
       }

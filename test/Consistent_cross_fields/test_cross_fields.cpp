@@ -24,6 +24,7 @@
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -482,6 +483,11 @@ static void test_simplification_symmetric_cow()
   VERIFY(sr.close_pairs_before > 20 && 5 * close <= sr.close_pairs_before,
          "close opposite pairs " + std::to_string(sr.close_pairs_before) + " -> " + std::to_string(close));
   VERIFY(sr.index_mismatches == 0, "every index is the planned one");
+  // the tips of the horns carry +3/4 as solved (a quad vertex of valence 1): split, always
+  const int highest0 = *std::max_element(f0.indices.begin(), f0.indices.end());
+  const int highest1 = *std::max_element(f1.indices.begin(), f1.indices.end());
+  VERIFY(highest0 >= 3 && highest1 <= 2, "largest index " + std::to_string(highest0) + "/4 -> " +
+                                             std::to_string(highest1) + "/4");
   const CCF::Angle_error_summary e0 = CCF::symmetry_angle_error(s, f0.crosses, plane);
   const CCF::Angle_error_summary e1 = CCF::symmetry_angle_error(s, f1.crosses, plane);
   VERIFY(e1.median <= 1.1 * e0.median, "median symmetry error " + std::to_string(e0.median) + " -> " +

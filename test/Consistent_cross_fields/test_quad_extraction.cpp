@@ -33,7 +33,7 @@
 //               on a cube: the unknowns, and the seam, boundary and pin constraints, which
 //               x = N y + d satisfies exactly for any y
 //   igp_rounding  the greedy rounding (CHOLMOD's Schur path and chunked solves, on the square,
-//               the cube and a system of 150 integers): the integers integral (to 1e-9), the
+//               the cube and a system of 150 integers): the integers exactly integral, the
 //               others the minimizer with the integers fixed (a direct solve), both ways alike
 //   igp_degenerate  degenerate_faces() marks exactly the faces with two corners held on one
 //               grid point by the integers alone (a constructed case, a coarse cube)
@@ -1267,6 +1267,29 @@ static int case_holes()
       VERIFY(n.z() > 0.);
     }
   }
+  // a hole whose only quad has a reflex corner (one of its vertices pushed inside it) is
+  // closed all the same, and counted: a closed mesh with a bad quad, not a hole
+  {
+    Mesh q = grid_mesh(5, 5);
+    std::vector<Mesh::Face_index> f(faces(q).begin(), faces(q).end());
+    CGAL::Euler::remove_face(halfedge(f[12], q), q);
+    int moved = 0;
+    for(auto v : vertices(q))
+      if(std::abs(q.point(v).x() - 0.4) < 1e-12 && std::abs(q.point(v).y() - 0.4) < 1e-12) {
+        q.point(v) = K::Point_3(0.55, 0.55, 0.);
+        ++moved;
+      }
+    VERIFY(moved == 1);
+    auto on_boundary = [&](Mesh::Vertex_index v) {
+      const K::Point_3& p = q.point(v);
+      return p.x() == 0. || p.x() == 1. || p.y() == 0. || p.y() == 1.;
+    };
+    const auto r = CCF::internal::fill_quad_mesh_holes(q, on_boundary);
+    std::cout << "  a dart-shaped hole: " << r.filled_holes << " closed (" << r.inverted_fills
+              << " with an inverted corner), " << r.open_holes << " open" << std::endl;
+    VERIFY(r.filled_holes == 1 && r.inverted_fills == 1 && r.open_holes == 0 && r.added_quads == 1);
+    VERIFY(count_border_cycles(q) == 1 && CGAL::is_valid_polygon_mesh(q));
+  }
   // a hole of odd length stays open: cut a triangle-shaped notch by splitting a boundary
   // edge of a one-cell hole (5 vertices around it)
   {
@@ -1755,10 +1778,9 @@ static Eigen::VectorXd igp_minimizer_with_integers_fixed(const CCF::Sparse_matri
 }
 
 // The greedy rounding fixes one integer unknown at a time and conditions C on it; the
-// conditioning leaves residues of the order of 1e-16 in the columns of the unknowns fixed
-// before, so that the integers come out integral to within a few ulps (the exact values snap
-// them): hence the tolerance of 1e-9.
-static bool igp_integral(double v) { return std::abs(v - std::nearbyint(v)) <= 1e-9; }
+// conditioning leaves residues of the order of 1e-16 at the unknowns fixed before, which the
+// rounding overwrites with the values it chose: the integers come out exactly integral.
+static bool igp_integral(double v) { return v == std::nearbyint(v); }
 
 // the greedy rounding of K y = rhs through both ways to C: every integer integral, the others
 // the minimizer with the integers fixed (to 1e-9), the same integers both ways

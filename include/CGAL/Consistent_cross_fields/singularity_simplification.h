@@ -62,6 +62,10 @@ struct Singularity_simplification_report
   /// the same count on the result
   int singularities_without_mirror_after = 0;
   int split_singularities = 0;       ///< quarter singularities split off an index beyond 1/4
+  /// quarter singularities split off an index of +3/4 or more without their mirror image,
+  /// where the split that keeps the symmetry was not possible (on a feature thinner than
+  /// the quads, across the plane): a quad vertex of valence 1 or 0 is never made
+  int asymmetric_splits = 0;
   int relaxed_faces = 0;             ///< faces whose cross was re-solved
   int index_mismatches = 0;          ///< vertices whose index differs from the planned one (0 if all went well)
   /// opposite pairs closer than the cancellation distance in the input field
@@ -277,11 +281,14 @@ private:
 };
 
 /// One change of the singularities: `delta` quarters of index move from the last vertex of
-/// `path` to its first.
+/// `path` to its first. A `required` move splits an index of +3/4 or more, a quad vertex of
+/// valence 1 or 0 that no quad mesh has: it is made even where the re-solved field does not
+/// reach every planned index nearby.
 struct Index_move
 {
   std::vector<int> path;
   int delta = 0;
+  bool required = false;
 };
 
 /// Which indices the mesh can carry at each vertex: around an interior vertex of angle
@@ -384,6 +391,7 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
 
   std::vector<Index_move> moves;
   std::vector<char> used(frozen);
+  std::vector<char> cancelled(nv, 0); // took part in a cancellation of this round
   const Admissible_indices admissible(m);
   // `delta` quarters from y to x along a shortest path
   auto move = [&](int x, int y, int delta, double reach) {
@@ -400,6 +408,7 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
     if(!admissible(a, quarters[a] + delta) || !admissible(b, quarters[b] - delta)) return false;
     if(!move(a, b, delta, 2. * radius)) return false;
     used[a] = used[b] = 1;
+    cancelled[a] = cancelled[b] = 1;
     ++report.cancelled_pairs;
     return true;
   };
@@ -408,7 +417,7 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
   auto merge_on_plane = [&](int p, int c) {
     if(c < 0 || used[c] || !admissible(p, quarters[c]) || !admissible(c, 0)) return false;
     if(!move(p, c, quarters[c], 2. * radius)) return false;
-    used[c] = 1;
+    used[c] = cancelled[c] = 1;
     return true;
   };
   for(const auto& [d, a, b] : candidates) {
@@ -425,12 +434,12 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
   // splits: a quarter at a time moves to the interior regular vertex nearest to
   // `split_distance` away; with a symmetry, a singularity and its mirror image split in
   // mirror directions, and one on the plane splits into a mirror couple
-  auto split_target = [&](int s) {
+  auto split_target = [&](int s, bool symmetric) {
     int best = -1;
     double best_gap = std::numeric_limits<double>::infinity();
     for(int v : search.run(s, 2. * split_distance, interior)) {
       if(v == s || !interior(v) || quarters[v] != 0 || used[v]) continue;
-      if(!symmetry.empty() && mirror[s] == s && (symmetry[v] == v || used[symmetry[v]] || quarters[symmetry[v]] != 0 ||
+      if(symmetric && !symmetry.empty() && mirror[s] == s && (symmetry[v] == v || used[symmetry[v]] || quarters[symmetry[v]] != 0 ||
                                                  !interior(symmetry[v])))
         continue;
       const double gap = std::abs(search.distance(v) - split_distance);
@@ -446,6 +455,7 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
     if(target < 0 || used[target] || !admissible(s, q + delta) || !admissible(target, -delta) ||
        !move(s, target, delta, 3. * split_distance))
       return false;
+    moves.back().required = q >= 3;
     q += delta;
     used[target] = 1;
     ++report.split_singularities;
@@ -459,10 +469,12 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
   };
   std::vector<int> left(quarters);
   for(int s : singular) {
-    if(used[s] || std::abs(left[s]) < 2 || !interior(s)) continue;
+    // +3/4 and more is split even where an earlier attempt froze it
+    const bool required = left[s] >= 3 && !cancelled[s];
+    if((used[s] && !required) || std::abs(left[s]) < 2 || !interior(s)) continue;
     const int ms = symmetry.empty() ? -1 : mirror[s];
     while(std::abs(left[s]) >= 2) {
-      const int t = split_target(s);
+      const int t = split_target(s, true);
       if(!can_split(s, t, left[s])) break;
       if(ms == s) {
         // on the plane: both quarters at once, to t and to its mirror image
@@ -473,12 +485,19 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
         split_one(s, symmetry[t], left[s]);
       } else if(ms >= 0) {
         // with its mirror image, in the mirror direction
-        if(used[ms] || left[ms] != left[s] || !can_split(ms, symmetry[t], left[ms])) break;
+        const bool ms_free = !used[ms] || (left[ms] >= 3 && !cancelled[ms]);
+        if(!ms_free || left[ms] != left[s] || !can_split(ms, symmetry[t], left[ms])) break;
         split_one(s, t, left[s]);
         split_one(ms, symmetry[t], left[ms]);
       } else {
         split_one(s, t, left[s]);
       }
+    }
+    // +3/4 or more is a quad vertex of valence 1 or 0: split without the mirror image
+    while(ms >= 0 && left[s] >= 3) {
+      const int t = split_target(s, false);
+      if(!can_split(s, t, left[s]) || !split_one(s, t, left[s])) break;
+      ++report.asymmetric_splits;
     }
     used[s] = 1;
     if(ms >= 0) used[ms] = 1;
@@ -567,7 +586,8 @@ inline void freeze_mirror_images(const Vertex_graph& graph, const std::vector<in
     for(int w : search.run(v, radius, [](int) { return true; })) frozen[w] = 1;
 }
 
-/// freezes the endpoints of the moves whose paths come within `radius` of a mismatched vertex
+/// freezes the endpoints of the moves whose paths come within `radius` of a mismatched
+/// vertex, except those of the required moves
 inline void freeze_moves_near(const Triangle_mesh_arrays& m, const Vertex_graph& graph,
                               const std::vector<Index_move>& moves, const std::vector<int>& mismatched,
                               double radius, std::vector<char>& frozen)
@@ -577,6 +597,7 @@ inline void freeze_moves_near(const Triangle_mesh_arrays& m, const Vertex_graph&
   for(int v : mismatched)
     for(int w : search.run(v, radius, [](int) { return true; })) near[w] = 1;
   for(const Index_move& move : moves) {
+    if(move.required) continue;
     bool close = false;
     for(int v : move.path) close = close || near[v];
     if(close) frozen[move.path.front()] = frozen[move.path.back()] = 1;

@@ -49,9 +49,9 @@ struct Greedy_rounding_report
 /// are ordered last and C is the inverse of the trailing block of the factor; otherwise C
 /// is solved for 64 columns at a time, `progress` told of the fraction done (up to 1/2).
 /// At the end the continuous unknowns are the minimizer with the integers fixed, through
-/// their multipliers. The integers are integral to within a few ulps only: the conditioning
-/// leaves residues of the order of \f$ 10^{-16} \f$ in the columns of the unknowns fixed
-/// before (the exact values of stage 7 snap them). Throws `std::runtime_error` if the
+/// their multipliers. The integers are returned exactly integral (the conditioning leaves
+/// residues of the order of \f$ 10^{-16} \f$ at the unknowns fixed before; they are
+/// overwritten with the values chosen). Throws `std::runtime_error` if the
 /// factorization or the solve fails.
 template <class EigenSolver>
 Eigen::VectorXd greedy_rounding(const Sparse_matrix& K, const Eigen::VectorXd& rhs, const std::vector<int>& integers,
@@ -102,6 +102,7 @@ Eigen::VectorXd greedy_rounding(const Sparse_matrix& K, const Eigen::VectorXd& r
   Eigen::VectorXd yi(ni), y0i(ni);
   for(int a = 0; a < ni; ++a) y0i(a) = yi(a) = y(integers[a]);
   std::vector<char> done(ni, 0);
+  std::vector<double> rounded(ni, 0.);
   for(int step = 0; step < ni; ++step) {
     int best = -1;
     double best_distance = 2.;
@@ -116,6 +117,7 @@ Eigen::VectorXd greedy_rounding(const Sparse_matrix& K, const Eigen::VectorXd& r
     const double v = std::nearbyint(yi(best));
     report.max_rounding_distance = (std::max)(report.max_rounding_distance, best_distance);
     done[best] = 1;
+    rounded[best] = v;
     const double cjj = C(best, best);
     if(cjj > 1e-14 * (1. + C.diagonal().cwiseAbs().maxCoeff())) {
       const Eigen::VectorXd cj = C.col(best);
@@ -124,6 +126,8 @@ Eigen::VectorXd greedy_rounding(const Sparse_matrix& K, const Eigen::VectorXd& r
     }
     yi(best) = v;
   }
+  // the conditioning leaves residues of the order of 1e-16 at the unknowns fixed before
+  for(int a = 0; a < ni; ++a) yi(a) = rounded[a];
   // the multipliers of the fixed unknowns, then the minimizer: K y = rhs + E lambda
   const Eigen::VectorXd lambda = M0.ldlt().solve(yi - y0i);
   Eigen::VectorXd r2 = rhs;
@@ -236,6 +240,29 @@ public:
         if(it.row() < 2 * m_u.number_of_wedges)
           for(int g : m_vertex_faces[m_u.wedge_vertex[it.row() / 2]]) region.support[g] = 1;
     return region;
+  }
+
+  /// The connected components of the `marked` faces, two faces being connected when they
+  /// share a vertex.
+  std::vector<std::vector<int> > clusters(const std::vector<char>& marked) const
+  {
+    const int nf = m_m.number_of_faces();
+    std::vector<char> seen(nf, 0);
+    std::vector<std::vector<int> > result;
+    for(int s = 0; s < nf; ++s) {
+      if(!marked[s] || seen[s]) continue;
+      seen[s] = 1;
+      std::vector<int> cluster(1, s);
+      for(std::size_t k = 0; k < cluster.size(); ++k)
+        for(int i = 0; i < 3; ++i)
+          for(int g : m_vertex_faces[m_m.faces[cluster[k]][i]])
+            if(marked[g] && !seen[g]) {
+              seen[g] = 1;
+              cluster.push_back(g);
+            }
+      result.push_back(std::move(cluster));
+    }
+    return result;
   }
 
 private:
@@ -376,10 +403,34 @@ inline int folded_faces(const Grid_energy& energy, const std::vector<int>& wedge
   return count;
 }
 
+/// One run of `Parametrization_untangler` on the unknowns of region r (the faces of its
+/// support that carry energy).
+inline void untangle_region(const Grid_energy& energy, const Cut_mesh& cm, const Grid_constraints& c, Grid_region r,
+                            const std::vector<char>& degenerate, double h, Eigen::VectorXd& y)
+{
+  const int nf = energy.number_of_faces();
+  std::vector<Untangling_face> uf;
+  for(int f = 0; f < nf; ++f) {
+    if(!r.support[f] || energy.area(f) == 0. || degenerate[f]) continue;
+    Untangling_face u;
+    u.wedge = {cm.wedge[3 * f], cm.wedge[3 * f + 1], cm.wedge[3 * f + 2]};
+    u.gradient = energy.gradients(f);
+    u.area = energy.area(f);
+    u.cos_angle = cm.combed[f].real();
+    u.sin_angle = cm.combed[f].imag();
+    uf.push_back(u);
+  }
+  const Parametrization_untangler untangler(c.N, c.d, y, std::move(r.unknowns), std::move(uf), h);
+  untangler.untangle(y);
+}
+
 /// Unfolds the folded faces of the free unknowns y with `Parametrization_untangler` (a
 /// barrier energy; the integers, seams and boundary lines held exactly) on the continuous
 /// unknowns within 3, 6 and 12 rings of the folds, as long as the larger region reduces
-/// them. Returns the folds left (`folded_faces()`).
+/// them. Every cluster of folds (faces joined through their vertices) is untangled on its
+/// own, with its own schedule of \f$ \varepsilon \f$, so that a cluster that cannot be
+/// unfolded does not hold back the others; an untangling that leaves more folds than it was
+/// given is undone. Returns the folds left (`folded_faces()`), never more than before.
 inline int untangle_folds(const Grid_energy& energy, const Cut_mesh& cm, const Grid_constraints& c,
                           const Grid_regions& regions, const std::vector<char>& degenerate, double h, Eigen::VectorXd& y)
 {
@@ -389,25 +440,26 @@ inline int untangle_folds(const Grid_energy& energy, const Cut_mesh& cm, const G
   int folds = folded_faces(energy, cm.wedge, degenerate, x, folded);
   for(int rings = 3, before = folds + 1; folds > 0 && folds < before && rings <= 12; rings *= 2) {
     before = folds;
-    Grid_region r = regions.region(folded, rings);
-    std::vector<Untangling_face> uf;
-    for(int f = 0; f < nf; ++f) {
-      if(!r.support[f] || energy.area(f) == 0. || degenerate[f]) continue;
-      Untangling_face u;
-      u.wedge = {cm.wedge[3 * f], cm.wedge[3 * f + 1], cm.wedge[3 * f + 2]};
-      u.gradient = energy.gradients(f);
-      u.area = energy.area(f);
-      u.cos_angle = cm.combed[f].real();
-      u.sin_angle = cm.combed[f].imag();
-      uf.push_back(u);
+    for(const std::vector<int>& cluster : regions.clusters(folded)) {
+      std::vector<char> marked(nf, 0);
+      for(int f : cluster) marked[f] = 1;
+      const int folds_before = folds;
+      const Eigen::VectorXd y_before = y;
+      untangle_region(energy, cm, c, regions.region(marked, rings), degenerate, h, y);
+      x = c.parameters(y);
+      std::vector<char> now;
+      folds = folded_faces(energy, cm.wedge, degenerate, x, now);
+      if(folds >= folds_before) { // no better (the faces at the rim of the region can fold)
+        y = y_before;
+        folds = folds_before;
+      }
     }
-    const Parametrization_untangler untangler(c.N, c.d, y, std::move(r.unknowns), std::move(uf), h);
-    untangler.untangle(y);
     x = c.parameters(y);
     folds = folded_faces(energy, cm.wedge, degenerate, x, folded);
   }
   return folds;
 }
+
 
 // ------------------------------------------------------------------------------------------
 // 7. exact values

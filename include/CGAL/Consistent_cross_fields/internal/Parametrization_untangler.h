@@ -118,8 +118,12 @@ public:
   }
 
   /// Untangles the moving unknowns of y in place; returns the number of folded faces (of
-  /// those it sees) at the end.
-  int untangle(Eigen::VectorXd& y, int outer_iterations = 40, int inner_iterations = 200) const
+  /// those it sees) at the end. Each outer iteration minimizes for one \f$ \varepsilon \f$;
+  /// the iterate with the fewest folds (then the largest smallest determinant) is the one
+  /// kept, and the iterations stop after `patience` of them in a row without fewer folds:
+  /// the last folds near clustered singularities often go only after many small steps of
+  /// \f$ \varepsilon \f$, while an iterate can also trade one fold for another.
+  int untangle(Eigen::VectorXd& y, int outer_iterations = 200, int inner_iterations = 200, int patience = 20) const
   {
     Eigen::VectorXd delta = Eigen::VectorXd::Zero(m_moving.size());
     auto [smallest, folded] = smallest_determinant(delta);
@@ -127,17 +131,23 @@ public:
     const double mu0 = 0.1;
     double eps = smallest < mu0 ? 2. * std::sqrt(mu0 * (mu0 - smallest)) : 1e-3;
     double previous = energy(delta, eps, nullptr);
-    // stop when 5 rounds in a row have not reduced the folds: what is left has no room
+    // stop when `patience` rounds in a row have not reduced the folds: what is left has no room
     int fewest = folded, stale = 0;
+    Eigen::VectorXd best = delta;
+    double best_smallest = smallest;
     for(int outer = 0; outer < outer_iterations; ++outer) {
       minimize(delta, eps, inner_iterations);
       const double now = energy(delta, eps, nullptr);
       std::tie(smallest, folded) = smallest_determinant(delta);
+      if(folded < fewest || (folded == fewest && smallest > best_smallest)) {
+        best = delta;
+        best_smallest = smallest;
+      }
       if(folded == 0 && smallest > 1e-6) break;
       if(folded < fewest) {
         fewest = folded;
         stale = 0;
-      } else if(++stale >= 5) {
+      } else if(++stale >= patience) {
         break;
       }
       const double sigma = (std::max)(1. - now / previous, 0.1);
@@ -146,8 +156,8 @@ public:
       eps = (std::max)(eps, 1e-10);
       previous = energy(delta, eps, nullptr);
     }
-    for(std::size_t k = 0; k < m_moving.size(); ++k) y(m_moving[k]) += delta(k);
-    return smallest_determinant(delta).second;
+    for(std::size_t k = 0; k < m_moving.size(); ++k) y(m_moving[k]) += best(k);
+    return smallest_determinant(best).second;
   }
 
 private:

@@ -6,9 +6,11 @@
 // lies on the boundary of the input. A loop of an even number of vertices is the boundary of
 // a quadrangulated polygon without new vertices; among all such quadrangulations the one
 // whose worst corner is the best (the scaled Jacobian against the normal of the loop) is
-// chosen by dynamic programming, and its quads are added if that corner is not inverted.
-// Holes of odd length, longer than a cap, or that cannot be closed without an inverted
-// corner or a non-manifold edge stay open and are counted.
+// chosen by dynamic programming, and its quads are added even if that corner is inverted:
+// a closed mesh with a few bad quads, which the relaxation then moves along the surface, is
+// worth more than a hole (the inverted corners that remain are counted by the quality
+// measures). Holes of odd length, longer than a cap, or that cannot be closed without a
+// non-manifold edge or a quad through one vertex twice stay open and are counted.
 
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_QUAD_HOLE_FILLING_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_QUAD_HOLE_FILLING_H
@@ -114,14 +116,15 @@ struct Quad_hole_filling_report
 {
   int filled_holes = 0; ///< holes closed
   int added_quads = 0;  ///< quads added to close them
-  int open_holes = 0;   ///< holes left open (odd, too long, or no quadrangulation without inversion)
+  int open_holes = 0;   ///< holes left open (odd, too long, or no manifold quadrangulation)
+  int inverted_fills = 0; ///< holes closed whose best quadrangulation has an inverted corner
 };
 
 /// Closes the holes of `quads` (boundary loops with no vertex for which `on_input_boundary`
 /// is true) of at most `max_length` vertices with quads, see the top of this file.
 template <class PolygonMesh, class OnInputBoundary>
 Quad_hole_filling_report fill_quad_mesh_holes(PolygonMesh& quads, const OnInputBoundary& on_input_boundary,
-                                              int max_length = 32)
+                                              int max_length = 64)
 {
   typedef boost::graph_traits<PolygonMesh> GT;
   typedef typename GT::vertex_descriptor vertex_descriptor;
@@ -152,7 +155,7 @@ Quad_hole_filling_report fill_quad_mesh_holes(PolygonMesh& quads, const OnInputB
       auto allowed = [&](int i, int j) { return loop[i] != loop[j] && !halfedge(loop[i], loop[j], quads).second; };
       fill = best_polygon_quadrangulation(p, allowed, worst);
     }
-    if(fill.empty() || !(worst > 0.)) {
+    if(fill.empty()) {
       ++report.open_holes;
       continue;
     }
@@ -173,6 +176,7 @@ Quad_hole_filling_report fill_quad_mesh_holes(PolygonMesh& quads, const OnInputB
       continue;
     }
     ++report.filled_holes;
+    if(!(worst > 0.)) ++report.inverted_fills;
     report.added_quads += static_cast<int>(fill.size());
   }
   return report;
