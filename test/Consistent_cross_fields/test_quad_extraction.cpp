@@ -27,6 +27,7 @@
 //               plane become fold-free with the connectivity and the boundary unchanged, an
 //               anchored vertex stays within its radius, a regular grid stays, a perturbed
 //               cube stays on the cube and gets no worse
+//   quad_fragments  a quad that shares no edge with another is dropped with its vertices
 //   quad_doublets  a valence-2 vertex splitting a quad of a grid is removed, the two
 //               vertices it joined carry its singularity; boundary corners stay
 //   igp_constraints  the stages of integer_grid_parametrization() alone, on a flat square and
@@ -1530,6 +1531,30 @@ static int case_relax()
   return failures;
 }
 
+// A quad that shares no edge with another is a fragment: dropped with its vertices, the
+// others renumbered in order; a vertex no quad used stays; a mesh of one quad is kept.
+static int case_fragments()
+{
+  struct V { int tag; };
+  std::vector<V> v;
+  for(int i = 0; i < 11; ++i) v.push_back({100 + i});
+  // a strip of two quads (0..5), an isolated quad (6..9), vertex 10 unused
+  const std::vector<std::array<int, 4> > q = {{0, 1, 4, 3}, {1, 2, 5, 4}, {6, 7, 8, 9}};
+  const auto kept = CCF::internal::drop_isolated_quads(v, q);
+  VERIFY(kept.second.size() == 2 && kept.first.size() == 7);
+  VERIFY(kept.first.size() == 7 && kept.first[6].tag == 110);
+  for(std::size_t k = 0; k < kept.second.size() && k < 2; ++k)
+    for(int i = 0; i < 4; ++i) VERIFY(kept.first[kept.second[k][i]].tag == v[q[k][i]].tag);
+  // two quads sharing only a vertex are both fragments
+  const auto corner = CCF::internal::drop_isolated_quads(v, {{0, 1, 2, 3}, {2, 4, 5, 6}});
+  VERIFY(corner.second.empty());
+  const auto one = CCF::internal::drop_isolated_quads(v, {{0, 1, 2, 3}});
+  VERIFY(one.second.size() == 1 && one.first.size() == v.size());
+  std::cout << "  fragments: " << q.size() - kept.second.size() << " isolated quad dropped, " << kept.first.size()
+            << " vertices kept" << std::endl;
+  return 0;
+}
+
 static int case_doublets()
 {
   const int n = 4;
@@ -2152,7 +2177,7 @@ int main(int argc, char** argv)
     {"quad_aligned", case_aligned}, {"quad_cone", case_cone}, {"quad_fuzz", case_fuzz},
     {"quad_quality", case_quality}, {"quad_untangle", case_untangle},
     {"quad_degenerate", case_degenerate}, {"quad_holes", case_holes},
-    {"quad_relax", case_relax}, {"quad_doublets", case_doublets},
+    {"quad_relax", case_relax}, {"quad_doublets", case_doublets}, {"quad_fragments", case_fragments},
     {"igp_constraints", case_igp_constraints}, {"igp_rounding", case_igp_rounding},
     {"igp_degenerate", case_igp_degenerate}, {"igp_stiffening", case_igp_stiffening},
     {"igp_exact", case_igp_exact}};

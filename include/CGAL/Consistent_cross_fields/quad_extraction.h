@@ -28,6 +28,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <map>
 #include <vector>
 
 namespace CGAL {
@@ -740,6 +741,42 @@ private:
   }
 };
 
+/// The quads without the isolated ones (that share no edge with another quad, when there
+/// are several), and the vertices the others use, renumbered in their order.
+template <class Vertex>
+std::pair<std::vector<Vertex>, std::vector<std::array<int, 4> > >
+drop_isolated_quads(const std::vector<Vertex>& vertices, const std::vector<std::array<int, 4> >& quads)
+{
+  std::map<std::pair<int, int>, int> uses;
+  auto key = [](int a, int b) { return std::make_pair((std::min)(a, b), (std::max)(a, b)); };
+  for(const auto& q : quads)
+    for(int i = 0; i < 4; ++i) ++uses[key(q[i], q[(i + 1) % 4])];
+  std::vector<std::array<int, 4> > kept;
+  for(const auto& q : quads) {
+    bool isolated = quads.size() > 1;
+    for(int i = 0; i < 4; ++i) isolated = isolated && uses[key(q[i], q[(i + 1) % 4])] == 1;
+    if(!isolated) kept.push_back(q);
+  }
+  std::vector<int> id(vertices.size(), -1);
+  std::vector<char> used(vertices.size(), 0);
+  for(const auto& q : kept)
+    for(int v : q) used[v] = 1;
+  // vertices no quad used before stay (the extraction's own accounting), those of dropped
+  // quads go
+  std::vector<char> was_used(vertices.size(), 0);
+  for(const auto& q : quads)
+    for(int v : q) was_used[v] = 1;
+  std::vector<Vertex> out;
+  for(std::size_t v = 0; v < vertices.size(); ++v)
+    if(used[v] || !was_used[v]) {
+      id[v] = static_cast<int>(out.size());
+      out.push_back(vertices[v]);
+    }
+  for(auto& q : kept)
+    for(int& v : q) v = id[v];
+  return {out, kept};
+}
+
 /// the vertices of valence other than 4 (3 on the boundary), and those no face uses
 template <class PolygonMesh>
 int count_irregular_vertices(const PolygonMesh& quads)
@@ -829,15 +866,23 @@ Quad_extraction_report extract_quad_mesh(const internal::Triangle_mesh_arrays& m
   x.run();
   Quad_extraction_report r = x.report;
 
+  // a quad that shares no edge with another one is a fragment cut off by the failures
+  // around it, not a part of the surface: closing the hole around it would make a pillow of
+  // two quads on the same four vertices. It is dropped, with its vertices.
+  const auto kept = internal::drop_isolated_quads(x.out_vertices, x.out_quads);
+  r.dropped_faces += static_cast<int>(x.out_quads.size() - kept.second.size());
+  const auto& out_vertices = kept.first;
+  const auto& out_quads = kept.second;
+
   CGAL::clear(quads);
   VPM vpm = get(CGAL::vertex_point, quads);
-  std::vector<vertex_descriptor> vd(x.out_vertices.size());
+  std::vector<vertex_descriptor> vd(out_vertices.size());
   for(std::size_t i = 0; i < vd.size(); ++i) {
     vd[i] = add_vertex(quads);
-    const Eigen::Vector3d& q = x.out_vertices[i].position;
+    const Eigen::Vector3d& q = out_vertices[i].position;
     put(vpm, vd[i], Point(q.x(), q.y(), q.z()));
   }
-  for(const auto& q : x.out_quads) {
+  for(const auto& q : out_quads) {
     const std::array<vertex_descriptor, 4> f = {vd[q[0]], vd[q[1]], vd[q[2]], vd[q[3]]};
     if(CGAL::Euler::add_face(f, quads) == GT::null_face()) {
       ++r.dropped_faces;
@@ -849,7 +894,7 @@ Quad_extraction_report extract_quad_mesh(const internal::Triangle_mesh_arrays& m
   {
     const auto vim = CGAL::get_initialized_vertex_index_map(quads);
     std::vector<char> on_boundary(vd.size(), 0);
-    for(std::size_t i = 0; i < vd.size(); ++i) on_boundary[get(vim, vd[i])] = x.out_vertices[i].on_boundary;
+    for(std::size_t i = 0; i < vd.size(); ++i) on_boundary[get(vim, vd[i])] = out_vertices[i].on_boundary;
     const internal::Quad_hole_filling_report fill = internal::fill_quad_mesh_holes(
         quads, [&](vertex_descriptor v) { return on_boundary[get(vim, v)] != 0; });
     r.filled_holes = fill.filled_holes;
@@ -861,7 +906,7 @@ Quad_extraction_report extract_quad_mesh(const internal::Triangle_mesh_arrays& m
   r.irregular_vertices = internal::count_irregular_vertices(quads);
   if(source_vertex) {
     source_vertex->resize(vd.size());
-    for(std::size_t i = 0; i < vd.size(); ++i) (*source_vertex)[i] = x.out_vertices[i].source;
+    for(std::size_t i = 0; i < vd.size(); ++i) (*source_vertex)[i] = out_vertices[i].source;
   }
   return r;
 }

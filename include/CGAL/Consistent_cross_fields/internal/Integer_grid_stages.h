@@ -404,9 +404,9 @@ inline int folded_faces(const Grid_energy& energy, const std::vector<int>& wedge
 }
 
 /// One run of `Parametrization_untangler` on the unknowns of region r (the faces of its
-/// support that carry energy).
+/// support that carry energy), stopping after `patience` rounds without fewer folds.
 inline void untangle_region(const Grid_energy& energy, const Cut_mesh& cm, const Grid_constraints& c, Grid_region r,
-                            const std::vector<char>& degenerate, double h, Eigen::VectorXd& y)
+                            const std::vector<char>& degenerate, double h, int patience, Eigen::VectorXd& y)
 {
   const int nf = energy.number_of_faces();
   std::vector<Untangling_face> uf;
@@ -421,7 +421,7 @@ inline void untangle_region(const Grid_energy& energy, const Cut_mesh& cm, const
     uf.push_back(u);
   }
   const Parametrization_untangler untangler(c.N, c.d, y, std::move(r.unknowns), std::move(uf), h);
-  untangler.untangle(y);
+  untangler.untangle(y, 200, 200, patience);
 }
 
 /// Unfolds the folded faces of the free unknowns y with `Parametrization_untangler` (a
@@ -429,10 +429,13 @@ inline void untangle_region(const Grid_energy& energy, const Cut_mesh& cm, const
 /// unknowns within 3, 6 and 12 rings of the folds, as long as the larger region reduces
 /// them. Every cluster of folds (faces joined through their vertices) is untangled on its
 /// own, with its own schedule of \f$ \varepsilon \f$, so that a cluster that cannot be
-/// unfolded does not hold back the others; an untangling that leaves more folds than it was
-/// given is undone. Returns the folds left (`folded_faces()`), never more than before.
+/// unfolded does not hold back the others; beyond `max_clusters` clusters (a map folded all
+/// over, whose folds no untangling removes) they are untangled together, with less patience
+/// (5 rounds without fewer folds instead of 20), which bounds the time. An untangling that leaves more folds than it was given is undone. Returns the folds
+/// left (`folded_faces()`), never more than before.
 inline int untangle_folds(const Grid_energy& energy, const Cut_mesh& cm, const Grid_constraints& c,
-                          const Grid_regions& regions, const std::vector<char>& degenerate, double h, Eigen::VectorXd& y)
+                          const Grid_regions& regions, const std::vector<char>& degenerate, double h, Eigen::VectorXd& y,
+                          std::size_t max_clusters = 32)
 {
   const int nf = energy.number_of_faces();
   Eigen::VectorXd x = c.parameters(y);
@@ -440,12 +443,19 @@ inline int untangle_folds(const Grid_energy& energy, const Cut_mesh& cm, const G
   int folds = folded_faces(energy, cm.wedge, degenerate, x, folded);
   for(int rings = 3, before = folds + 1; folds > 0 && folds < before && rings <= 12; rings *= 2) {
     before = folds;
-    for(const std::vector<int>& cluster : regions.clusters(folded)) {
+    std::vector<std::vector<int> > clusters = regions.clusters(folded);
+    const bool together = clusters.size() > max_clusters;
+    if(together) {
+      for(std::size_t k = 1; k < clusters.size(); ++k)
+        clusters.front().insert(clusters.front().end(), clusters[k].begin(), clusters[k].end());
+      clusters.resize(1);
+    }
+    for(const std::vector<int>& cluster : clusters) {
       std::vector<char> marked(nf, 0);
       for(int f : cluster) marked[f] = 1;
       const int folds_before = folds;
       const Eigen::VectorXd y_before = y;
-      untangle_region(energy, cm, c, regions.region(marked, rings), degenerate, h, y);
+      untangle_region(energy, cm, c, regions.region(marked, rings), degenerate, h, together ? 5 : 20, y);
       x = c.parameters(y);
       std::vector<char> now;
       folds = folded_faces(energy, cm.wedge, degenerate, x, now);
