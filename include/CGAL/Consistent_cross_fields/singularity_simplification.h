@@ -468,10 +468,10 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
     return std::isfinite(search.distance(target));
   };
   std::vector<int> left(quarters);
+  // +3/4 and more (valence 1 or 0) is split even where an earlier attempt froze it
+  auto must_split = [&](int v) { return left[v] >= 3 && !cancelled[v]; };
   for(int s : singular) {
-    // +3/4 and more is split even where an earlier attempt froze it
-    const bool required = left[s] >= 3 && !cancelled[s];
-    if((used[s] && !required) || std::abs(left[s]) < 2 || !interior(s)) continue;
+    if((used[s] && !must_split(s)) || std::abs(left[s]) < 2 || !interior(s)) continue;
     const int ms = symmetry.empty() ? -1 : mirror[s];
     while(std::abs(left[s]) >= 2) {
       const int t = split_target(s, true);
@@ -485,7 +485,7 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
         split_one(s, symmetry[t], left[s]);
       } else if(ms >= 0) {
         // with its mirror image, in the mirror direction
-        const bool ms_free = !used[ms] || (left[ms] >= 3 && !cancelled[ms]);
+        const bool ms_free = !used[ms] || must_split(ms);
         if(!ms_free || left[ms] != left[s] || !can_split(ms, symmetry[t], left[ms])) break;
         split_one(s, t, left[s]);
         split_one(ms, symmetry[t], left[ms]);
