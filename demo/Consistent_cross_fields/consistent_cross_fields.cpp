@@ -144,6 +144,7 @@ struct Options
   std::string field, singularities, stats, field2, singularities2;
   std::string quads, quads2;  // quad meshes, .obj or .off
   double edge_length = 0.;    // target edge length of the quads in mesh units; 0: the default
+  double curvature_sizing = -1.; // -1: the default, 1 without consistency, 0 with a map
   double cancellation_distance = CCF::Design_options().cancellation_distance; // in edge lengths
   bool quiet = false;
   bool unit_length = false;   // the nonlinear variant
@@ -226,10 +227,30 @@ void print_help(std::ostream& out)
       << "  --cancellation-distance F\n"
       << "                      in edge lengths, F >= 0 (default "
       << CCF::Design_options().cancellation_distance << "; 0 keeps the field as solved)\n"
+      << "  --curvature-sizing F\n"
+      << "                      where the surface bends fast (tails, horns, fingers), quads of\n"
+      << "                      edge at most F times the radius of curvature, down to "
+      << CCF::Quad_mesh_options().min_size_ratio << " times\n"
+      << "                      the edge length, F >= 0; 0: one edge length everywhere (default\n"
+      << "                      1 with --alpha-c 0, 0 otherwise: the sizes are not carried by\n"
+      << "                      the map, and would make the quads of a symmetric design less\n"
+      << "                      symmetric)\n"
       << "\n"
       << "Other:\n"
       << "  --quiet             no progress messages on stderr (warnings are still printed)\n"
       << "  --help              this message\n";
+}
+
+// the value of option `name`: a finite number at least 0, or a usage error that says what
+// was expected
+double non_negative(const std::string& name, const std::string& value, const std::string& what,
+                    const std::string& unit)
+{
+  double x = 0.;
+  if(!parse_double(value, x) || std::isnan(x))
+    usage_error(name + ": " + quote(value) + " is not a number (expected " + what + ", at least 0)");
+  if(!(x >= 0.) || !std::isfinite(x)) usage_error(name + ": " + value + " must be finite and at least 0 (" + unit + ")");
+  return x;
 }
 
 Options parse_options(int argc, char** argv)
@@ -245,7 +266,8 @@ Options parse_options(int argc, char** argv)
                                             "--field", "--singularities", "--stats",
                                             "--mesh2", "--map12", "--map21", "--field2",
                                             "--singularities2", "--quads", "--quads2",
-                                            "--edge-length", "--cancellation-distance", "--unit-length-solver",
+                                            "--edge-length", "--cancellation-distance", "--curvature-sizing",
+                                            "--unit-length-solver",
                                             "--unit-length-iterations"};
   const std::set<std::string> flags = {"--quiet", "--unit-length"};
 
@@ -307,13 +329,9 @@ Options parse_options(int argc, char** argv)
                     "of the mesh)");
       o.edge_length = x;
     } else if(name == "--cancellation-distance") {
-      double x = 0.;
-      if(!parse_double(value, x) || std::isnan(x))
-        usage_error("--cancellation-distance: " + quote(value) + " is not a number (expected a distance in "
-                    "edge lengths, at least 0)");
-      if(!(x >= 0.) || !std::isfinite(x))
-        usage_error("--cancellation-distance: " + value + " must be finite and at least 0 (in edge lengths)");
-      o.cancellation_distance = x;
+      o.cancellation_distance = non_negative(name, value, "a distance in edge lengths", "in edge lengths");
+    } else if(name == "--curvature-sizing") {
+      o.curvature_sizing = non_negative(name, value, "a factor of the radius of curvature", "0: no sizing");
     }
     else if(name == "--unit-length-solver") {
       if(value == "lbfgs") o.unit_length_solver = CCF::Unit_length_solver::lbfgs;
@@ -368,6 +386,8 @@ Options parse_options(int argc, char** argv)
                 "--quads2) too");
   if(seen.count("--edge-length") && o.quads.empty() && o.quads2.empty())
     usage_error("--edge-length is the edge length of the quad meshes: give --quads (or --quads2) too");
+  if(seen.count("--curvature-sizing") && o.quads.empty() && o.quads2.empty())
+    usage_error("--curvature-sizing sizes the quads of the quad meshes: give --quads (or --quads2) too");
   const bool no_consistency = o.alpha_c_given && o.alpha_c == 0.;
   if(o.mesh2.empty()) {
     for(const auto& [opt, v] : {std::make_pair("--map12", o.map12), std::make_pair("--map21", o.map21),
@@ -1218,6 +1238,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     progress.say("quadrangulating " + what + " (target edge length " + format_double(edge_length[k], "%.6g") + ")");
     CCF::Quad_mesh_options qo;
     qo.edge_length = o.edge_length; // 0: the library's default, the one computed above
+    qo.curvature_sizing = o.curvature_sizing >= 0. ? o.curvature_sizing : (o.alpha_c == 0. ? 1. : 0.);
     std::string last;
     qo.progress = [&](const std::string& s, double) {
       if(s != last) progress.say(s);
@@ -1333,6 +1354,10 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"flipped_triangles\": " << r.parametrization.flipped_triangles
         << ", \"degenerate_triangles\": " << r.parametrization.degenerate_triangles
         << ", \"folded_before_untangling\": " << r.parametrization.flipped_before_untangling
+        << ", \"winding_defects\": " << r.parametrization.winding_defects
+        << ", \"curvature_sizing\": {\"factor\": " << json_number(r.parametrization.curvature_sizing)
+        << ", \"smallest_size\": " << json_number(r.parametrization.smallest_size)
+        << ", \"resized_area\": " << json_number(r.parametrization.resized_area) << "}"
         << ", \"merged_vertices\": " << r.merged_vertices << ", \"rejected_merges\": " << r.rejected_groups
         << ", \"holes_closed\": " << r.extraction.filled_holes << ", \"hole_quads\": " << r.extraction.hole_quads
         << ", \"holes_left_open\": " << r.extraction.open_holes

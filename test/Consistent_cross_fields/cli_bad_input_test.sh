@@ -275,6 +275,10 @@ for v in 0 -1 -0.5 nan abc inf 1e999 2x; do
   run_bad "--edge-length $v" "--edge-length|$v" --mesh "$OCT" --symmetry x --quads "$OUT/new.obj" --edge-length "$v"
 done
 run_bad "--edge-length without --quads" "--edge-length|--quads" --mesh "$OCT" --symmetry x --edge-length 0.1
+for v in -1 -0.5 nan abc inf 1e999 2x; do
+  run_bad "--curvature-sizing $v" "--curvature-sizing|$v" --mesh "$OCT" --symmetry x --quads "$OUT/new.obj" --curvature-sizing "$v"
+done
+run_bad "--curvature-sizing without --quads" "--curvature-sizing|--quads" --mesh "$OCT" --symmetry x --curvature-sizing 1
 run_bad "--edge-length so small the quad mesh would be huge" "--edge-length|oct.off|quads" --mesh "$OCT" --symmetry x --quads "$OUT/pre_quads.obj" --edge-length 1e-5
 run_bad "--quads2 without --mesh2" "--quads2|--mesh2" --mesh "$OCT" --symmetry x --quads2 "$OUT/new2.obj"
 run_bad "--quads and --quads2 on the same file" "--quads|--quads2|same file" --mesh "$OCT" --mesh2 "$TET" --map12 "$IN/oct_to_tet.map" --quads "$OUT/new.obj" --quads2 "$OUT/new.obj"

@@ -50,6 +50,7 @@
 #include <CGAL/Consistent_cross_fields/quad_extraction.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/internal/Coincident_vertex_collapse.h>
+#include <CGAL/Consistent_cross_fields/internal/Grid_sizing.h>
 #include <CGAL/Consistent_cross_fields/internal/Integer_grid_stages.h>
 #include <CGAL/Consistent_cross_fields/internal/Parametrization_untangler.h>
 #include <CGAL/Consistent_cross_fields/internal/Quad_doublets.h>
@@ -2169,6 +2170,106 @@ static int case_igp_exact()
   return failures;
 }
 
+// curvature sizing (internal/Grid_sizing.h) and the winding of one-rings
+// (winding_defects()): a flat square keeps the edge length everywhere; on a tube of radius
+// r the quads ask for beta r (clamped to [min_ratio h, h]) away from its ends; the energy
+// with sizes s asks for gradients 1/(s h); and a vertex moved out of its ring winds wrongly
+static int case_igp_sizing()
+{
+  {
+    Igp_problem P;
+    igp_square(P, 8, 0.2);
+    const std::vector<double> s = CI::curvature_sizing(P.m, P.frames, P.h, 1., 0.25);
+    for(double x : s) VERIFY(x == 1.);
+    // no sizing asked: 1 everywhere
+    for(double x : CI::curvature_sizing(P.m, P.frames, P.h, 0., 0.25)) VERIFY(x == 1.);
+    // the continuous minimizer with every size 1/2 has twice the gradient: u spans twice
+    // as many units across the square as with sizes 1
+    CI::Grid_energy energy(P.m, P.frames, P.cm, P.u.number_of_variables, P.h);
+    double span[2];
+    for(int pass = 0; pass < 2; ++pass) {
+      if(pass == 1) energy.set_sizes(std::vector<double>(P.m.number_of_faces(), 0.5));
+      CCF::Sparse_matrix K;
+      Eigen::VectorXd rhs;
+      energy.reduced_system(P.c.N, P.c.d, K, rhs);
+      Igp_solver solver;
+      solver.compute(K);
+      VERIFY(solver.info() == Eigen::Success);
+      // the integers (boundary lines) are left free here: the pure least-squares minimizer
+      const Eigen::VectorXd x = P.c.parameters(solver.solve(rhs));
+      double lo = 1e30, hi = -1e30;
+      for(int w = 0; w < P.u.number_of_wedges; ++w) {
+        lo = std::min(lo, x(2 * w));
+        hi = std::max(hi, x(2 * w));
+      }
+      span[pass] = hi - lo;
+    }
+    std::cout << "square: u spans " << span[0] << " units with size 1, " << span[1] << " with size 1/2" << std::endl;
+    VERIFY(std::abs(span[1] / span[0] - 2.) < 1e-6);
+  }
+  {
+    // a tube of radius r and length 12 r, 32 segments around, 48 along
+    const int n = 32, k = 48;
+    const double r = 1.;
+    CI::Triangle_mesh_arrays m;
+    for(int j = 0; j <= k; ++j)
+      for(int i = 0; i < n; ++i) {
+        const double a = 2. * M_PI * i / n;
+        m.points.emplace_back(r * std::cos(a), r * std::sin(a), 12. * r * j / k);
+      }
+    for(int j = 0; j < k; ++j)
+      for(int i = 0; i < n; ++i) {
+        const int a = j * n + i, b = j * n + (i + 1) % n, c = a + n, d = b + n;
+        m.faces.push_back({a, b, d});
+        m.faces.push_back({a, d, c});
+      }
+    CI::finish_triangle_mesh_arrays(m);
+    const CCF::Face_frames frames(m);
+    const double rn = r * m.scale; // on the unit-area mesh
+    for(const double h_over_r : {0.5, 2., 4., 8.}) {
+      const double h = h_over_r * rn;
+      const std::vector<double> s = CI::curvature_sizing(m, frames, h, 1., 0.25);
+      const double expected = std::max(0.25, std::min(1., 1. / h_over_r));
+      double lo = 1e30, hi = -1e30;
+      for(int f = 0; f < m.number_of_faces(); ++f) {
+        const double z = (m.corner(f, 0).z() + m.corner(f, 1).z() + m.corner(f, 2).z()) / (3. * m.scale);
+        if(z < 3. * r || z > 9. * r) continue; // away from the ends
+        lo = std::min(lo, s[f]);
+        hi = std::max(hi, s[f]);
+      }
+      std::cout << "tube, h = " << h_over_r << " r: sizes in [" << lo << ", " << hi << "], expected " << expected
+                << std::endl;
+      VERIFY(lo >= 0.25 && hi <= 1.);
+      VERIFY(std::abs(lo - expected) < 0.06 * expected && std::abs(hi - expected) < 0.06 * expected);
+    }
+  }
+  {
+    // windings: the identity map of the square winds right everywhere; moving an interior
+    // vertex out of its one-ring makes it (and only it, and its neighbors whose rings it
+    // folds) wind wrongly
+    Igp_problem P;
+    igp_square(P, 6, 0.);
+    const CI::Grid_regions regions(P.m, P.cm, P.u, P.c);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * P.u.number_of_wedges);
+    for(int f = 0; f < P.m.number_of_faces(); ++f)
+      for(int i = 0; i < 3; ++i) {
+        const Eigen::Vector3d& q = P.m.points[P.m.faces[f][i]];
+        x(2 * P.cm.wedge[3 * f + i]) = 10. * q.x();
+        x(2 * P.cm.wedge[3 * f + i] + 1) = 10. * q.y();
+      }
+    VERIFY(CI::winding_defects(P.m, P.cm, regions, x).empty());
+    const int center = 3 * 7 + 3; // the vertex (3, 3) of the 7 x 7 grid of vertices
+    VERIFY(!P.m.vertex_on_boundary[center]);
+    for(int f = 0; f < P.m.number_of_faces(); ++f)
+      for(int i = 0; i < 3; ++i)
+        if(P.m.faces[f][i] == center) x(2 * P.cm.wedge[3 * f + i]) += 30.; // far out of its ring
+    const std::vector<int> defects = CI::winding_defects(P.m, P.cm, regions, x);
+    VERIFY(std::find(defects.begin(), defects.end(), center) != defects.end());
+    std::cout << "square: " << defects.size() << " vertices wind wrongly once one is moved out of its ring" << std::endl;
+  }
+  return failures;
+}
+
 int main(int argc, char** argv)
 {
   const std::map<std::string, std::function<int()> > cases = {
@@ -2180,7 +2281,7 @@ int main(int argc, char** argv)
     {"quad_relax", case_relax}, {"quad_doublets", case_doublets}, {"quad_fragments", case_fragments},
     {"igp_constraints", case_igp_constraints}, {"igp_rounding", case_igp_rounding},
     {"igp_degenerate", case_igp_degenerate}, {"igp_stiffening", case_igp_stiffening},
-    {"igp_exact", case_igp_exact}};
+    {"igp_exact", case_igp_exact}, {"igp_sizing", case_igp_sizing}};
   if(argc < 2 || (cases.count(argv[1]) == 0 && std::string(argv[1]) != "all")) {
     std::cerr << "usage: " << argv[0] << " <case> [data directory]; cases: all";
     for(const auto& c : cases) std::cerr << " " << c.first;

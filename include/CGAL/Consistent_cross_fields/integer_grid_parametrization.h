@@ -8,6 +8,7 @@
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
 #include <CGAL/Consistent_cross_fields/Sparse_solver_traits.h>
 #include <CGAL/Consistent_cross_fields/singularities.h>
+#include <CGAL/Consistent_cross_fields/internal/Grid_sizing.h>
 #include <CGAL/Consistent_cross_fields/internal/Integer_grid_stages.h>
 #include <CGAL/Consistent_cross_fields/internal/Integer_grid_system.h>
 
@@ -45,6 +46,15 @@ struct Parametrization_options
   /// at most this many re-solves with the faces that fold over (and their neighbors)
   /// made stiffer (MIQ's local stiffening)
   int stiffening_iterations = 8;
+  /// where the surface bends fast, the quads get the edge length at most
+  /// `curvature_sizing` times the radius of curvature, down to `min_size_ratio` times the
+  /// edge length (0: the same edge length everywhere). 1 (about six quads around a tube)
+  /// removes most folds on thin features; it is not the default because the sizes are not
+  /// transported by a map yet, and on a symmetric design they make the quads less
+  /// symmetric (see the manual, Curvature sizing)
+  double curvature_sizing = 0.;
+  /// the smallest edge length the curvature sizing asks for, as a fraction of `edge_length`
+  double min_size_ratio = 0.25;
   /// remove the fold-overs that the stiffening leaves with a barrier energy (the integers and
   /// the seams held exactly)
   bool untangle = true;
@@ -73,6 +83,12 @@ struct Parametrization_report
   int degenerate_triangles = 0;
   int stiffening_steps = 0;      ///< re-solves of the local stiffening
   int flipped_before_untangling = 0; ///< faces still folded after the stiffening, before the untangling
+  /// interior vertices whose one-ring winds around them a wrong number of times (a cone of
+  /// another angle than the index gives, with or without a fold around it; 0 if valid)
+  int winding_defects = 0;
+  double curvature_sizing = 0.;  ///< `Parametrization_options::curvature_sizing` used (0: none)
+  double smallest_size = 1.;     ///< the smallest size factor of a face (its edge length over h)
+  double resized_area = 0.;      ///< the share of the area whose size factor is below 0.99
   double energy = 0.;            ///< \f$ \sum_f A_f |\nabla x_f - X_f/h|^2 \f$, A_f on the unit-area mesh
   double max_rounding_distance = 0.; ///< how far the rounded variables moved, at most
 };
@@ -172,6 +188,19 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   report.non_unimodular_constraints = constraints.non_unimodular_constraints;
   lap("constraints");
   internal::Grid_energy energy(m, frames, cm, unknowns.number_of_variables, h);
+  report.curvature_sizing = std::max(0., options.curvature_sizing);
+  if(options.curvature_sizing > 0.) {
+    const std::vector<double> size =
+        internal::curvature_sizing(m, frames, h, options.curvature_sizing, options.min_size_ratio);
+    double area = 0., resized = 0.;
+    for(int f = 0; f < nf; ++f) {
+      report.smallest_size = std::min(report.smallest_size, size[f]);
+      area += frames.area(f);
+      if(size[f] < 0.99) resized += frames.area(f);
+    }
+    report.resized_area = area > 0. ? resized / area : 0.;
+    energy.set_sizes(size);
+  }
   report.integer_variables = static_cast<int>(constraints.integers.size());
 
   // 4. greedy rounding
@@ -191,7 +220,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
 
   // 5. local stiffening, the degenerate faces aside
   const internal::Grid_regions regions(m, cm, unknowns, constraints);
-  const std::vector<char> degenerate =
+  std::vector<char> degenerate =
       internal::degenerate_faces(cm.wedge, unknowns.number_of_wedges, constraints, constraints.parameters(y));
   report.flipped_before_untangling = internal::stiffen_folds<EigenSolver>(
       m, cm, constraints, regions, degenerate, h, options.stiffening_iterations, energy, y, report.stiffening_steps,
@@ -209,6 +238,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   // 7. exact values: one copy per vertex snapped, the others through the exact transitions
   const Eigen::VectorXd x = constraints.parameters(y);
   report.energy = energy.energy(x);
+  report.winding_defects = static_cast<int>(internal::winding_defects(m, cm, regions, x).size());
   internal::Exact_parametrization_report exact;
   Seamless_parametrization p = internal::exact_parametrization(m, cm, x, exact);
   report.seam_mismatches = exact.seam_mismatches;

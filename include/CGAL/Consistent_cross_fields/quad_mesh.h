@@ -32,6 +32,11 @@ struct Quad_mesh_options
   double edge_length = 0.;
   /// see `Parametrization_options`
   int stiffening_iterations = 8;
+  /// where the surface bends fast, quads of edge at most `curvature_sizing` times the radius
+  /// of curvature (see `Parametrization_options::curvature_sizing`; 0: one edge length)
+  double curvature_sizing = 0.;
+  /// the smallest edge length the curvature sizing asks for, as a fraction of the edge length
+  double min_size_ratio = 0.25;
   /// sweeps of the relaxation of the quad vertices after the extraction (0: none). The
   /// interior vertices move along the input surface towards the position a regular grid
   /// would give them, a move being kept only if it inverts no corner and the worst corner of
@@ -160,6 +165,8 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
   Parametrization_options po;
   po.edge_length = edge_length;
   po.stiffening_iterations = options.stiffening_iterations;
+  po.curvature_sizing = options.curvature_sizing;
+  po.min_size_ratio = options.min_size_ratio;
   po.progress = options.progress;
   const Seamless_parametrization p =
       integer_grid_parametrization<EigenSolver>(shape, field.crosses, field.indices, po, report.parametrization);

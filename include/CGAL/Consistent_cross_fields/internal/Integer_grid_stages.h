@@ -25,6 +25,7 @@
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
+#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -242,6 +243,9 @@ public:
     return region;
   }
 
+  /// the faces around vertex v
+  const std::vector<int>& faces_around(int v) const { return m_vertex_faces[v]; }
+
   /// The connected components of the `marked` faces, two faces being connected when they
   /// share a vertex.
   std::vector<std::vector<int> > clusters(const std::vector<char>& marked) const
@@ -307,7 +311,8 @@ void solve_local(const Grid_energy& energy, const Grid_constraints& c, const Gri
 
 /// Counts the folded faces of x (non-positive Jacobian or parameter area), degenerate ones
 /// and faces of zero area aside, and sets their distortion,
-/// \f$ 1 + |\det J| + |J|_F \f$ with J the Jacobian in the face frame times h (0 elsewhere).
+/// \f$ 1 + |\det J| + |J|_F \f$ with J the Jacobian in the face frame times the face's
+/// target edge length (0 elsewhere).
 inline int fold_distortions(const Grid_energy& energy, const std::vector<int>& wedge,
                             const std::vector<char>& degenerate, const Eigen::VectorXd& x, double h,
                             std::vector<double>& distortion)
@@ -319,12 +324,12 @@ inline int fold_distortions(const Grid_energy& energy, const std::vector<int>& w
     if(energy.area(f) == 0. || degenerate[f]) continue;
     const auto uv = corner_parameters(wedge, x, f);
     const auto& grads = energy.gradients(f);
-    // the Jacobian in the frame, times h: the identity rotated for a perfect face
+    // the Jacobian in the frame, times the target edge length: a rotation for a perfect face
     double J[2][2] = {{0., 0.}, {0., 0.}};
     for(int a = 0; a < 2; ++a)
       for(int i = 0; i < 3; ++i) {
-        J[a][0] += uv[i][a] * grads[i][0] * h;
-        J[a][1] += uv[i][a] * grads[i][1] * h;
+        J[a][0] += uv[i][a] * grads[i][0] * h * energy.size(f);
+        J[a][1] += uv[i][a] * grads[i][1] * h * energy.size(f);
       }
     const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
     if(det <= 0. || !(doubled_area(uv) > 0.)) {
@@ -403,6 +408,53 @@ inline int folded_faces(const Grid_energy& energy, const std::vector<int>& wedge
   return count;
 }
 
+/// The signed angle of the one-ring of vertex v in the parameter domain, the sum over its
+/// corners; false if a corner has an edge of length 0.
+inline bool vertex_parameter_angle(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Eigen::VectorXd& x,
+                                   const std::vector<int>& faces, int v, double& angle)
+{
+  angle = 0.;
+  for(int f : faces) {
+    const auto q = corner_parameters(cm.wedge, x, f);
+    int i = 0;
+    while(i < 3 && m.faces[f][i] != v) ++i;
+    const auto& a = q[i];
+    const auto& b = q[(i + 1) % 3];
+    const auto& c = q[(i + 2) % 3];
+    const double ux = b[0] - a[0], uy = b[1] - a[1], wx = c[0] - a[0], wy = c[1] - a[1];
+    if((ux == 0. && uy == 0.) || (wx == 0. && wy == 0.)) return false;
+    angle += std::atan2(ux * wy - uy * wx, ux * wx + uy * wy);
+  }
+  return true;
+}
+
+/// Whether the one-ring of interior vertex v winds around it as its index asks
+/// (\f$ 2\pi - k\pi/2 \f$, k in quarters), a ring with a zero-length edge counting as right.
+inline bool winds_right(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Eigen::VectorXd& x,
+                        const std::vector<int>& faces, int v)
+{
+  if(m.vertex_on_boundary[v]) return true;
+  double angle = 0.;
+  if(!vertex_parameter_angle(m, cm, x, faces, v, angle)) return true;
+  const double pi = 3.14159265358979323846;
+  return std::abs(angle - (2. * pi - 0.5 * pi * cm.index[v])) <= 1.;
+}
+
+/// The interior vertices whose one-ring winds around them a wrong number of times: the
+/// signed angles of their corners in the parameter domain add up to something other than
+/// \f$ 2\pi - k\pi/2 \f$, k the index in quarters. Such a vertex has no fold around it (every
+/// face can be positive) yet it is a cone of another angle (90 degrees for a -1/4 whose ring
+/// covers one quadrant instead of five): a grid point of the wrong valence, which the
+/// extraction cannot close into quads. Vertices with a corner of zero length are skipped.
+inline std::vector<int> winding_defects(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_regions& regions,
+                                        const Eigen::VectorXd& x)
+{
+  std::vector<int> out;
+  for(int v = 0; v < m.number_of_vertices(); ++v)
+    if(!winds_right(m, cm, x, regions.faces_around(v), v)) out.push_back(v);
+  return out;
+}
+
 /// One run of `Parametrization_untangler` on the unknowns of region r (the faces of its
 /// support that carry energy), stopping after `patience` rounds without fewer folds.
 inline void untangle_region(const Grid_energy& energy, const Cut_mesh& cm, const Grid_constraints& c, Grid_region r,
@@ -416,8 +468,10 @@ inline void untangle_region(const Grid_energy& energy, const Cut_mesh& cm, const
     u.wedge = {cm.wedge[3 * f], cm.wedge[3 * f + 1], cm.wedge[3 * f + 2]};
     u.gradient = energy.gradients(f);
     u.area = energy.area(f);
-    u.cos_angle = cm.combed[f].real();
-    u.sin_angle = cm.combed[f].imag();
+    // the combed cross times the size: the untangler measures the Jacobian against the
+    // target edge length of the face
+    u.cos_angle = energy.size(f) * cm.combed[f].real();
+    u.sin_angle = energy.size(f) * cm.combed[f].imag();
     uf.push_back(u);
   }
   const Parametrization_untangler untangler(c.N, c.d, y, std::move(r.unknowns), std::move(uf), h);

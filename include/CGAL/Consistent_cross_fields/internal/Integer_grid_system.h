@@ -376,7 +376,12 @@ public:
       if(m_area[f] == 0.) m_gradient[f] = {{{0., 0.}, {0., 0.}, {0., 0.}}};
     }
     m_weight.assign(nf, 1.);
+    m_size.assign(nf, 1.);
   }
+
+  /// the quads over face f get the edge length `size[f]` h (all 1 at first)
+  void set_sizes(const std::vector<double>& size) { m_size = size; }
+  double size(int f) const { return m_size[f]; }
 
   int number_of_faces() const { return static_cast<int>(m_area.size()); }
   /// the gradients of the hat functions of f in its frame (0 on a degenerate face)
@@ -420,13 +425,14 @@ public:
     L.setFromTriplets(t.begin(), t.end());
   }
 
-  /// The energy of the variables x with every weight 1 (the report's energy).
-  double energy(const Eigen::VectorXd& x) const
+  /// The energy of the variables x with every weight 1 (the report's energy), over the faces
+  /// marked in `faces_in` (all if null).
+  double energy(const Eigen::VectorXd& x, const std::vector<char>* faces_in = nullptr) const
   {
     const int nf = number_of_faces();
     double e = 0.;
     for(int f = 0; f < nf; ++f) {
-      if(m_area[f] == 0.) continue;
+      if(m_area[f] == 0. || (faces_in && !(*faces_in)[f])) continue;
       const auto target = targets(f);
       for(int a = 0; a < 2; ++a) {
         double gx = -target[a][0], gy = -target[a][1];
@@ -464,7 +470,7 @@ private:
   // the targets of the gradients of u and v: the combed cross and its rotation, over h
   std::array<std::array<double, 2>, 2> targets(int f) const
   {
-    const Complex z = m_cm.combed[f] / m_h;
+    const Complex z = m_cm.combed[f] / (m_h * m_size[f]);
     return {{{z.real(), z.imag()}, {-z.imag(), z.real()}}};
   }
 
@@ -474,6 +480,7 @@ private:
   std::vector<std::array<std::array<double, 2>, 3> > m_gradient;
   std::vector<double> m_area;
   std::vector<double> m_weight;
+  std::vector<double> m_size;
 };
 
 } // namespace internal

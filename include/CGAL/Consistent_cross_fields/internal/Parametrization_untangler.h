@@ -28,7 +28,9 @@ struct Untangling_face
   std::array<int, 3> wedge;
   std::array<std::array<double, 2>, 3> gradient;
   double area = 0.;
-  double cos_angle = 1., sin_angle = 0.; // the combed cross, a unit vector in the frame
+  /// the combed cross in the frame, times the face's size factor (`Grid_energy::size()`):
+  /// a unit vector where the quads have the edge length h
+  double cos_angle = 1., sin_angle = 0.;
 };
 
 /// The per-face energy of the untangler and its derivative with respect to the normalized

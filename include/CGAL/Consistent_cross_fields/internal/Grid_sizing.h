@@ -1,0 +1,80 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The size of the quads where the surface bends faster than the quads can follow. A quad of
+// edge h on a tube of radius r < h/2 (a tail, a horn, a finger) cannot lie on the surface
+// with right angles: its corners cut through the tube and their scaled Jacobian against the
+// surface normal drops (a cube's corner on a sphere already has 0.58), and the singularities
+// that close the tube end up within one quad of each other. The sizing asks for quads of
+// edge at most beta times the radius of curvature (beta = 1: about six quads around a
+// tube), within [min_ratio h, h], with a size that varies over a distance of about h.
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_GRID_SIZING_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_GRID_SIZING_H
+
+#include <CGAL/Consistent_cross_fields/Face_frames.h>
+#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/principal_curvature_directions.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+namespace internal {
+
+/// Smooths a per-face field by Jacobi averaging with the edge neighbors, area weighted,
+/// `rounds` times: a diffusion over a distance of about sqrt(rounds) faces.
+inline void smooth_face_field(const Triangle_mesh_arrays& m, const Face_frames& frames, int rounds,
+                              std::vector<double>& x)
+{
+  const int nf = m.number_of_faces();
+  std::vector<double> next(nf);
+  for(int r = 0; r < rounds; ++r) {
+    for(int f = 0; f < nf; ++f) {
+      double s = frames.area(f) * x[f], w = frames.area(f);
+      for(int i = 0; i < 3; ++i) {
+        const int g = m.neighbor[f][i];
+        if(g < 0) continue;
+        s += frames.area(g) * x[g];
+        w += frames.area(g);
+      }
+      next[f] = w > 0. ? s / w : x[f];
+    }
+    x.swap(next);
+  }
+}
+
+/// The size factor of every face, in [min_ratio, 1]: the quads over face f should have the
+/// edge length s_f h. s_f = beta / (h max(|k1|, |k2|)) clamped, its logarithm smoothed over
+/// about h so that the size varies slowly. All 1 if beta <= 0.
+inline std::vector<double> curvature_sizing(const Triangle_mesh_arrays& m, const Face_frames& frames, double h,
+                                            double beta, double min_ratio)
+{
+  const int nf = m.number_of_faces();
+  std::vector<double> s(nf, 0.);
+  if(!(beta > 0.) || nf == 0) return std::vector<double>(nf, 1.);
+  min_ratio = std::max(1e-3, std::min(1., min_ratio));
+  const std::vector<Face_curvature> k = principal_curvatures(m, frames);
+  double mean_edge = 0.;
+  for(int f = 0; f < nf; ++f) mean_edge += std::sqrt(std::max(0., 2. * frames.area(f)));
+  mean_edge /= double(nf);
+  for(int f = 0; f < nf; ++f) {
+    const double kappa = std::max(std::abs(k[f].k1), std::abs(k[f].k2));
+    const double r = kappa * h > beta ? beta / (kappa * h) : 1.;
+    s[f] = std::log(std::max(min_ratio, std::min(1., r)));
+  }
+  // a diffusion over about one quad: (h / mean edge)^2 rounds
+  const double faces_per_quad = mean_edge > 0. ? h / mean_edge : 1.;
+  const int rounds = std::max(1, std::min(200, int(std::ceil(faces_per_quad * faces_per_quad))));
+  smooth_face_field(m, frames, rounds, s);
+  for(double& x : s) x = std::max(min_ratio, std::min(1., std::exp(x)));
+  return s;
+}
+
+} // namespace internal
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif
