@@ -2249,7 +2249,6 @@ static int case_igp_sizing()
     // folds) wind wrongly
     Igp_problem P;
     igp_square(P, 6, 0.);
-    const CI::Grid_regions regions(P.m, P.cm, P.u, P.c);
     Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * P.u.number_of_wedges);
     for(int f = 0; f < P.m.number_of_faces(); ++f)
       for(int i = 0; i < 3; ++i) {
@@ -2257,13 +2256,13 @@ static int case_igp_sizing()
         x(2 * P.cm.wedge[3 * f + i]) = 10. * q.x();
         x(2 * P.cm.wedge[3 * f + i] + 1) = 10. * q.y();
       }
-    VERIFY(CI::winding_defects(P.m, P.cm, regions, x).empty());
+    VERIFY(CI::winding_defects(P.m, P.cm, x).empty());
     const int center = 3 * 7 + 3; // the vertex (3, 3) of the 7 x 7 grid of vertices
     VERIFY(!P.m.vertex_on_boundary[center]);
     for(int f = 0; f < P.m.number_of_faces(); ++f)
       for(int i = 0; i < 3; ++i)
         if(P.m.faces[f][i] == center) x(2 * P.cm.wedge[3 * f + i]) += 30.; // far out of its ring
-    const std::vector<int> defects = CI::winding_defects(P.m, P.cm, regions, x);
+    const std::vector<int> defects = CI::winding_defects(P.m, P.cm, x);
     VERIFY(std::find(defects.begin(), defects.end(), center) != defects.end());
     std::cout << "square: " << defects.size() << " vertices wind wrongly once one is moved out of its ring" << std::endl;
   }

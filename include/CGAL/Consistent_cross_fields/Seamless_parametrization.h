@@ -48,6 +48,18 @@ struct Seamless_parametrization
     return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
   }
 
+  /// the signed angle at corner i of the triangle `uv` (a face's corners in its chart), in
+  /// \f$ (-\pi, \pi] \f$: negative where the triangle is inverted, 0 if an edge at the corner
+  /// has length 0
+  static double corner_angle(const std::array<std::array<double, 2>, 3>& uv, int i)
+  {
+    const auto& a = uv[i];
+    const auto& b = uv[(i + 1) % 3];
+    const auto& c = uv[(i + 2) % 3];
+    const double x0 = b[0] - a[0], y0 = b[1] - a[1], x1 = c[0] - a[0], y1 = c[1] - a[1];
+    return std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1);
+  }
+
   /// \f$ R^r x \f$
   static std::array<double, 2> rotate(const std::array<double, 2>& x, int r)
   {

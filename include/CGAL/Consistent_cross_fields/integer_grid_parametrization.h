@@ -220,7 +220,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
 
   // 5. local stiffening, the degenerate faces aside
   const internal::Grid_regions regions(m, cm, unknowns, constraints);
-  std::vector<char> degenerate =
+  const std::vector<char> degenerate =
       internal::degenerate_faces(cm.wedge, unknowns.number_of_wedges, constraints, constraints.parameters(y));
   report.flipped_before_untangling = internal::stiffen_folds<EigenSolver>(
       m, cm, constraints, regions, degenerate, h, options.stiffening_iterations, energy, y, report.stiffening_steps,
@@ -238,7 +238,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   // 7. exact values: one copy per vertex snapped, the others through the exact transitions
   const Eigen::VectorXd x = constraints.parameters(y);
   report.energy = energy.energy(x);
-  report.winding_defects = static_cast<int>(internal::winding_defects(m, cm, regions, x).size());
+  report.winding_defects = static_cast<int>(internal::winding_defects(m, cm, x).size());
   internal::Exact_parametrization_report exact;
   Seamless_parametrization p = internal::exact_parametrization(m, cm, x, exact);
   report.seam_mismatches = exact.seam_mismatches;

@@ -201,12 +201,7 @@ inline bool collapse_vertex_groups(const Triangle_mesh_arrays& m, const Seamless
   for(int f = 0; f < mc.number_of_faces(); ++f)
     for(int i = 0; i < 3; ++i) {
       const int v = mc.faces[f][i];
-      if(!merged[v]) continue;
-      const auto& a = pc.uv[f][i];
-      const auto& b = pc.uv[f][(i + 1) % 3];
-      const auto& c = pc.uv[f][(i + 2) % 3];
-      const double x0 = b[0] - a[0], y0 = b[1] - a[1], x1 = c[0] - a[0], y1 = c[1] - a[1];
-      angle[v] += std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1);
+      if(merged[v]) angle[v] += Seamless_parametrization::corner_angle(pc.uv[f], i);
     }
   for(int v = 0; v < m.number_of_vertices(); ++v)
     if(merged[v] && !mc.vertex_on_boundary[v]) {

@@ -53,8 +53,8 @@ inline std::vector<double> curvature_sizing(const Triangle_mesh_arrays& m, const
                                             double beta, double min_ratio)
 {
   const int nf = m.number_of_faces();
-  std::vector<double> s(nf, 0.);
   if(!(beta > 0.) || nf == 0) return std::vector<double>(nf, 1.);
+  std::vector<double> s(nf, 0.);
   min_ratio = std::max(1e-3, std::min(1., min_ratio));
   const std::vector<Face_curvature> k = principal_curvatures(m, frames);
   double mean_edge = 0.;

@@ -25,7 +25,6 @@
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
-#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -243,9 +242,6 @@ public:
     return region;
   }
 
-  /// the faces around vertex v
-  const std::vector<int>& faces_around(int v) const { return m_vertex_faces[v]; }
-
   /// The connected components of the `marked` faces, two faces being connected when they
   /// share a vertex.
   std::vector<std::vector<int> > clusters(const std::vector<char>& marked) const
@@ -408,50 +404,29 @@ inline int folded_faces(const Grid_energy& energy, const std::vector<int>& wedge
   return count;
 }
 
-/// The signed angle of the one-ring of vertex v in the parameter domain, the sum over its
-/// corners; false if a corner has an edge of length 0.
-inline bool vertex_parameter_angle(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Eigen::VectorXd& x,
-                                   const std::vector<int>& faces, int v, double& angle)
-{
-  angle = 0.;
-  for(int f : faces) {
-    const auto q = corner_parameters(cm.wedge, x, f);
-    int i = 0;
-    while(i < 3 && m.faces[f][i] != v) ++i;
-    const auto& a = q[i];
-    const auto& b = q[(i + 1) % 3];
-    const auto& c = q[(i + 2) % 3];
-    const double ux = b[0] - a[0], uy = b[1] - a[1], wx = c[0] - a[0], wy = c[1] - a[1];
-    if((ux == 0. && uy == 0.) || (wx == 0. && wy == 0.)) return false;
-    angle += std::atan2(ux * wy - uy * wx, ux * wx + uy * wy);
-  }
-  return true;
-}
-
-/// Whether the one-ring of interior vertex v winds around it as its index asks
-/// (\f$ 2\pi - k\pi/2 \f$, k in quarters), a ring with a zero-length edge counting as right.
-inline bool winds_right(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Eigen::VectorXd& x,
-                        const std::vector<int>& faces, int v)
-{
-  if(m.vertex_on_boundary[v]) return true;
-  double angle = 0.;
-  if(!vertex_parameter_angle(m, cm, x, faces, v, angle)) return true;
-  const double pi = 3.14159265358979323846;
-  return std::abs(angle - (2. * pi - 0.5 * pi * cm.index[v])) <= 1.;
-}
-
 /// The interior vertices whose one-ring winds around them a wrong number of times: the
 /// signed angles of their corners in the parameter domain add up to something other than
 /// \f$ 2\pi - k\pi/2 \f$, k the index in quarters. Such a vertex has no fold around it (every
 /// face can be positive) yet it is a cone of another angle (90 degrees for a -1/4 whose ring
 /// covers one quadrant instead of five): a grid point of the wrong valence, which the
-/// extraction cannot close into quads. Vertices with a corner of zero length are skipped.
-inline std::vector<int> winding_defects(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_regions& regions,
-                                        const Eigen::VectorXd& x)
+/// extraction cannot close into quads. Vertices with a corner edge of length 0 are skipped.
+inline std::vector<int> winding_defects(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Eigen::VectorXd& x)
 {
+  const int nv = m.number_of_vertices();
+  std::vector<double> angle(nv, 0.);
+  std::vector<char> skip(nv, 0);
+  for(int f = 0; f < m.number_of_faces(); ++f) {
+    const auto q = corner_parameters(cm.wedge, x, f);
+    for(int i = 0; i < 3; ++i) {
+      const int v = m.faces[f][i];
+      if(q[i] == q[(i + 1) % 3] || q[i] == q[(i + 2) % 3]) skip[v] = 1;
+      else angle[v] += Seamless_parametrization::corner_angle(q, i);
+    }
+  }
   std::vector<int> out;
-  for(int v = 0; v < m.number_of_vertices(); ++v)
-    if(!winds_right(m, cm, x, regions.faces_around(v), v)) out.push_back(v);
+  for(int v = 0; v < nv; ++v)
+    if(!m.vertex_on_boundary[v] && !skip[v] && std::abs(angle[v] - (2. * M_PI - 0.5 * M_PI * cm.index[v])) > 1.)
+      out.push_back(v);
   return out;
 }
 
@@ -523,7 +498,6 @@ inline int untangle_folds(const Grid_energy& energy, const Cut_mesh& cm, const G
   }
   return folds;
 }
-
 
 // ------------------------------------------------------------------------------------------
 // 7. exact values

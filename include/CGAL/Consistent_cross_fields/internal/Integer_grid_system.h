@@ -425,14 +425,13 @@ public:
     L.setFromTriplets(t.begin(), t.end());
   }
 
-  /// The energy of the variables x with every weight 1 (the report's energy), over the faces
-  /// marked in `faces_in` (all if null).
-  double energy(const Eigen::VectorXd& x, const std::vector<char>* faces_in = nullptr) const
+  /// The energy of the variables x with every weight 1 (the report's energy).
+  double energy(const Eigen::VectorXd& x) const
   {
     const int nf = number_of_faces();
     double e = 0.;
     for(int f = 0; f < nf; ++f) {
-      if(m_area[f] == 0. || (faces_in && !(*faces_in)[f])) continue;
+      if(m_area[f] == 0.) continue;
       const auto target = targets(f);
       for(int a = 0; a < 2; ++a) {
         double gx = -target[a][0], gy = -target[a][1];
