@@ -75,6 +75,19 @@ struct Cli_error : std::runtime_error
 
 std::string quote(const std::string& s) { return "'" + s + "'"; }
 
+/// appends to `message` the parts of `more` ("; "-separated) that it does not have yet
+void append_new_parts(std::string& message, const std::string& more)
+{
+  std::size_t begin = 0;
+  while(begin < more.size()) {
+    std::size_t end = more.find("; ", begin);
+    if(end == std::string::npos) end = more.size();
+    const std::string part = more.substr(begin, end - begin);
+    if(!part.empty() && message.find(part) == std::string::npos) message += (message.empty() ? "" : "; ") + part;
+    begin = end + 2;
+  }
+}
+
 /// "'file', line N: " or "'file': "
 std::string at(const std::string& file, long line = 0)
 {
@@ -1239,6 +1252,9 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     CCF::Quad_mesh_options qo;
     qo.edge_length = o.edge_length; // 0: the library's default, the one computed above
     qo.curvature_sizing = o.curvature_sizing >= 0. ? o.curvature_sizing : (o.alpha_c == 0. ? 1. : 0.);
+    // a symmetric design is repaired in mirror couples
+    if(k == 0 && !pair && o.alpha_c > 0. && !self_map.images.empty())
+      qo.vertex_symmetry = CCF::symmetry_vertex_map(self_map);
     std::string last;
     qo.progress = [&](const std::string& s, double) {
       if(s != last) progress.say(s);
@@ -1263,7 +1279,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     q.valid = q.report.valid() && q.mesh.number_of_faces() > 0 && q.quality.valid();
     q.message = q.report.message();
     if(q.mesh.number_of_faces() > 0 && !q.quality.valid())
-      q.message += (q.message.empty() ? "" : "; ") + q.quality.message();
+      append_new_parts(q.message, q.quality.message());
     if(q.mesh.number_of_faces() == 0)
       q.message = "no quad could be built" + (q.message.empty() ? std::string(" (is the edge length larger than the "
                                                                               "mesh?)")
@@ -1355,6 +1371,11 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"degenerate_triangles\": " << r.parametrization.degenerate_triangles
         << ", \"folded_before_untangling\": " << r.parametrization.flipped_before_untangling
         << ", \"winding_defects\": " << r.parametrization.winding_defects
+        << ", \"layout_repair\": {\"rounds\": " << r.repair_rounds
+        << ", \"defect_vertices_before\": " << r.defects_before_repair
+        << ", \"defect_vertices_after\": " << r.parametrization.defect_vertices.size()
+        << ", \"cancelled_pairs\": " << r.repair_cancelled_pairs
+        << ", \"merged_pairs\": " << r.repair_merged_pairs << "}"
         << ", \"curvature_sizing\": {\"factor\": " << json_number(r.parametrization.curvature_sizing)
         << ", \"smallest_size\": " << json_number(r.parametrization.smallest_size)
         << ", \"resized_area\": " << json_number(r.parametrization.resized_area) << "}"

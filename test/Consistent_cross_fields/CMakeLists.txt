@@ -2,7 +2,7 @@
 set(CCF_DATA_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz)
 set(CCF_TEST_DATA ${CMAKE_BINARY_DIR}/test_data)
 set(CCF_TEST_MESHES cow.off sphere966.off knot1.off eight.off femur.off mesh_with_border.off camel.off elephant.off
-                    ellipsoid.off mushroom.off cylinder.off fandisk.off joint.off)
+                    ellipsoid.off mushroom.off cylinder.off fandisk.off joint.off cube-meshed.off)
 if(NOT EXISTS ${CCF_DATA_ARCHIVE})
   message(FATAL_ERROR "${CCF_DATA_ARCHIVE} is missing: install the Debian package libcgal-demo")
 endif()
@@ -21,7 +21,7 @@ add_executable(test_cross_fields test_cross_fields.cpp)
 target_link_libraries(test_cross_fields PRIVATE Consistent_cross_fields)
 foreach(case poincare_hopf known_indices frame_invariance rigid_motion_scaling refinement
              consistency_hessian polyhedron_model symmetric_gain
-             simplification_dipole simplification_no_op simplification_symmetric_cow simplification_frame_invariance)
+             simplification_dipole simplification_focus simplification_merge simplification_no_op simplification_symmetric_cow simplification_frame_invariance)
   add_test(NAME cross_fields_${case} COMMAND test_cross_fields ${case} ${CCF_TEST_DATA})
 endforeach()
 

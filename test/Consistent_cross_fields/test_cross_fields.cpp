@@ -372,14 +372,12 @@ static CCF::Cross_field design_without_map(const CCF::Cross_field_shape& s)
   return CCF::design_symmetric_cross_field(s, CCF::Pointwise_map(), o, r);
 }
 
-// A dipole put into a smooth field by hand (a quarter of index moved along a path of a few
-// edges, the field re-solved around it) is found and removed: the simplified field has the
-// singularities of the original field, and keeps it away from the dipole.
-static void test_simplification_dipole()
+// A dipole put into the smooth field f of the sphere by hand: a quarter of index moved along
+// a path of a few edges (0.08 to 0.1 long, from `start` to `end`), the field re-solved around
+// it.
+static std::vector<CCF::Complex> sphere_dipole(const CCF::Cross_field_shape& s, const CCF::Cross_field& f,
+                                               int& start, int& end)
 {
-  const Mesh m = load("sphere966.off");
-  const CCF::Cross_field_shape s(m);
-  const CCF::Cross_field f = design_without_map(s);
   const CCF::internal::Combed_cross_field combed =
       CCF::internal::comb_cross_field(s.mesh(), s.frames(), s.transports(), f.crosses);
   // a regular vertex far from the singularities, and a path of 3 edges from it
@@ -392,7 +390,8 @@ static void test_simplification_dipole()
     for(int w : search.run(v, 0.12, [](int) { return true; })) clear = clear && f.indices[w] == 0;
     far[v] = clear;
   }
-  int start = -1, end = -1;
+  start = -1;
+  end = -1;
   for(int v = 0; v < s.number_of_vertices() && end < 0; ++v) {
     if(!far[v]) continue;
     for(int w : search.run(v, 0.1, [](int) { return true; }))
@@ -419,7 +418,19 @@ static void test_simplification_dipole()
   const std::vector<int> with_dipole = CCF::singularity_indices(s.mesh(), s.transports(), u);
   VERIFY(with_dipole == planned, "the relaxed field has the planned indices");
   VERIFY(index_sum(with_dipole) == 8, "the dipole keeps Poincare-Hopf");
+  return dipole;
+}
 
+// The dipole is found and removed: the simplified field has the singularities of the
+// original field, and keeps it away from the dipole.
+static void test_simplification_dipole()
+{
+  const Mesh m = load("sphere966.off");
+  const CCF::Cross_field_shape s(m);
+  const CCF::Cross_field f = design_without_map(s);
+  int start = -1, end = -1;
+  const std::vector<CCF::Complex> dipole = sphere_dipole(s, f, start, end);
+  std::vector<CCF::Complex> u(dipole.size());
   CCF::Singularity_simplification_options so;
   so.edge_length = 0.1 * bounding_box_diagonal(m);
   CCF::Singularity_simplification_report sr;
@@ -438,6 +449,98 @@ static void test_simplification_dipole()
   VERIFY(unchanged == s.number_of_faces() - sr.relaxed_faces,
          "only the relaxed faces change: " + std::to_string(s.number_of_faces() - unchanged) + " changed, " +
              std::to_string(sr.relaxed_faces) + " relaxed");
+}
+
+// The focus of a repair (`focus_vertices`): a dipole longer than the cancellation distance
+// stays, unless one of its ends is within an edge length of a focus vertex and the other
+// within the focus distance; a focus vertex far from it changes nothing.
+static void test_simplification_focus()
+{
+  const Mesh m = load("sphere966.off");
+  const CCF::Cross_field_shape s(m);
+  const CCF::Cross_field f = design_without_map(s);
+  int start = -1, end = -1;
+  const std::vector<CCF::Complex> dipole = sphere_dipole(s, f, start, end);
+  const double scale = s.mesh().scale;
+  auto indices_of = [&](const std::vector<CCF::Complex>& z) {
+    std::vector<CCF::Complex> u(z.size());
+    for(std::size_t g = 0; g < u.size(); ++g) u[g] = CCF::power_vector(z[g]);
+    return CCF::singularity_indices(s.mesh(), s.transports(), u);
+  };
+  const std::vector<int> with_dipole = indices_of(dipole);
+  CCF::Singularity_simplification_options so;
+  so.edge_length = 0.04 / scale; // the dipole is 2 to 2.5 edge lengths long
+  so.cancellation_distance = 1.;
+  so.split_high_indices = false;
+  CCF::Singularity_simplification_report sr;
+  VERIFY(CCF::simplify_singularities(s, dipole, so, sr) == dipole && sr.cancelled_pairs == 0,
+         "a dipole longer than the cancellation distance stays");
+  // a focus vertex far from the dipole and from the other singularities
+  const CCF::internal::Vertex_graph graph(s.mesh());
+  CCF::internal::Bounded_dijkstra search(graph);
+  int far = -1;
+  for(int v = 0; v < s.number_of_vertices() && far < 0; ++v) {
+    bool clear = true;
+    for(int w : search.run(v, 2. * 0.04, [](int) { return true; })) clear = clear && with_dipole[w] == 0;
+    if(clear) far = v;
+  }
+  VERIFY(far >= 0, "a vertex two edge lengths from every singularity");
+  if(far < 0) return;
+  so.focus_vertices = {far};
+  VERIFY(CCF::simplify_singularities(s, dipole, so, sr) == dipole && sr.cancelled_pairs == 0,
+         "a focus vertex far from the dipole changes nothing");
+  so.focus_vertices = {end};
+  so.focus_distance = 3.;
+  const std::vector<CCF::Complex> repaired = CCF::simplify_singularities(s, dipole, so, sr);
+  VERIFY(sr.cancelled_pairs == 1 && indices_of(repaired) == f.indices,
+         "a focus vertex at the dipole cancels it (pairs " + std::to_string(sr.cancelled_pairs) + ")");
+  so.focus_distance = 1.5;
+  VERIFY(CCF::simplify_singularities(s, dipole, so, sr) == dipole && sr.cancelled_pairs == 0,
+         "but not beyond the focus distance");
+}
+
+// The merge of a repair: near a focus vertex, a quarter singularity one edge from another
+// of the same sign moves onto it if that vertex admits the sum (a corner of a cube, of angle
+// defect pi/2, admits +1/2; its neighbours on the edges admit 0), in either order; not beyond
+// the merge distance, not with an opposite sign, not without a focus.
+static void test_simplification_merge()
+{
+  const Mesh m = load("cube-meshed.off");
+  const CCF::Cross_field_shape s(m);
+  const CCF::internal::Triangle_mesh_arrays& tm = s.mesh();
+  const int nv = s.number_of_vertices();
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  for(const Eigen::Vector3d& p : tm.points) center += p / double(nv);
+  int corner = 0;
+  for(int v = 0; v < nv; ++v)
+    if((tm.points[v] - center).norm() > (tm.points[corner] - center).norm()) corner = v;
+  const CCF::internal::Vertex_graph graph(tm);
+  CCF::internal::Bounded_dijkstra search(graph);
+  int next = -1;
+  for(const auto& e : graph.out(corner)) next = e.target; // a vertex on an edge of the cube
+  search.run(corner, 1., [](int) { return true; });
+  const double d = search.distance(next);
+  auto plan = [&](int a, int b, int qb, double radius, bool focused, CCF::Singularity_simplification_report& r) {
+    std::vector<int> q(nv, 0);
+    q[a] = 1;
+    q[b] = qb;
+    std::vector<char> focus(nv, 0);
+    if(focused) focus[a] = 1;
+    return CCF::internal::plan_index_moves(tm, graph, q, 0., 0., std::vector<int>(), 0., std::vector<char>(nv, 0),
+                                           focus, 0., radius, r);
+  };
+  for(const auto& [a, b] : {std::make_pair(corner, next), std::make_pair(next, corner)}) {
+    CCF::Singularity_simplification_report r;
+    const std::vector<CCF::internal::Index_move> moves = plan(a, b, 1, 1.5 * d, true, r);
+    VERIFY(r.merged_singularities == 1 && moves.size() == 1 && moves[0].path.front() == corner &&
+               moves[0].path.back() == next && moves[0].delta == 1,
+           "two +1/4 one edge apart merge onto the cube's corner (focus at vertex " + std::to_string(a) + ")");
+  }
+  CCF::Singularity_simplification_report r;
+  VERIFY(plan(corner, next, 1, 0.5 * d, true, r).empty() && r.merged_singularities == 0,
+         "no merge beyond the merge distance");
+  VERIFY(plan(corner, next, -1, 1.5 * d, true, r).empty(), "no merge of opposite signs");
+  VERIFY(plan(corner, next, 1, 1.5 * d, false, r).empty(), "no merge without a focus");
 }
 
 // A field without close pairs is left as it is.
@@ -522,7 +625,9 @@ int main(int argc, char** argv)
       {"frame_invariance", test_frame_invariance}, {"rigid_motion_scaling", test_rigid_motion_and_scaling},
       {"refinement", test_refinement},             {"consistency_hessian", test_consistency_hessian},
       {"polyhedron_model", test_polyhedron_model}, {"symmetric_gain", test_symmetric_gain},
-      {"simplification_dipole", test_simplification_dipole}, {"simplification_no_op", test_simplification_no_op},
+      {"simplification_dipole", test_simplification_dipole}, {"simplification_focus", test_simplification_focus},
+      {"simplification_merge", test_simplification_merge},
+      {"simplification_no_op", test_simplification_no_op},
       {"simplification_symmetric_cow", test_simplification_symmetric_cow},
       {"simplification_frame_invariance", test_simplification_frame_invariance}};
   return run_test_case(argc, argv, cases);

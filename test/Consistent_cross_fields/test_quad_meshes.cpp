@@ -76,7 +76,7 @@ struct Quad_result
 /// with `at_quad_scale`, the field is designed at the scale of the quads as the program does
 /// (`Design_options::edge_length`)
 static Quad_result quads_of(const Mesh& m, double alpha_c, double edge_length = 0., int axis = 0,
-                            bool at_quad_scale = false)
+                            bool at_quad_scale = false, int repair_rounds = -1)
 {
   const CCF::Cross_field_shape shape(m);
   CCF::Design_options o;
@@ -89,6 +89,7 @@ static Quad_result quads_of(const Mesh& m, double alpha_c, double edge_length = 
   q.field = CCF::design_symmetric_cross_field(shape, phi, o, r);
   CCF::Quad_mesh_options qo;
   qo.edge_length = edge_length;
+  if(repair_rounds >= 0) qo.repair_rounds = repair_rounds;
   q.report = CCF::quad_mesh(shape, q.field, q.quads, qo, &q.source);
   return q;
 }
@@ -180,6 +181,25 @@ static void test_quads_organic()
   if(r.parametrization.flipped_triangles > 0) VERIFY(!r.valid(), "cow: a folded parametrization is not valid");
   // two singularities rounded onto one grid point are merged, not left as a fold
   VERIFY(r.parametrization.degenerate_triangles == 0 || r.merged_vertices > 0, "cow: degenerate regions merged");
+  // the defect vertices: sorted, those of the folds and of the winding defects
+  const std::vector<int>& defects = r.parametrization.defect_vertices;
+  VERIFY(std::is_sorted(defects.begin(), defects.end()) &&
+             std::adjacent_find(defects.begin(), defects.end()) == defects.end() &&
+             int(defects.size()) >= r.parametrization.winding_defects &&
+             (r.parametrization.flipped_triangles == 0 || int(defects.size()) >= 3),
+         "cow: " + std::to_string(defects.size()) + " defect vertices, with the folds (" +
+             std::to_string(r.parametrization.flipped_triangles) + ") and the winding defects (" +
+             std::to_string(r.parametrization.winding_defects) + ")");
+  // the repair keeps the parametrization with the fewest defects, starting from the one
+  // computed without it
+  const Quad_result q0 = quads_of(m, 0., 0., 0, true, 0);
+  VERIFY(q0.report.repair_rounds == 0 &&
+             int(q0.report.parametrization.defect_vertices.size()) == r.defects_before_repair &&
+             int(defects.size()) <= r.defects_before_repair && (r.defects_before_repair == 0 || r.repair_rounds > 0),
+         "cow: the repair (" + std::to_string(r.repair_rounds) + " round(s), " +
+             std::to_string(r.repair_cancelled_pairs) + " pair(s) cancelled, " +
+             std::to_string(r.repair_merged_pairs) + " merged) takes the defect vertices from " +
+             std::to_string(r.defects_before_repair) + " to " + std::to_string(defects.size()));
 }
 
 static void test_quads_boundary()

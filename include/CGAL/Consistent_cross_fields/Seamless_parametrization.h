@@ -48,6 +48,16 @@ struct Seamless_parametrization
     return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
   }
 
+  /// true if face f is inverted in its chart: a non-positive area without two corners on
+  /// one point (a degenerate face, where two singularities were rounded together, is not)
+  bool is_flipped(int f) const
+  {
+    if(doubled_parameter_area(f) > 0.) return false;
+    for(int i = 0; i < 3; ++i)
+      if(uv[f][i] == uv[f][(i + 1) % 3]) return false;
+    return true;
+  }
+
   /// the signed angle at corner i of the triangle `uv` (a face's corners in its chart), in
   /// \f$ (-\pi, \pi] \f$: negative where the triangle is inverted, 0 if an edge at the corner
   /// has length 0

@@ -16,6 +16,7 @@
 
 #include <Eigen/Sparse>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -86,6 +87,9 @@ struct Parametrization_report
   /// interior vertices whose one-ring winds around them a wrong number of times (a cone of
   /// another angle than the index gives, with or without a fold around it; 0 if valid)
   int winding_defects = 0;
+  /// the vertices where the map fails, sorted: those of the flipped triangles and the
+  /// winding defects (empty if valid). `quad_mesh()` cancels the singularities near them.
+  std::vector<int> defect_vertices;
   double curvature_sizing = 0.;  ///< `Parametrization_options::curvature_sizing` used (0: none)
   double smallest_size = 1.;     ///< the smallest size factor of a face (its edge length over h)
   double resized_area = 0.;      ///< the share of the area whose size factor is below 0.99
@@ -238,12 +242,19 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   // 7. exact values: one copy per vertex snapped, the others through the exact transitions
   const Eigen::VectorXd x = constraints.parameters(y);
   report.energy = energy.energy(x);
-  report.winding_defects = static_cast<int>(internal::winding_defects(m, cm, x).size());
+  report.defect_vertices = internal::winding_defects(m, cm, x);
+  report.winding_defects = static_cast<int>(report.defect_vertices.size());
   internal::Exact_parametrization_report exact;
   Seamless_parametrization p = internal::exact_parametrization(m, cm, x, exact);
   report.seam_mismatches = exact.seam_mismatches;
   report.flipped_triangles = exact.flipped_triangles;
   report.degenerate_triangles = exact.degenerate_triangles;
+  for(int f = 0; f < nf; ++f)
+    if(p.is_flipped(f))
+      for(int v : m.faces[f]) report.defect_vertices.push_back(v);
+  std::sort(report.defect_vertices.begin(), report.defect_vertices.end());
+  report.defect_vertices.erase(std::unique(report.defect_vertices.begin(), report.defect_vertices.end()),
+                               report.defect_vertices.end());
   lap("exact values");
   return p;
 }

@@ -21,6 +21,21 @@
 namespace CGAL {
 namespace Consistent_cross_fields {
 
+struct Quad_mesh_options;
+struct Quad_mesh_report;
+
+namespace internal {
+
+/// The parametrization of `quad_mesh()` with its rounds of repair: while the map has defect
+/// vertices, the singularities near them are cancelled with farther opposite ones and the
+/// parametrization is computed again; the result with the fewest defect vertices is kept.
+template <class EigenSolver>
+Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape, const Cross_field& field,
+                                                  const Parametrization_options& po,
+                                                  const Quad_mesh_options& options, Quad_mesh_report& report);
+
+} // namespace internal
+
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The parameters of `quad_mesh()`.
 struct Quad_mesh_options
@@ -44,6 +59,19 @@ struct Quad_mesh_options
   /// move at most one edge length, boundary vertices stay where the extraction put them,
   /// and the connectivity does not change.
   int relaxation_sweeps = 20;
+  /// rounds of repair of the layout: where the integer-grid map still folds or winds wrongly
+  /// (`Parametrization_report::defect_vertices`), the singularities within an edge length of
+  /// the failures are cancelled with opposite singularities up to `repair_distance` edge
+  /// lengths away, or merged with one of the same sign closer than 1.5 edge lengths
+  /// (`simplify_singularities()` with `focus_vertices`: cones the grid cannot place apart at
+  /// this scale), and the parametrization is computed again.
+  /// The round with the fewest defect vertices is kept; 0: no repair
+  int repair_rounds = 1;
+  /// see `repair_rounds`
+  double repair_distance = 6.;
+  /// empty, or the map of the vertices onto themselves that the field respects (a mirror
+  /// symmetry, `symmetry_vertex_map()`): the repairs are then made in mirror couples
+  std::vector<int> vertex_symmetry;
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
 };
@@ -71,6 +99,10 @@ struct Quad_mesh_report
   /// +1/2 singularity it was becomes two +1/4 (valence 3) vertices one edge apart, which
   /// both carry it
   int removed_doublets = 0;
+  int repair_rounds = 0;           ///< rounds of repair that ran (see `Quad_mesh_options::repair_rounds`)
+  int repair_cancelled_pairs = 0;  ///< opposite singularities the kept round of repair cancelled
+  int repair_merged_pairs = 0;     ///< singularities of the same sign it merged into one
+  int defects_before_repair = 0;   ///< defect vertices of the first parametrization
   /// per input vertex: singular in the final layout (after the merges), where the quad mesh
   /// must have its irregular vertices
   std::vector<char> singular_vertices;
@@ -118,8 +150,9 @@ struct Quad_mesh_report
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The quad mesh of a cross field (SPEC 5): the seamless integer-grid parametrization of
-/// `integer_grid_parametrization()`, then the extraction of its integer iso-lines by
-/// `extract_quad_mesh()`. The quads are written to `quads` (cleared first) in the
+/// `integer_grid_parametrization()` (computed again with the singularities near its defects
+/// cancelled or merged, see `Quad_mesh_options::repair_rounds`), then the extraction of its
+/// integer iso-lines by `extract_quad_mesh()`. The quads are written to `quads` (cleared first) in the
 /// coordinates of the input mesh; `source_vertex`, if given, receives for every quad
 /// vertex the input vertex it sits on, or -1.
 ///
@@ -168,9 +201,7 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
   po.curvature_sizing = options.curvature_sizing;
   po.min_size_ratio = options.min_size_ratio;
   po.progress = options.progress;
-  const Seamless_parametrization p =
-      integer_grid_parametrization<EigenSolver>(shape, field.crosses, field.indices, po, report.parametrization);
-  for(const auto& s : report.parametrization.stage_seconds) report.stage_seconds.push_back(s);
+  const Seamless_parametrization p = internal::repaired_parametrization<EigenSolver>(shape, field, po, options, report);
   timer.reset();
 
   // degenerate regions: singular vertices rounded onto one grid point become one vertex
@@ -229,6 +260,65 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
   if(source_vertex) source_vertex->swap(source);
   return report;
 }
+
+namespace internal {
+
+template <class EigenSolver>
+Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape, const Cross_field& field,
+                                                  const Parametrization_options& po,
+                                                  const Quad_mesh_options& options, Quad_mesh_report& report)
+{
+  Seamless_parametrization best =
+      integer_grid_parametrization<EigenSolver>(shape, field.crosses, field.indices, po, report.parametrization);
+  report.stage_seconds = report.parametrization.stage_seconds;
+  report.defects_before_repair = static_cast<int>(report.parametrization.defect_vertices.size());
+  std::vector<Complex> crosses = field.crosses;
+  std::vector<int> focus = report.parametrization.defect_vertices;
+  int cancelled = 0, merged = 0;
+  auto add_stage = [&](const std::string& stage, double seconds) {
+    for(auto& st : report.stage_seconds)
+      if(st.first == stage) {
+        st.second += seconds;
+        return;
+      }
+    report.stage_seconds.emplace_back(stage, seconds);
+  };
+  for(int round = 0; round < options.repair_rounds && !focus.empty(); ++round) {
+    CGAL::Real_timer timer;
+    timer.start();
+    if(po.progress) po.progress("repairing the layout", double(round) / options.repair_rounds);
+    Singularity_simplification_options so;
+    so.edge_length = po.edge_length;
+    so.cancellation_distance = 0.; // only the pairs at the defects
+    so.split_high_indices = false;
+    so.vertex_symmetry = options.vertex_symmetry;
+    so.focus_vertices = focus;
+    so.focus_distance = options.repair_distance;
+    Singularity_simplification_report sr;
+    crosses = simplify_singularities(shape, crosses, so, sr);
+    add_stage("layout repair", timer.time());
+    ++report.repair_rounds;
+    if(sr.cancelled_pairs + sr.merged_singularities == 0) break;
+    cancelled += sr.cancelled_pairs;
+    merged += sr.merged_singularities;
+    std::vector<Complex> u(crosses.size());
+    for(std::size_t f = 0; f < u.size(); ++f) u[f] = power_vector(crosses[f]);
+    const std::vector<int> indices = singularity_indices(shape.mesh(), shape.transports(), u);
+    Parametrization_report pr;
+    Seamless_parametrization p = integer_grid_parametrization<EigenSolver>(shape, crosses, indices, po, pr);
+    for(const auto& st : pr.stage_seconds) add_stage("repair " + st.first, st.second);
+    focus = pr.defect_vertices;
+    if(pr.defect_vertices.size() < report.parametrization.defect_vertices.size()) {
+      report.parametrization = pr;
+      report.repair_cancelled_pairs = cancelled;
+      report.repair_merged_pairs = merged;
+      best = std::move(p);
+    }
+  }
+  return best;
+}
+
+} // namespace internal
 
 } // namespace Consistent_cross_fields
 } // namespace CGAL

@@ -46,6 +46,16 @@ struct Singularity_simplification_options
   std::vector<int> vertex_symmetry;
   /// at most this many rounds of pairing and re-solving
   int rounds = 8;
+  /// empty, or vertices where a quad layout failed (`Parametrization_report::defect_vertices`):
+  /// a singularity within one edge length of one of them is also cancelled with an opposite
+  /// singularity up to `focus_distance` edge lengths away
+  std::vector<int> focus_vertices;
+  /// see `focus_vertices`
+  double focus_distance = 6.;
+  /// a singularity near a focus vertex and one of the same sign closer than this many edge
+  /// lengths merge into one singularity (two quarter cones on one grid point: a vertex of
+  /// valence 6, or 2 for positive ones, which `quad_mesh()` turns into two of valence 3)
+  double merge_distance = 1.5;
 };
 
 /// \ingroup PkgConsistentCrossFieldsRef
@@ -62,6 +72,7 @@ struct Singularity_simplification_report
   /// the same count on the result
   int singularities_without_mirror_after = 0;
   int split_singularities = 0;       ///< quarter singularities split off an index beyond 1/4
+  int merged_singularities = 0;      ///< pairs of the same sign merged near the focus vertices (`merge_distance`)
   /// quarter singularities split off an index of +3/4 or more without their mirror image,
   /// where the split that keeps the symmetry was not possible (on a feature thinner than
   /// the quads, across the plane): a quad vertex of valence 1 or 0 is never made
@@ -364,13 +375,15 @@ inline int singularities_without_mirror(const Triangle_mesh_arrays& m, const Ver
 
 /// The moves that cancel opposite singularities closer than `radius` (greedily, closest
 /// first; with a symmetry, each pair together with its mirror image) and split indices
-/// beyond a quarter. `quarters` are four times the indices; paths run through interior
+/// beyond a quarter. A singularity marked in `focus` is cancelled with an opposite one up to
+/// `focus_radius` away. `quarters` are four times the indices; paths run through interior
 /// vertices.
 inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, const Vertex_graph& graph,
                                                 const std::vector<int>& quarters, double radius,
                                                 double split_distance, const std::vector<int>& symmetry,
                                                 double mirror_radius, const std::vector<char>& frozen,
-                                                Singularity_simplification_report& report)
+                                                const std::vector<char>& focus, double focus_radius,
+                                                double merge_radius, Singularity_simplification_report& report)
 {
   const int nv = m.number_of_vertices();
   Bounded_dijkstra search(graph);
@@ -384,9 +397,14 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
 
   // the candidate pairs, closest first
   std::vector<std::tuple<double, int, int> > candidates;
-  for(int s : singular)
-    for(int v : search.run(s, radius, interior))
-      if(v > s && quarters[v] * quarters[s] < 0 && interior(v)) candidates.emplace_back(search.distance(v), s, v);
+  auto focused = [&](int v) { return !focus.empty() && focus[v]; };
+  for(int s : singular) {
+    const double reach = focused(s) ? (std::max)(radius, focus_radius) : radius;
+    for(int v : search.run(s, reach, interior))
+      if(quarters[v] * quarters[s] < 0 && interior(v))
+        candidates.emplace_back(search.distance(v), (std::min)(s, v), (std::max)(s, v));
+  }
+  // a pair found from both ends comes twice: the second is skipped as used
   std::sort(candidates.begin(), candidates.end());
 
   std::vector<Index_move> moves;
@@ -403,10 +421,10 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
     moves.push_back(mv);
     return true;
   };
-  auto cancel = [&](int a, int b) {
+  auto cancel = [&](int a, int b, double d) {
     const int delta = quarters[a] > 0 ? -1 : 1;
     if(!admissible(a, quarters[a] + delta) || !admissible(b, quarters[b] - delta)) return false;
-    if(!move(a, b, delta, 2. * radius)) return false;
+    if(!move(a, b, delta, 2. * (std::max)(radius, d))) return false;
     used[a] = used[b] = 1;
     cancelled[a] = cancelled[b] = 1;
     ++report.cancelled_pairs;
@@ -414,21 +432,52 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
   };
   // a pair on the mirror plane and off it: its mirror image `c` moves to the one on the
   // plane `p`, so that one singularity of the index of c stays there, on the plane
-  auto merge_on_plane = [&](int p, int c) {
+  auto merge_on_plane = [&](int p, int c, double d) {
     if(c < 0 || used[c] || !admissible(p, quarters[c]) || !admissible(c, 0)) return false;
-    if(!move(p, c, quarters[c], 2. * radius)) return false;
+    if(!move(p, c, quarters[c], 2. * (std::max)(radius, d))) return false;
     used[c] = cancelled[c] = 1;
     return true;
   };
   for(const auto& [d, a, b] : candidates) {
     if(used[a] || used[b]) continue;
-    if(!cancel(a, b)) continue;
+    if(!cancel(a, b, d)) continue;
     if(symmetry.empty()) continue;
     const int ma = mirror[a], mb = mirror[b];
     if((ma == a && mb == b) || (ma == b && mb == a)) continue; // a symmetric pair
-    if(ma == a && merge_on_plane(a, mb)) continue;
-    if(mb == b && merge_on_plane(b, ma)) continue;
-    if(ma < 0 || mb < 0 || ma == mb || used[ma] || used[mb] || !cancel(ma, mb)) ++report.asymmetric_cancellations;
+    if(ma == a && merge_on_plane(a, mb, d)) continue;
+    if(mb == b && merge_on_plane(b, ma, d)) continue;
+    if(ma < 0 || mb < 0 || ma == mb || used[ma] || used[mb] || !cancel(ma, mb, d)) ++report.asymmetric_cancellations;
+  }
+
+  // merges: a focused singularity with one of the same sign closer than `merge_radius`
+  // (quarter cones the grid cannot place apart) becomes one singularity of their sum at
+  // one of them, the degenerate region the rounding did not find; with a symmetry, the mirror
+  // couple merges too (a pair that is its own image merges once, onto one side)
+  if(merge_radius > 0. && !focus.empty()) {
+    std::vector<std::tuple<double, int, int> > close;
+    for(int s : singular) {
+      if(!focused(s) || used[s] || !interior(s)) continue;
+      for(int v : search.run(s, merge_radius, interior))
+        if(v != s && quarters[v] * quarters[s] > 0 && interior(v) && !used[v])
+          close.emplace_back(search.distance(v), (std::min)(s, v), (std::max)(s, v));
+    }
+    std::sort(close.begin(), close.end());
+    // onto a, or onto b if only b admits the sum
+    auto merge = [&](int a, int b) {
+      if(used[a] || used[b]) return false;
+      if(!admissible(a, quarters[a] + quarters[b]) || !admissible(b, 0)) std::swap(a, b);
+      if(!admissible(a, quarters[a] + quarters[b]) || !admissible(b, 0)) return false;
+      if(!move(a, b, quarters[b], 2. * merge_radius)) return false;
+      used[a] = used[b] = 1;
+      ++report.merged_singularities;
+      return true;
+    };
+    for(const auto& [d, a, b] : close) {
+      if(!merge(a, b) || symmetry.empty()) continue;
+      const int ma = mirror[a], mb = mirror[b];
+      if(ma == b || (ma == a && mb == b)) continue; // the pair is its own image
+      if(ma >= 0 && mb >= 0 && ma != mb) merge(ma, mb);
+    }
   }
 
   // splits: a quarter at a time moves to the interior regular vertex nearest to
@@ -657,6 +706,8 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
     for(int v : options.vertex_symmetry)
       if(v < 0 || v >= nv) throw std::invalid_argument("simplify_singularities(): a symmetry image is out of range");
   }
+  for(int v : options.focus_vertices)
+    if(v < 0 || v >= nv) throw std::invalid_argument("simplify_singularities(): a focus vertex is out of range");
   report = Singularity_simplification_report();
   CGAL::Real_timer timer;
   timer.start();
@@ -675,6 +726,15 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
       report.singularities_without_mirror = internal::singularities_without_mirror(m, graph, combed.index,
                                                                                   options.vertex_symmetry, h);
     }
+    // the singularities near the focus vertices reach farther
+    std::vector<char> focus;
+    if(!options.focus_vertices.empty()) {
+      focus.assign(nv, 0);
+      internal::Bounded_dijkstra search(graph);
+      for(int v : options.focus_vertices)
+        for(int w : search.run(v, h, [](int) { return true; }))
+          if(combed.index[w] != 0) focus[w] = 1;
+    }
     // a round whose result does not have the planned indices is made again without the
     // moves near the vertices that differ: their singularities are frozen where they are
     Singularity_simplification_report attempt_report;
@@ -685,7 +745,8 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
       attempt_report = report;
       const std::vector<internal::Index_move> moves = internal::plan_index_moves(
           m, graph, combed.index, options.cancellation_distance * h, options.split_high_indices ? h : 0.,
-          options.vertex_symmetry, h, frozen, attempt_report);
+          options.vertex_symmetry, h, frozen, focus, options.focus_distance * h, options.merge_distance * h,
+          attempt_report);
       if(moves.empty()) break;
       std::vector<int> mismatched;
       result = internal::apply_index_moves(shape, graph, combed, moves, options.relaxation_radius * h, region,

@@ -612,10 +612,8 @@ inline Seamless_parametrization exact_parametrization(const Triangle_mesh_arrays
     }
   for(int f = 0; f < nf; ++f) {
     if(p.doubled_parameter_area(f) > 0.) continue;
-    bool coincident = false;
-    for(int i = 0; i < 3; ++i) coincident = coincident || p.uv[f][i] == p.uv[f][(i + 1) % 3];
-    if(coincident) ++report.degenerate_triangles;
-    else ++report.flipped_triangles;
+    if(p.is_flipped(f)) ++report.flipped_triangles;
+    else ++report.degenerate_triangles;
   }
   return p;
 }
