@@ -449,7 +449,7 @@ inline void untangle_region(const Grid_energy& energy, const Cut_mesh& cm, const
     u.sin_angle = energy.size(f) * cm.combed[f].imag();
     uf.push_back(u);
   }
-  const Parametrization_untangler untangler(c.N, c.d, y, std::move(r.unknowns), std::move(uf), h);
+  const Parametrization_untangler untangler(c.Nr, c.d, y, std::move(r.unknowns), std::move(uf), h);
   untangler.untangle(y, 200, 200, patience);
 }
 

@@ -80,8 +80,11 @@ class Parametrization_untangler
 {
 public:
   /// `faces` are the faces whose energy counts (every face with a wedge that a moving
-  /// unknown moves); `y` is the current value of all unknowns
-  Parametrization_untangler(const Eigen::SparseMatrix<double>& N, const Eigen::VectorXd& d, const Eigen::VectorXd& y,
+  /// unknown moves); `y` is the current value of all unknowns. N is row major: only the
+  /// rows of the faces' wedges are read, so that an untangler for a small region does not
+  /// cost a pass over the whole matrix.
+  Parametrization_untangler(const Eigen::SparseMatrix<double, Eigen::RowMajor>& Nr, const Eigen::VectorXd& d,
+                            const Eigen::VectorXd& y,
                             std::vector<int> moving, std::vector<Untangling_face> faces, double h)
       : m_moving(std::move(moving)), m_faces(std::move(faces)), m_h(h)
   {
@@ -99,9 +102,8 @@ public:
         w = id[w];
       }
     const int nw = static_cast<int>(local_wedge.size());
-    std::vector<int> column(N.cols(), -1);
+    std::vector<int> column(Nr.cols(), -1);
     for(std::size_t k = 0; k < m_moving.size(); ++k) column[m_moving[k]] = static_cast<int>(k);
-    const Eigen::SparseMatrix<double, Eigen::RowMajor> Nr = N;
     std::vector<Eigen::Triplet<double> > t;
     m_base.resize(2 * nw);
     for(int w = 0; w < nw; ++w)
