@@ -462,11 +462,7 @@ static void test_simplification_focus()
   int start = -1, end = -1;
   const std::vector<CCF::Complex> dipole = sphere_dipole(s, f, start, end);
   const double scale = s.mesh().scale;
-  auto indices_of = [&](const std::vector<CCF::Complex>& z) {
-    std::vector<CCF::Complex> u(z.size());
-    for(std::size_t g = 0; g < u.size(); ++g) u[g] = CCF::power_vector(z[g]);
-    return CCF::singularity_indices(s.mesh(), s.transports(), u);
-  };
+  auto indices_of = [&](const std::vector<CCF::Complex>& z) { return CCF::internal::indices_of_crosses(s, z); };
   const std::vector<int> with_dipole = indices_of(dipole);
   CCF::Singularity_simplification_options so;
   so.edge_length = 0.04 / scale; // the dipole is 2 to 2.5 edge lengths long

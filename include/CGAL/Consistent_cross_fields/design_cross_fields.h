@@ -166,9 +166,7 @@ inline void simplify_at_scale(const Cross_field_shape& shape, Cross_field& field
     field.power(2 * f) = p.real();
     field.power(2 * f + 1) = p.imag();
   }
-  std::vector<Complex> u(field.crosses.size());
-  for(std::size_t f = 0; f < u.size(); ++f) u[f] = power_vector(field.crosses[f]);
-  field.indices = singularity_indices(shape.mesh(), shape.transports(), u);
+  field.indices = indices_of_crosses(shape, field.crosses);
   int count = 0;
   for(int i : field.indices) count += (i != 0);
   if(report.simplification.size() <= k) report.simplification.resize(k + 1);

@@ -21,20 +21,6 @@
 namespace CGAL {
 namespace Consistent_cross_fields {
 
-struct Quad_mesh_options;
-struct Quad_mesh_report;
-
-namespace internal {
-
-/// The parametrization of `quad_mesh()` with its rounds of repair: while the map has defect
-/// vertices, the singularities near them are cancelled with farther opposite ones and the
-/// parametrization is computed again; the result with the fewest defect vertices is kept.
-template <class EigenSolver>
-Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape, const Cross_field& field,
-                                                  const Parametrization_options& po,
-                                                  const Quad_mesh_options& options, Quad_mesh_report& report);
-
-} // namespace internal
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The parameters of `quad_mesh()`.
@@ -148,6 +134,67 @@ struct Quad_mesh_report
   }
 };
 
+namespace internal {
+
+/// The parametrization of `quad_mesh()` with its rounds of repair: while the map has defect
+/// vertices, the singularities near them are cancelled with farther opposite ones (or merged
+/// with close ones of the same sign) and the parametrization is computed again; the result
+/// with the fewest defect vertices is kept.
+template <class EigenSolver>
+Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape, const Cross_field& field,
+                                                  const Parametrization_options& po,
+                                                  const Quad_mesh_options& options, Quad_mesh_report& report)
+{
+  Seamless_parametrization best =
+      integer_grid_parametrization<EigenSolver>(shape, field.crosses, field.indices, po, report.parametrization);
+  report.stage_seconds = report.parametrization.stage_seconds;
+  report.defects_before_repair = static_cast<int>(report.parametrization.defect_vertices.size());
+  std::vector<Complex> crosses = field.crosses;
+  std::vector<int> focus = report.parametrization.defect_vertices;
+  int cancelled = 0, merged = 0;
+  auto add_stage = [&](const std::string& stage, double seconds) {
+    for(auto& st : report.stage_seconds)
+      if(st.first == stage) {
+        st.second += seconds;
+        return;
+      }
+    report.stage_seconds.emplace_back(stage, seconds);
+  };
+  for(int round = 0; round < options.repair_rounds && !focus.empty(); ++round) {
+    CGAL::Real_timer timer;
+    timer.start();
+    if(po.progress) po.progress("repairing the layout", double(round) / options.repair_rounds);
+    Singularity_simplification_options so;
+    so.edge_length = po.edge_length;
+    so.cancellation_distance = 0.; // only the pairs at the defects
+    so.split_high_indices = false;
+    so.vertex_symmetry = options.vertex_symmetry;
+    so.focus_vertices = focus;
+    so.focus_distance = options.repair_distance;
+    Singularity_simplification_report sr;
+    crosses = simplify_singularities(shape, crosses, so, sr);
+    add_stage("layout repair", timer.time());
+    ++report.repair_rounds;
+    if(sr.cancelled_pairs + sr.merged_singularities == 0) break;
+    cancelled += sr.cancelled_pairs;
+    merged += sr.merged_singularities;
+    const std::vector<int> indices = indices_of_crosses(shape, crosses);
+    Parametrization_report pr;
+    Seamless_parametrization p = integer_grid_parametrization<EigenSolver>(shape, crosses, indices, po, pr);
+    for(const auto& st : pr.stage_seconds) add_stage("repair " + st.first, st.second);
+    focus = pr.defect_vertices;
+    if(pr.defect_vertices.size() < report.parametrization.defect_vertices.size()) {
+      report.parametrization = pr;
+      report.repair_cancelled_pairs = cancelled;
+      report.repair_merged_pairs = merged;
+      best = std::move(p);
+    }
+  }
+  return best;
+}
+
+} // namespace internal
+
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The quad mesh of a cross field (SPEC 5): the seamless integer-grid parametrization of
 /// `integer_grid_parametrization()` (computed again with the singularities near its defects
@@ -260,65 +307,6 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
   if(source_vertex) source_vertex->swap(source);
   return report;
 }
-
-namespace internal {
-
-template <class EigenSolver>
-Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape, const Cross_field& field,
-                                                  const Parametrization_options& po,
-                                                  const Quad_mesh_options& options, Quad_mesh_report& report)
-{
-  Seamless_parametrization best =
-      integer_grid_parametrization<EigenSolver>(shape, field.crosses, field.indices, po, report.parametrization);
-  report.stage_seconds = report.parametrization.stage_seconds;
-  report.defects_before_repair = static_cast<int>(report.parametrization.defect_vertices.size());
-  std::vector<Complex> crosses = field.crosses;
-  std::vector<int> focus = report.parametrization.defect_vertices;
-  int cancelled = 0, merged = 0;
-  auto add_stage = [&](const std::string& stage, double seconds) {
-    for(auto& st : report.stage_seconds)
-      if(st.first == stage) {
-        st.second += seconds;
-        return;
-      }
-    report.stage_seconds.emplace_back(stage, seconds);
-  };
-  for(int round = 0; round < options.repair_rounds && !focus.empty(); ++round) {
-    CGAL::Real_timer timer;
-    timer.start();
-    if(po.progress) po.progress("repairing the layout", double(round) / options.repair_rounds);
-    Singularity_simplification_options so;
-    so.edge_length = po.edge_length;
-    so.cancellation_distance = 0.; // only the pairs at the defects
-    so.split_high_indices = false;
-    so.vertex_symmetry = options.vertex_symmetry;
-    so.focus_vertices = focus;
-    so.focus_distance = options.repair_distance;
-    Singularity_simplification_report sr;
-    crosses = simplify_singularities(shape, crosses, so, sr);
-    add_stage("layout repair", timer.time());
-    ++report.repair_rounds;
-    if(sr.cancelled_pairs + sr.merged_singularities == 0) break;
-    cancelled += sr.cancelled_pairs;
-    merged += sr.merged_singularities;
-    std::vector<Complex> u(crosses.size());
-    for(std::size_t f = 0; f < u.size(); ++f) u[f] = power_vector(crosses[f]);
-    const std::vector<int> indices = singularity_indices(shape.mesh(), shape.transports(), u);
-    Parametrization_report pr;
-    Seamless_parametrization p = integer_grid_parametrization<EigenSolver>(shape, crosses, indices, po, pr);
-    for(const auto& st : pr.stage_seconds) add_stage("repair " + st.first, st.second);
-    focus = pr.defect_vertices;
-    if(pr.defect_vertices.size() < report.parametrization.defect_vertices.size()) {
-      report.parametrization = pr;
-      report.repair_cancelled_pairs = cancelled;
-      report.repair_merged_pairs = merged;
-      best = std::move(p);
-    }
-  }
-  return best;
-}
-
-} // namespace internal
 
 } // namespace Consistent_cross_fields
 } // namespace CGAL

@@ -91,6 +91,15 @@ struct Singularity_simplification_report
 
 namespace internal {
 
+/// the indices, in quarters, of the field of unit crosses `z` (one per face, in the face
+/// frames of `shape`)
+inline std::vector<int> indices_of_crosses(const Cross_field_shape& shape, const std::vector<Complex>& z)
+{
+  std::vector<Complex> u(z.size());
+  for(std::size_t f = 0; f < u.size(); ++f) u[f] = power_vector(z[f]);
+  return singularity_indices(shape.mesh(), shape.transports(), u);
+}
+
 /// The vertex graph of a triangle mesh: outgoing half-edges with their left face.
 class Vertex_graph
 {
@@ -610,9 +619,7 @@ inline std::vector<Complex> apply_index_moves(const Cross_field_shape& shape, co
     mark_faces_near(m, graph, seeds, radius, region);
     field.relax(marked_faces(region));
     z = field.crosses();
-    std::vector<Complex> u(nf);
-    for(int f = 0; f < nf; ++f) u[f] = power_vector(z[f]);
-    const std::vector<int> now = singularity_indices(m, shape.transports(), u);
+    const std::vector<int> now = indices_of_crosses(shape, z);
     seeds.clear();
     for(int v = 0; v < nv; ++v)
       if(now[v] != planned[v]) seeds.push_back(v);
@@ -765,9 +772,7 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
     ++report.rounds;
   }
   report.relaxed_faces = static_cast<int>(std::count(relaxed.begin(), relaxed.end(), char(1)));
-  std::vector<Complex> u(nf);
-  for(int f = 0; f < nf; ++f) u[f] = power_vector(z[f]);
-  const std::vector<int> final_indices = singularity_indices(m, shape.transports(), u);
+  const std::vector<int> final_indices = internal::indices_of_crosses(shape, z);
   report.singularities_after = static_cast<int>(nv - std::count(final_indices.begin(), final_indices.end(), 0));
   report.close_pairs_after =
       internal::count_close_opposite_pairs(m, graph, final_indices, options.cancellation_distance * h);
