@@ -39,12 +39,14 @@ def run(program, mesh, fraction, alpha_c, workdir):
         if os.path.exists(f):
             os.remove(f)
     h = fraction * bbox_diagonal(mesh)
-    cmd = [program, "--mesh", mesh, "--quads", quads, "--edge-length", "%.9g" % h, "--stats", stats, "--quiet"]
+    cmd = [program, "--mesh", mesh, "--quads", quads, "--edge-length", "%.9g" % h, "--stats", stats, "--quiet",
+           "--keep-invalid"]
     cmd += ["--symmetry", "auto"] if alpha_c > 0 else ["--alpha-c", "0"]
     t = time.time()
     p = subprocess.run(cmd, capture_output=True, text=True)
     seconds = time.time() - t
-    if p.returncode != 0 or not os.path.exists(stats):
+    # 3: the quad mesh is not valid (kept with --keep-invalid, its stats say why)
+    if p.returncode not in (0, 3) or not os.path.exists(stats):
         return {"error": (p.stderr.strip().splitlines() or ["exit %d" % p.returncode])[-1], "seconds": seconds}
     d = json.load(open(stats))
     d["seconds"] = seconds

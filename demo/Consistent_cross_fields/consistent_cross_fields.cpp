@@ -73,6 +73,9 @@ struct Cli_error : std::runtime_error
 [[noreturn]] void fail(const std::string& message) { throw Cli_error(message, 1); }
 [[noreturn]] void usage_error(const std::string& message) { throw Cli_error(message, 2); }
 
+/// the exit status of a run whose quad mesh is not valid (see --keep-invalid)
+constexpr int invalid_quads_status = 3;
+
 std::string quote(const std::string& s) { return "'" + s + "'"; }
 
 /// appends to `message` the parts of `more` ("; "-separated) that it does not have yet
@@ -160,6 +163,7 @@ struct Options
   double curvature_sizing = -1.; // -1: the default, 1 without consistency, 0 with a map
   double cancellation_distance = CCF::Design_options().cancellation_distance; // in edge lengths
   bool quiet = false;
+  bool keep_invalid = false;  // write a quad mesh that is not valid (exit status 3)
   bool unit_length = false;   // the nonlinear variant
   CCF::Unit_length_solver unit_length_solver = CCF::Design_options().unit_length_solver;
   int unit_length_iterations = CCF::Design_options().unit_length_iterations;
@@ -224,8 +228,8 @@ void print_help(std::ostream& out)
       << "  --quads OUT.obj     the quad mesh of the field (SPEC 5): a seamless integer-grid\n"
       << "                      parametrization and its integer iso-lines, as .obj or .off\n"
       << "                      (chosen by the extension). If it is not a valid all-quad mesh of\n"
-      << "                      the whole surface, the quads that could be built are written\n"
-      << "                      anyway, with a warning on stderr and \"valid\": false in the stats\n"
+      << "                      the whole surface (SPEC 6), the run fails: nothing is written\n"
+      << "                      and the exit status is 3, unless --keep-invalid is given\n"
       << "  --quads2 OUT.obj    the same for B\n"
       << "  --stats OUT.json    timings, energies, solver report and counts as JSON\n"
       << "\n"
@@ -250,8 +254,14 @@ void print_help(std::ostream& out)
       << "                      symmetric)\n"
       << "\n"
       << "Other:\n"
+      << "  --keep-invalid      if a quad mesh is not valid, write every output anyway (the\n"
+      << "                      quads that could be built, \"valid\": false in the stats) and\n"
+      << "                      still exit with status 3\n"
       << "  --quiet             no progress messages on stderr (warnings are still printed)\n"
-      << "  --help              this message\n";
+      << "  --help              this message\n"
+      << "\n"
+      << "Exit status: 0 success; 1 bad input or a failed stage; 2 bad usage; 3 a quad mesh\n"
+      << "that is not valid. Outputs are written only on success (or 3 with --keep-invalid).\n";
 }
 
 // the value of option `name`: a finite number at least 0, or a usage error that says what
@@ -282,7 +292,7 @@ Options parse_options(int argc, char** argv)
                                             "--edge-length", "--cancellation-distance", "--curvature-sizing",
                                             "--unit-length-solver",
                                             "--unit-length-iterations"};
-  const std::set<std::string> flags = {"--quiet", "--unit-length"};
+  const std::set<std::string> flags = {"--quiet", "--unit-length", "--keep-invalid"};
 
   Options o;
   std::set<std::string> seen;
@@ -303,6 +313,7 @@ Options parse_options(int argc, char** argv)
       if(has_inline_value) usage_error(name + " takes no value");
       if(!seen.insert(name).second) usage_error(name + " is given more than once");
       if(name == "--quiet") o.quiet = true;
+      else if(name == "--keep-invalid") o.keep_invalid = true;
       else o.unit_length = true;
       continue;
     }
@@ -401,6 +412,8 @@ Options parse_options(int argc, char** argv)
     usage_error("--edge-length is the edge length of the quad meshes: give --quads (or --quads2) too");
   if(seen.count("--curvature-sizing") && o.quads.empty() && o.quads2.empty())
     usage_error("--curvature-sizing sizes the quads of the quad meshes: give --quads (or --quads2) too");
+  if(o.keep_invalid && o.quads.empty() && o.quads2.empty())
+    usage_error("--keep-invalid keeps quad meshes that are not valid: give --quads (or --quads2) too");
   const bool no_consistency = o.alpha_c_given && o.alpha_c == 0.;
   if(o.mesh2.empty()) {
     for(const auto& [opt, v] : {std::make_pair("--map12", o.map12), std::make_pair("--map21", o.map21),
@@ -1285,11 +1298,16 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
                                                                               "mesh?)")
                                                                  : "; " + q.message);
     if(!q.valid) {
+      // never a broken mesh presented as a result: nothing is written unless asked for
+      if(!o.keep_invalid)
+        throw Cli_error("the quad mesh of " + what + " is not valid: " + q.message +
+                            "; nothing was written (--keep-invalid writes it anyway)",
+                        invalid_quads_status);
       const std::size_t n = q.mesh.number_of_faces();
       const std::string written = n == 0 ? std::string("writing an empty quad mesh")
                                          : "writing the " + std::to_string(n) + " quads that could be built";
-      std::fprintf(stderr, "%s: warning: the quad mesh of %s is not valid: %s; %s\n", program, what.c_str(),
-                   q.message.c_str(), written.c_str());
+      std::fprintf(stderr, "%s: warning: the quad mesh of %s is not valid: %s; %s (--keep-invalid)\n", program,
+                   what.c_str(), q.message.c_str(), written.c_str());
     }
   }
 
@@ -1512,6 +1530,9 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
                    std::size_t(quads[1].mesh.number_of_faces()), std::size_t(quads[1].mesh.number_of_vertices()),
                    quads[1].valid ? "" : " (not valid, see the warning)");
   }
+  // kept with --keep-invalid, but still not a success
+  for(int k = 0; k < 2; ++k)
+    if(want_quads[k] && !quads[k].valid) return invalid_quads_status;
   return 0;
 }
 

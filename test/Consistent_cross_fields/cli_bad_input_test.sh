@@ -191,6 +191,7 @@ run_bad() {
   "$EXE" "$@" --field "$OUT/pre.field" --singularities "$OUT/new.sing" --stats "$OUT/new.json" \
     > "$W/stdout" 2> "$W/stderr"
   local status=$?
+  BAD_STATUS=$status
   local problems=()
   [ $status -ne 0 ] || problems+=("exit status is 0")
   grep -q '^consistent_cross_fields: error: ' "$W/stderr" ||
@@ -480,6 +481,27 @@ if python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert "quads" n
 else
   fail "good run: --quads2 only: no quad stats for mesh 1" "$(cat "$OUT/q.json" 2>&1)"
 fi
+
+# a quad mesh that is not valid (here empty: quads larger than the mesh) is not a result:
+# exit status 3 and nothing written, or everything written with --keep-invalid, still 3
+run_bad "quad mesh not valid (edge length larger than the mesh)" "ico2.off|not valid|no quad|--keep-invalid" \
+  --mesh "$ICO" --symmetry x --quads "$OUT/pre_quads.obj" --edge-length 100
+if [ "$BAD_STATUS" -eq 3 ]; then pass "quad mesh not valid: exit status 3"
+else fail "quad mesh not valid: exit status 3" "exit status $BAD_STATUS"; fi
+reset_outputs
+"$EXE" --mesh "$ICO" --symmetry x --quads "$OUT/pre_quads.obj" --edge-length 100 --keep-invalid \
+  --stats "$OUT/q.json" --quiet > "$W/stdout" 2> "$W/stderr"
+status=$?
+if [ $status -eq 3 ] && ! cmp -s "$OUT/pre_quads.obj" "$W/pre_quads.obj.reference" &&
+  grep -qF "warning: the quad mesh of mesh 1" "$W/stderr" &&
+  python3 -c 'import json,sys; q=json.load(open(sys.argv[1]))["quads"]; assert q["valid"] is False and q["quads"] == 0' \
+    "$OUT/q.json" 2> /dev/null; then
+  pass "--keep-invalid: every output written, valid false, exit status 3"
+else
+  fail "--keep-invalid: every output written, valid false, exit status 3" "exit status $status" \
+    "stderr: $(cat "$W/stderr")" "stats: $(cat "$OUT/q.json" 2>&1)"
+fi
+run_bad "--keep-invalid without --quads" "--keep-invalid|--quads" --mesh "$ICO" --symmetry x --keep-invalid
 
 if "$EXE" --help > "$W/help" 2>&1 && grep -qF -- "--alpha-c" "$W/help" && grep -qF -- "--edge-length" "$W/help"; then
   pass "--help"
