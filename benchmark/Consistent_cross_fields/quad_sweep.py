@@ -5,7 +5,8 @@ Prints one Markdown table row per run (validity, irregular vertices, folds, hole
 Jacobian, singularities before and after the design's simplification, times).
 
     python3 benchmark/Consistent_cross_fields/quad_sweep.py build/consistent_cross_fields \\
-        /usr/share/doc/libcgal-dev/data.tar.gz [--meshes cow camel ...] [--fractions 0.01 0.02 0.04]
+        /usr/share/doc/libcgal-dev/data.tar.gz [--meshes cow camel ...] [--fractions 0.01 0.02 0.04] \\
+        [--program-args "--curvature-sizing 0.5"]
 
 Not a test: it takes minutes. The meshes are unpacked from libcgal-demo's data to a
 temporary directory."""
@@ -32,7 +33,7 @@ def bbox_diagonal(path):
     return sum((h - l) ** 2 for l, h in zip(lo, hi)) ** 0.5
 
 
-def run(program, mesh, fraction, alpha_c, workdir):
+def run(program, mesh, fraction, alpha_c, workdir, extra=()):
     stats = os.path.join(workdir, "run.json")
     quads = os.path.join(workdir, "run_quads.off")
     for f in (stats, quads):
@@ -42,6 +43,7 @@ def run(program, mesh, fraction, alpha_c, workdir):
     cmd = [program, "--mesh", mesh, "--quads", quads, "--edge-length", "%.9g" % h, "--stats", stats, "--quiet",
            "--keep-invalid"]
     cmd += ["--symmetry", "auto"] if alpha_c > 0 else ["--alpha-c", "0"]
+    cmd += list(extra)
     t = time.time()
     p = subprocess.run(cmd, capture_output=True, text=True)
     seconds = time.time() - t
@@ -79,6 +81,7 @@ def main():
     ap.add_argument("--meshes", nargs="*", default=DEFAULT_MESHES)
     ap.add_argument("--fractions", nargs="*", type=float, default=[0.01, 0.02, 0.04])
     ap.add_argument("--alpha-c", nargs="*", type=float, default=[0.9, 0.0])
+    ap.add_argument("--program-args", default="", help="more options for every run, e.g. '--curvature-sizing 0.5'")
     a = ap.parse_args()
     work = tempfile.mkdtemp(prefix="quad_sweep_")
     with tarfile.open(a.data) as t:
@@ -101,7 +104,7 @@ def main():
             continue
         for ac in a.alpha_c:
             for fr in a.fractions:
-                d = run(a.program, path, fr, ac, work)
+                d = run(a.program, path, fr, ac, work, a.program_args.split())
                 total += 1
                 valid += "error" not in d and d["quads"]["valid"]
                 print(row(m, fr, ac, d), flush=True)

@@ -73,6 +73,11 @@ struct Cli_error : std::runtime_error
 [[noreturn]] void fail(const std::string& message) { throw Cli_error(message, 1); }
 [[noreturn]] void usage_error(const std::string& message) { throw Cli_error(message, 2); }
 
+/// the program's --curvature-sizing (the library's default is no sizing): at 2% of the
+/// diagonal, 0.5 leaves a fifth of the folds and a third of the winding defects of no sizing
+/// on the sweep of libcgal-demo's meshes (benchmark/Consistent_cross_fields/README.md)
+constexpr double default_curvature_sizing = 0.5;
+
 /// the exit status of a run whose quad mesh is not valid (see --keep-invalid)
 constexpr int invalid_quads_status = 3;
 
@@ -160,7 +165,7 @@ struct Options
   std::string field, singularities, stats, field2, singularities2;
   std::string quads, quads2;  // quad meshes, .obj or .off
   double edge_length = 0.;    // target edge length of the quads in mesh units; 0: the default
-  double curvature_sizing = -1.; // -1: the default, 1 without consistency, 0 with a map
+  double curvature_sizing = -1.; // -1: default_curvature_sizing
   double cancellation_distance = CCF::Design_options().cancellation_distance; // in edge lengths
   bool quiet = false;
   bool keep_invalid = false;  // write a quad mesh that is not valid (exit status 3)
@@ -249,9 +254,7 @@ void print_help(std::ostream& out)
       << "                      edge at most F times the radius of curvature, down to "
       << CCF::Quad_mesh_options().min_size_ratio << " times\n"
       << "                      the edge length, F >= 0; 0: one edge length everywhere (default\n"
-      << "                      1 with --alpha-c 0, 0 otherwise: the sizes are not carried by\n"
-      << "                      the map, and would make the quads of a symmetric design less\n"
-      << "                      symmetric)\n"
+      << "                      " << default_curvature_sizing << "; on a symmetric design the sizes are made symmetric)\n"
       << "\n"
       << "Other:\n"
       << "  --keep-invalid      if a quad mesh is not valid, write every output anyway (the\n"
@@ -1264,8 +1267,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     progress.say("quadrangulating " + what + " (target edge length " + format_double(edge_length[k], "%.6g") + ")");
     CCF::Quad_mesh_options qo;
     qo.edge_length = o.edge_length; // 0: the library's default, the one computed above
-    qo.curvature_sizing = o.curvature_sizing >= 0. ? o.curvature_sizing : (o.alpha_c == 0. ? 1. : 0.);
-    // a symmetric design is repaired in mirror couples
+    qo.curvature_sizing = o.curvature_sizing >= 0. ? o.curvature_sizing : default_curvature_sizing;
+    // a symmetric design is repaired in mirror couples and sized symmetrically
     if(k == 0 && !pair && o.alpha_c > 0. && !self_map.images.empty())
       qo.vertex_symmetry = CCF::symmetry_vertex_map(self_map);
     std::string last;

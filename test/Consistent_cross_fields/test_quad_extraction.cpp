@@ -2173,7 +2173,8 @@ static int case_igp_exact()
 // curvature sizing (internal/Grid_sizing.h) and the winding of one-rings
 // (winding_defects()): a flat square keeps the edge length everywhere; on a tube of radius
 // r the quads ask for beta r (clamped to [min_ratio h, h]) away from its ends; the energy
-// with sizes s asks for gradients 1/(s h); and a vertex moved out of its ring winds wrongly
+// with sizes s asks for gradients 1/(s h); sizes made symmetric through a mirror map of the
+// vertices are equal on mirror faces; and a vertex moved out of its ring winds wrongly
 static int case_igp_sizing()
 {
   {
@@ -2242,6 +2243,68 @@ static int case_igp_sizing()
       VERIFY(lo >= 0.25 && hi <= 1.);
       VERIFY(std::abs(lo - expected) < 0.06 * expected && std::abs(hi - expected) < 0.06 * expected);
     }
+  }
+  {
+    // symmetric sizes: a tube whose triangulation is mirror symmetric across x = 0 (the
+    // diagonals of the two halves lean opposite ways), random sizes per face. The mirror map
+    // of the vertices makes the sizes of every face and of its mirror face equal, and keeps
+    // them within the range of the input
+    const int n = 16, k = 8;
+    CI::Triangle_mesh_arrays m;
+    for(int j = 0; j <= k; ++j)
+      for(int i = 0; i < n; ++i) {
+        const double a = 2. * M_PI * i / n;
+        m.points.emplace_back(std::cos(a), std::sin(a), 0.5 * j);
+      }
+    auto vertex = [&](int i, int j) { return j * n + ((i % n) + n) % n; };
+    for(int j = 0; j < k; ++j)
+      for(int i = 0; i < n; ++i) {
+        const int a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i, j + 1), d = vertex(i + 1, j + 1);
+        if(std::cos(2. * M_PI * (i + 0.5) / n) > 0.) {
+          m.faces.push_back({a, b, d});
+          m.faces.push_back({a, d, c});
+        } else {
+          m.faces.push_back({a, b, c});
+          m.faces.push_back({b, d, c});
+        }
+      }
+    CI::finish_triangle_mesh_arrays(m);
+    const CCF::Face_frames frames(m);
+    std::vector<int> mirror(m.number_of_vertices());
+    for(int j = 0; j <= k; ++j)
+      for(int i = 0; i < n; ++i) mirror[vertex(i, j)] = vertex(n / 2 - i, j);
+    std::map<std::array<int, 3>, int> face_of;
+    for(int f = 0; f < m.number_of_faces(); ++f) {
+      std::array<int, 3> t = m.faces[f];
+      std::sort(t.begin(), t.end());
+      face_of[t] = f;
+    }
+    std::vector<int> mirror_face(m.number_of_faces(), -1);
+    for(int f = 0; f < m.number_of_faces(); ++f) {
+      std::array<int, 3> t = {mirror[m.faces[f][0]], mirror[m.faces[f][1]], mirror[m.faces[f][2]]};
+      std::sort(t.begin(), t.end());
+      const auto it = face_of.find(t);
+      VERIFY(it != face_of.end()); // the triangulation is symmetric
+      mirror_face[f] = it == face_of.end() ? f : it->second;
+    }
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> uniform(0.25, 1.);
+    std::vector<double> size(m.number_of_faces());
+    for(double& x : size) x = uniform(rng);
+    double before = 0., after = 0.;
+    for(int f = 0; f < m.number_of_faces(); ++f) before = std::max(before, std::abs(size[f] - size[mirror_face[f]]));
+    const double lo = *std::min_element(size.begin(), size.end()), hi = *std::max_element(size.begin(), size.end());
+    CI::symmetrize_face_sizes(m, frames, mirror, size);
+    for(int f = 0; f < m.number_of_faces(); ++f) {
+      after = std::max(after, std::abs(size[f] - size[mirror_face[f]]));
+      VERIFY(size[f] >= lo - 1e-12 && size[f] <= hi + 1e-12);
+    }
+    std::cout << "symmetric sizes: largest difference to the mirror face " << before << " -> " << after << std::endl;
+    VERIFY(before > 0.1 && after < 1e-12);
+    // a map of the wrong length changes nothing
+    const std::vector<double> kept = size;
+    CI::symmetrize_face_sizes(m, frames, std::vector<int>(3, 0), size);
+    VERIFY(size == kept);
   }
   {
     // windings: the identity map of the square winds right everywhere; moving an interior

@@ -50,12 +50,14 @@ struct Parametrization_options
   /// where the surface bends fast, the quads get the edge length at most
   /// `curvature_sizing` times the radius of curvature, down to `min_size_ratio` times the
   /// edge length (0: the same edge length everywhere). 1 (about six quads around a tube)
-  /// removes most folds on thin features; it is not the default because the sizes are not
-  /// transported by a map yet, and on a symmetric design they make the quads less
-  /// symmetric (see the manual, Curvature sizing)
+  /// removes most folds on thin features (see the manual, Curvature sizing)
   double curvature_sizing = 0.;
   /// the smallest edge length the curvature sizing asks for, as a fraction of `edge_length`
   double min_size_ratio = 0.25;
+  /// empty, or a map of the vertices onto themselves (a mirror symmetry,
+  /// `symmetry_vertex_map()`): the sizes of the curvature sizing are then made symmetric
+  /// under it, so that a symmetric design is sized the same on both sides
+  std::vector<int> vertex_symmetry;
   /// remove the fold-overs that the stiffening leaves with a barrier energy (the integers and
   /// the seams held exactly)
   bool untangle = true;
@@ -194,8 +196,13 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   internal::Grid_energy energy(m, frames, cm, unknowns.number_of_variables, h);
   report.curvature_sizing = std::max(0., options.curvature_sizing);
   if(options.curvature_sizing > 0.) {
-    const std::vector<double> size =
+    std::vector<double> size =
         internal::curvature_sizing(m, frames, h, options.curvature_sizing, options.min_size_ratio);
+    if(!options.vertex_symmetry.empty()) {
+      if(int(options.vertex_symmetry.size()) != nv)
+        throw std::invalid_argument("the vertex symmetry must have one entry per vertex");
+      internal::symmetrize_face_sizes(m, frames, options.vertex_symmetry, size);
+    }
     double area = 0., resized = 0.;
     for(int f = 0; f < nf; ++f) {
       report.smallest_size = std::min(report.smallest_size, size[f]);

@@ -56,7 +56,8 @@ struct Quad_mesh_options
   /// see `repair_rounds`
   double repair_distance = 6.;
   /// empty, or the map of the vertices onto themselves that the field respects (a mirror
-  /// symmetry, `symmetry_vertex_map()`): the repairs are then made in mirror couples
+  /// symmetry, `symmetry_vertex_map()`): the repairs are then made in mirror couples, and
+  /// the sizes of the curvature sizing are made symmetric
   std::vector<int> vertex_symmetry;
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
@@ -247,6 +248,7 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
   po.stiffening_iterations = options.stiffening_iterations;
   po.curvature_sizing = options.curvature_sizing;
   po.min_size_ratio = options.min_size_ratio;
+  po.vertex_symmetry = options.vertex_symmetry;
   po.progress = options.progress;
   const Seamless_parametrization p = internal::repaired_parametrization<EigenSolver>(shape, field, po, options, report);
   timer.reset();

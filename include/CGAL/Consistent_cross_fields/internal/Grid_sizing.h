@@ -17,6 +17,7 @@
 #include <CGAL/Consistent_cross_fields/principal_curvature_directions.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -71,6 +72,35 @@ inline std::vector<double> curvature_sizing(const Triangle_mesh_arrays& m, const
   smooth_face_field(m, frames, rounds, s);
   for(double& x : s) x = std::max(min_ratio, std::min(1., std::exp(x)));
   return s;
+}
+
+/// Makes per-face sizes symmetric under a map of the vertices onto themselves (a mirror
+/// symmetry, which need not map faces onto faces): the logarithm of the sizes is carried to
+/// the vertices (area-weighted), averaged between every vertex and its image, and a face gets
+/// the exponential of the mean of its three vertices. Entries of `symmetry` out of range
+/// leave their vertex alone. Sizes stay within [min, max] of the input.
+inline void symmetrize_face_sizes(const Triangle_mesh_arrays& m, const Face_frames& frames,
+                                  const std::vector<int>& symmetry, std::vector<double>& size)
+{
+  const int nf = m.number_of_faces(), nv = m.number_of_vertices();
+  if(int(symmetry.size()) != nv || int(size.size()) != nf) return;
+  std::vector<double> sum(nv, 0.), weight(nv, 0.);
+  for(int f = 0; f < nf; ++f)
+    for(int v : m.faces[f]) {
+      sum[v] += frames.area(f) * std::log(size[f]);
+      weight[v] += frames.area(f);
+    }
+  std::vector<double> at(nv, 0.);
+  for(int v = 0; v < nv; ++v) at[v] = weight[v] > 0. ? sum[v] / weight[v] : 0.;
+  std::vector<double> mirrored(at);
+  for(int v = 0; v < nv; ++v) {
+    const int w = symmetry[v];
+    if(w >= 0 && w < nv && weight[w] > 0.) mirrored[v] = 0.5 * (at[v] + at[w]);
+  }
+  for(int f = 0; f < nf; ++f) {
+    const std::array<int, 3>& t = m.faces[f];
+    size[f] = std::exp((mirrored[t[0]] + mirrored[t[1]] + mirrored[t[2]]) / 3.);
+  }
 }
 
 } // namespace internal
