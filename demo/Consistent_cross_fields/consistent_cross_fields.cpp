@@ -917,6 +917,14 @@ CCF::Pointwise_map read_map(const std::string& path, const std::string& mesh_pat
 // ---------------------------------------------------------------------------------------
 // JSON
 
+/// a JSON array of integers
+std::string json_int_list(const std::vector<int>& v)
+{
+  std::string s = "[";
+  for(std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  return s + "]";
+}
+
 std::string json_string(const std::string& s)
 {
   std::string out = "\"";
@@ -1397,6 +1405,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"defect_vertices_after\": " << r.parametrization.defect_vertices.size()
         << ", \"cancelled_pairs\": " << r.repair_cancelled_pairs
         << ", \"merged_pairs\": " << r.repair_merged_pairs << "}"
+        << ", \"defect_vertices\": " << json_int_list(r.parametrization.defect_vertices)
         << ", \"curvature_sizing\": {\"factor\": " << json_number(r.parametrization.curvature_sizing)
         << ", \"smallest_size\": " << json_number(r.parametrization.smallest_size)
         << ", \"resized_area\": " << json_number(r.parametrization.resized_area) << "}"

@@ -225,6 +225,15 @@ private:
     return e;
   }
 
+  /// The minimization for one \f$ \varepsilon \f$ ends when a step lowers the energy by less
+  /// than this fraction of it: it need not converge, since the next \f$ \varepsilon \f$ goes on
+  /// from where it stops. On the camel at 100k faces, 1e-6 instead of 1e-12 takes the
+  /// untangling from 15.2 s to 1.9 s (and that of the repair from 1.9 s to 0.25 s) with the
+  /// same quad mesh; on the sweep at 2% the organic meshes keep their folds (15 against 16)
+  /// and the quad stage takes 88 s instead of 150 s (1e-5 leaves more folds on the camel at
+  /// 100k: 9 against 1).
+  static constexpr double inner_tolerance = 1e-6;
+
   // L-BFGS with a backtracking (Armijo) line search
   void minimize(Eigen::VectorXd& delta, double eps, int iterations) const
   {
@@ -281,7 +290,7 @@ private:
           rho.pop_front();
         }
       }
-      if(decrease < 1e-12 * (1. + std::abs(e))) break;
+      if(decrease < inner_tolerance * (1. + std::abs(e))) break;
     }
   }
 
