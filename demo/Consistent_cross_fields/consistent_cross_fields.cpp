@@ -1404,7 +1404,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"defect_vertices_before\": " << r.defects_before_repair
         << ", \"defect_vertices_after\": " << r.parametrization.defect_vertices.size()
         << ", \"cancelled_pairs\": " << r.repair_cancelled_pairs
-        << ", \"merged_pairs\": " << r.repair_merged_pairs << "}"
+        << ", \"merged_pairs\": " << r.repair_merged_pairs
+        << ", \"spread_singularities\": " << r.repair_spread_singularities << "}"
         << ", \"defect_vertices\": " << json_int_list(r.parametrization.defect_vertices)
         << ", \"curvature_sizing\": {\"factor\": " << json_number(r.parametrization.curvature_sizing)
         << ", \"smallest_size\": " << json_number(r.parametrization.smallest_size)

@@ -539,6 +539,60 @@ static void test_simplification_merge()
   VERIFY(plan(corner, next, 1, 1.5 * d, false, r).empty(), "no merge without a focus");
 }
 
+// The spread of a repair: two +1/4 one edge apart in the middle of a flat face of the cube,
+// where no vertex admits +1/2 (a flat vertex of fewer than 8 triangles), do not merge: the
+// one near the focus vertex moves to a regular vertex within the merge distance that is
+// farther from the other, by at least a quarter of that distance; nothing moves without
+// a focus or beyond the merge distance.
+static void test_simplification_spread()
+{
+  const Mesh m = load("cube-meshed.off");
+  const CCF::Cross_field_shape s(m);
+  const CCF::internal::Triangle_mesh_arrays& tm = s.mesh();
+  const int nv = s.number_of_vertices();
+  const CCF::internal::Vertex_graph graph(tm);
+  const CCF::internal::Admissible_indices admissible(tm);
+  // a flat vertex whose neighbours are flat too, and one of them, neither admitting +1/2
+  int a = -1, b = -1;
+  for(int v = 0; v < nv && a < 0; ++v) {
+    if(admissible(v, 2) || !admissible(v, 0) || !admissible(v, 1)) continue;
+    bool flat = true;
+    for(const auto& e : graph.out(v)) flat = flat && !admissible(e.target, 2) && admissible(e.target, 1);
+    if(!flat) continue;
+    a = v;
+    b = graph.out(v).front().target;
+  }
+  VERIFY(a >= 0, "a flat vertex that does not admit +1/2, with flat neighbours");
+  if(a < 0) return;
+  CCF::internal::Bounded_dijkstra search(graph);
+  search.run(a, 1., [](int) { return true; });
+  const double d = search.distance(b);
+  auto plan = [&](double radius, bool focused, CCF::Singularity_simplification_report& r) {
+    std::vector<int> q(nv, 0);
+    q[a] = q[b] = 1;
+    std::vector<char> focus(nv, 0);
+    if(focused) focus[a] = 1;
+    return CCF::internal::plan_index_moves(tm, graph, q, 0., 0., std::vector<int>(), 0., std::vector<char>(nv, 0),
+                                           focus, 0., radius, r);
+  };
+  CCF::Singularity_simplification_report r;
+  const std::vector<CCF::internal::Index_move> moves = plan(1.5 * d, true, r);
+  VERIFY(r.merged_singularities == 0 && r.spread_singularities == 1 && moves.size() == 1,
+         "no merge, one spread (" + std::to_string(r.merged_singularities) + " merged, " +
+             std::to_string(r.spread_singularities) + " spread)");
+  if(moves.size() == 1) {
+    const int to = moves[0].path.front();
+    const double before = (tm.points[a] - tm.points[b]).norm(), after = (tm.points[to] - tm.points[b]).norm();
+    std::cout << "spread: +1/4 moved from " << a << " to " << to << ", " << before / d << " -> " << after / d
+              << " edges from the other" << std::endl;
+    VERIFY(moves[0].path.back() == a && moves[0].delta == 1 && to != b && admissible(to, 1),
+           "the focused +1/4 moves, whole, to a vertex that admits it");
+    VERIFY(after >= before + 0.25 * 1.5 * d - 1e-12, "farther from the other by a quarter of the merge distance");
+  }
+  VERIFY(plan(1.5 * d, false, r).empty(), "no spread without a focus");
+  VERIFY(plan(0.5 * d, true, r).empty(), "no spread beyond the merge distance");
+}
+
 // A field without close pairs is left as it is.
 static void test_simplification_no_op()
 {
@@ -623,6 +677,7 @@ int main(int argc, char** argv)
       {"polyhedron_model", test_polyhedron_model}, {"symmetric_gain", test_symmetric_gain},
       {"simplification_dipole", test_simplification_dipole}, {"simplification_focus", test_simplification_focus},
       {"simplification_merge", test_simplification_merge},
+      {"simplification_spread", test_simplification_spread},
       {"simplification_no_op", test_simplification_no_op},
       {"simplification_symmetric_cow", test_simplification_symmetric_cow},
       {"simplification_frame_invariance", test_simplification_frame_invariance}};

@@ -48,7 +48,8 @@ struct Quad_mesh_options
   /// rounds of repair of the layout: where the integer-grid map still folds or winds wrongly
   /// (`Parametrization_report::defect_vertices`), the singularities within an edge length of
   /// the failures are cancelled with opposite singularities up to `repair_distance` edge
-  /// lengths away, or merged with one of the same sign closer than 1.5 edge lengths
+  /// lengths away, or merged with one of the same sign closer than 1.5 edge lengths, or
+  /// where the mesh cannot carry the sum moved away from it
   /// (`simplify_singularities()` with `focus_vertices`: cones the grid cannot place apart at
   /// this scale), and the parametrization is computed again.
   /// The round with the fewest defect vertices is kept; 0: no repair
@@ -89,6 +90,7 @@ struct Quad_mesh_report
   int repair_rounds = 0;           ///< rounds of repair that ran (see `Quad_mesh_options::repair_rounds`)
   int repair_cancelled_pairs = 0;  ///< opposite singularities the kept round of repair cancelled
   int repair_merged_pairs = 0;     ///< singularities of the same sign it merged into one
+  int repair_spread_singularities = 0; ///< singularities it moved away from one of the same sign
   int defects_before_repair = 0;   ///< defect vertices of the first parametrization
   /// per input vertex: singular in the final layout (after the merges), where the quad mesh
   /// must have its irregular vertices
@@ -152,7 +154,7 @@ Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape
   report.defects_before_repair = static_cast<int>(report.parametrization.defect_vertices.size());
   std::vector<Complex> crosses = field.crosses;
   std::vector<int> focus = report.parametrization.defect_vertices;
-  int cancelled = 0, merged = 0;
+  int cancelled = 0, merged = 0, spread = 0;
   auto add_stage = [&](const std::string& stage, double seconds) {
     for(auto& st : report.stage_seconds)
       if(st.first == stage) {
@@ -176,9 +178,10 @@ Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape
     crosses = simplify_singularities(shape, crosses, so, sr);
     add_stage("layout repair", timer.time());
     ++report.repair_rounds;
-    if(sr.cancelled_pairs + sr.merged_singularities == 0) break;
+    if(sr.cancelled_pairs + sr.merged_singularities + sr.spread_singularities == 0) break;
     cancelled += sr.cancelled_pairs;
     merged += sr.merged_singularities;
+    spread += sr.spread_singularities;
     const std::vector<int> indices = indices_of_crosses(shape, crosses);
     Parametrization_report pr;
     Seamless_parametrization p = integer_grid_parametrization<EigenSolver>(shape, crosses, indices, po, pr);
@@ -188,6 +191,7 @@ Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape
       report.parametrization = pr;
       report.repair_cancelled_pairs = cancelled;
       report.repair_merged_pairs = merged;
+      report.repair_spread_singularities = spread;
       best = std::move(p);
     }
   }

@@ -54,7 +54,10 @@ struct Singularity_simplification_options
   double focus_distance = 6.;
   /// a singularity near a focus vertex and one of the same sign closer than this many edge
   /// lengths merge into one singularity (two quarter cones on one grid point: a vertex of
-  /// valence 6, or 2 for positive ones, which `quad_mesh()` turns into two of valence 3)
+  /// valence 6, or 2 for positive ones, which `quad_mesh()` turns into two of valence 3);
+  /// where neither vertex can carry the sum, the one near the focus moves instead to the
+  /// regular vertex within that distance farthest from the singularities of its sign
+  /// (`Singularity_simplification_report::spread_singularities`)
   double merge_distance = 1.5;
 };
 
@@ -73,6 +76,9 @@ struct Singularity_simplification_report
   int singularities_without_mirror_after = 0;
   int split_singularities = 0;       ///< quarter singularities split off an index beyond 1/4
   int merged_singularities = 0;      ///< pairs of the same sign merged near the focus vertices (`merge_distance`)
+  /// singularities near the focus vertices moved away from one of the same sign closer than
+  /// `merge_distance` where the two could not merge
+  int spread_singularities = 0;
   /// quarter singularities split off an index of +3/4 or more without their mirror image,
   /// where the split that keeps the symmetry was not possible (on a feature thinner than
   /// the quads, across the plane): a quad vertex of valence 1 or 0 is never made
@@ -487,6 +493,55 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
       if(ma == b || (ma == a && mb == b)) continue; // the pair is its own image
       if(ma >= 0 && mb >= 0 && ma != mb) merge(ma, mb);
     }
+
+    // spreads: where the mesh cannot carry the sum, the focused singularity moves to the
+    // regular vertex within `merge_radius` that is farthest from the other singularities of
+    // its sign, if that is at least a quarter of `merge_radius` farther than where it is
+    // (`quad_mesh()` keeps the parametrization only if it has fewer defects); with a
+    // symmetry, its mirror image moves to the mirror vertex; one on the plane stays
+    auto clearance = [&](int v, int sign, int except) {
+      double c = std::numeric_limits<double>::infinity();
+      for(int t : singular)
+        if(t != except && t != v && quarters[t] * sign > 0) c = (std::min)(c, (m.points[t] - m.points[v]).norm());
+      return c;
+    };
+    auto spread_target = [&](int s) {
+      const double now = clearance(s, quarters[s], s);
+      int best = -1;
+      double best_clearance = now + 0.25 * merge_radius;
+      for(int v : search.run(s, merge_radius, interior)) {
+        if(v == s || used[v] || quarters[v] != 0 || !interior(v) || !admissible(v, quarters[s])) continue;
+        const double c = clearance(v, quarters[s], s);
+        if(c > best_clearance) {
+          best_clearance = c;
+          best = v;
+        }
+      }
+      return best;
+    };
+    auto spread = [&](int s, int v) {
+      if(v < 0 || used[s] || used[v] || !admissible(s, 0) || !move(v, s, quarters[s], 2. * merge_radius)) return false;
+      used[s] = used[v] = 1;
+      ++report.spread_singularities;
+      return true;
+    };
+    for(const auto& [d, a, b] : close)
+      for(int s : {a, b}) {
+        if(used[s] || !focused(s)) continue;
+        const int ms = symmetry.empty() ? -1 : mirror[s];
+        if(ms == s) continue;
+        const int v = spread_target(s);
+        if(v < 0) continue;
+        if(ms >= 0) {
+          const int mv = symmetry[v];
+          if(used[ms] || mv < 0 || mv == v || used[mv] || quarters[mv] != 0 || !interior(mv) ||
+             !admissible(mv, quarters[ms]) || !admissible(ms, 0))
+            continue;
+          if(spread(s, v)) spread(ms, mv);
+        } else {
+          spread(s, v);
+        }
+      }
   }
 
   // splits: a quarter at a time moves to the interior regular vertex nearest to
