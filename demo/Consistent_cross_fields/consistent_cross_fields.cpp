@@ -166,6 +166,7 @@ struct Options
   std::string quads, quads2;  // quad meshes, .obj or .off
   double edge_length = 0.;    // target edge length of the quads in mesh units; 0: the default
   double curvature_sizing = -1.; // -1: default_curvature_sizing
+  int repair_rounds = CCF::Quad_mesh_options().repair_rounds;
   double cancellation_distance = CCF::Design_options().cancellation_distance; // in edge lengths
   bool quiet = false;
   bool keep_invalid = false;  // write a quad mesh that is not valid (exit status 3)
@@ -255,6 +256,11 @@ void print_help(std::ostream& out)
       << CCF::Quad_mesh_options().min_size_ratio << " times\n"
       << "                      the edge length, F >= 0; 0: one edge length everywhere (default\n"
       << "                      " << default_curvature_sizing << "; on a symmetric design the sizes are made symmetric)\n"
+      << "  --repair-rounds N   where the integer-grid map still folds, change the singularities\n"
+      << "                      near the folds and compute it again, at most N times (default "
+      << CCF::Quad_mesh_options().repair_rounds << ";\n"
+      << "                      0: no repair; 3 leaves a third fewer folds for about 1.4 times the\n"
+      << "                      time of the quad stage)\n"
       << "\n"
       << "Other:\n"
       << "  --keep-invalid      if a quad mesh is not valid, write every output anyway (the\n"
@@ -293,6 +299,7 @@ Options parse_options(int argc, char** argv)
                                             "--mesh2", "--map12", "--map21", "--field2",
                                             "--singularities2", "--quads", "--quads2",
                                             "--edge-length", "--cancellation-distance", "--curvature-sizing",
+                                            "--repair-rounds",
                                             "--unit-length-solver",
                                             "--unit-length-iterations"};
   const std::set<std::string> flags = {"--quiet", "--unit-length", "--keep-invalid"};
@@ -359,6 +366,11 @@ Options parse_options(int argc, char** argv)
       o.cancellation_distance = non_negative(name, value, "a distance in edge lengths", "in edge lengths");
     } else if(name == "--curvature-sizing") {
       o.curvature_sizing = non_negative(name, value, "a factor of the radius of curvature", "0: no sizing");
+    } else if(name == "--repair-rounds") {
+      long long n = 0;
+      if(!parse_integer(value, n) || n < 0 || n > 100)
+        usage_error("--repair-rounds: " + quote(value) + " must be an integer from 0 to 100");
+      o.repair_rounds = static_cast<int>(n);
     }
     else if(name == "--unit-length-solver") {
       if(value == "lbfgs") o.unit_length_solver = CCF::Unit_length_solver::lbfgs;
@@ -415,6 +427,8 @@ Options parse_options(int argc, char** argv)
     usage_error("--edge-length is the edge length of the quad meshes: give --quads (or --quads2) too");
   if(seen.count("--curvature-sizing") && o.quads.empty() && o.quads2.empty())
     usage_error("--curvature-sizing sizes the quads of the quad meshes: give --quads (or --quads2) too");
+  if(seen.count("--repair-rounds") && o.quads.empty() && o.quads2.empty())
+    usage_error("--repair-rounds repairs the quad meshes: give --quads (or --quads2) too");
   if(o.keep_invalid && o.quads.empty() && o.quads2.empty())
     usage_error("--keep-invalid keeps quad meshes that are not valid: give --quads (or --quads2) too");
   const bool no_consistency = o.alpha_c_given && o.alpha_c == 0.;
@@ -1276,6 +1290,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     CCF::Quad_mesh_options qo;
     qo.edge_length = o.edge_length; // 0: the library's default, the one computed above
     qo.curvature_sizing = o.curvature_sizing >= 0. ? o.curvature_sizing : default_curvature_sizing;
+    qo.repair_rounds = o.repair_rounds;
     // a symmetric design is repaired in mirror couples and sized symmetrically
     if(k == 0 && !pair && o.alpha_c > 0. && !self_map.images.empty())
       qo.vertex_symmetry = CCF::symmetry_vertex_map(self_map);

@@ -279,6 +279,10 @@ run_bad "--edge-length without --quads" "--edge-length|--quads" --mesh "$OCT" --
 for v in -1 -0.5 nan abc inf 1e999 2x; do
   run_bad "--curvature-sizing $v" "--curvature-sizing|$v" --mesh "$OCT" --symmetry x --quads "$OUT/new.obj" --curvature-sizing "$v"
 done
+for v in -1 1.5 x 101; do
+  run_bad "--repair-rounds $v" "--repair-rounds|$v" --mesh "$OCT" --symmetry x --quads "$OUT/new.obj" --repair-rounds "$v"
+done
+run_bad "--repair-rounds without --quads" "--repair-rounds|--quads" --mesh "$OCT" --symmetry x --repair-rounds 2
 run_bad "--curvature-sizing without --quads" "--curvature-sizing|--quads" --mesh "$OCT" --symmetry x --curvature-sizing 1
 run_bad "--edge-length so small the quad mesh would be huge" "--edge-length|oct.off|quads" --mesh "$OCT" --symmetry x --quads "$OUT/pre_quads.obj" --edge-length 1e-5
 run_bad "--quads2 without --mesh2" "--quads2|--mesh2" --mesh "$OCT" --symmetry x --quads2 "$OUT/new2.obj"
