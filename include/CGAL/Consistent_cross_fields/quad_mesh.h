@@ -141,8 +141,9 @@ namespace internal {
 
 /// The parametrization of `quad_mesh()` with its rounds of repair: while the map has defect
 /// vertices, the singularities near them are cancelled with farther opposite ones (or merged
-/// with close ones of the same sign) and the parametrization is computed again; the result
-/// with the fewest defect vertices is kept.
+/// with close ones of the same sign, or moved away from them where no vertex can carry the
+/// sum) and the parametrization is computed again; the result with the fewest defect
+/// vertices is kept.
 template <class EigenSolver>
 Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape, const Cross_field& field,
                                                   const Parametrization_options& po,

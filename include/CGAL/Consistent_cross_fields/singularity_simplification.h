@@ -505,12 +505,16 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
         if(t != except && t != v && quarters[t] * sign > 0) c = (std::min)(c, (m.points[t] - m.points[v]).norm());
       return c;
     };
+    // a regular interior vertex not used yet that admits the index q/4
+    auto can_take = [&](int v, int q) {
+      return v >= 0 && !used[v] && quarters[v] == 0 && interior(v) && admissible(v, q);
+    };
     auto spread_target = [&](int s) {
       const double now = clearance(s, quarters[s], s);
       int best = -1;
       double best_clearance = now + 0.25 * merge_radius;
       for(int v : search.run(s, merge_radius, interior)) {
-        if(v == s || used[v] || quarters[v] != 0 || !interior(v) || !admissible(v, quarters[s])) continue;
+        if(!can_take(v, quarters[s])) continue;
         const double c = clearance(v, quarters[s], s);
         if(c > best_clearance) {
           best_clearance = c;
@@ -534,9 +538,7 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
         if(v < 0) continue;
         if(ms >= 0) {
           const int mv = symmetry[v];
-          if(used[ms] || mv < 0 || mv == v || used[mv] || quarters[mv] != 0 || !interior(mv) ||
-             !admissible(mv, quarters[ms]) || !admissible(ms, 0))
-            continue;
+          if(used[ms] || mv == v || !can_take(mv, quarters[ms]) || !admissible(ms, 0)) continue;
           if(spread(s, v)) spread(ms, mv);
         } else {
           spread(s, v);
