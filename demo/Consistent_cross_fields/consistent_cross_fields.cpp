@@ -78,6 +78,9 @@ struct Cli_error : std::runtime_error
 /// on the sweep of libcgal-demo's meshes (benchmark/Consistent_cross_fields/README.md)
 constexpr double default_curvature_sizing = 0.5;
 
+/// the program's --feature-angle (the library's default is no feature lines), in degrees
+constexpr double default_feature_angle = 80.;
+
 /// the exit status of a run whose quad mesh is not valid (see --keep-invalid)
 constexpr int invalid_quads_status = 3;
 
@@ -166,6 +169,7 @@ struct Options
   std::string quads, quads2;  // quad meshes, .obj or .off
   double edge_length = 0.;    // target edge length of the quads in mesh units; 0: the default
   double curvature_sizing = -1.; // -1: default_curvature_sizing
+  double feature_angle = -1.;    // -1: default_feature_angle
   int repair_rounds = CCF::Quad_mesh_options().repair_rounds;
   double cancellation_distance = CCF::Design_options().cancellation_distance; // in edge lengths
   bool quiet = false;
@@ -256,6 +260,9 @@ void print_help(std::ostream& out)
       << CCF::Quad_mesh_options().min_size_ratio << " times\n"
       << "                      the edge length, F >= 0; 0: one edge length everywhere (default\n"
       << "                      " << default_curvature_sizing << "; on a symmetric design the sizes are made symmetric)\n"
+      << "  --feature-angle DEG sharp edges whose faces turn by at least DEG degrees (0 < DEG < 180),\n"
+      << "                      along the field and in chains of at least an edge length, become\n"
+      << "                      lines of quad edges; 0: none (default " << default_feature_angle << ")\n"
       << "  --repair-rounds N   where the integer-grid map still folds, change the singularities\n"
       << "                      near the folds and compute it again, at most N times (default "
       << CCF::Quad_mesh_options().repair_rounds << ";\n"
@@ -299,7 +306,7 @@ Options parse_options(int argc, char** argv)
                                             "--mesh2", "--map12", "--map21", "--field2",
                                             "--singularities2", "--quads", "--quads2",
                                             "--edge-length", "--cancellation-distance", "--curvature-sizing",
-                                            "--repair-rounds",
+                                            "--repair-rounds", "--feature-angle",
                                             "--unit-length-solver",
                                             "--unit-length-iterations"};
   const std::set<std::string> flags = {"--quiet", "--unit-length", "--keep-invalid"};
@@ -366,6 +373,10 @@ Options parse_options(int argc, char** argv)
       o.cancellation_distance = non_negative(name, value, "a distance in edge lengths", "in edge lengths");
     } else if(name == "--curvature-sizing") {
       o.curvature_sizing = non_negative(name, value, "a factor of the radius of curvature", "0: no sizing");
+    } else if(name == "--feature-angle") {
+      o.feature_angle = non_negative(name, value, "an angle in degrees", "0: no feature lines");
+      if(!(o.feature_angle < 180.))
+        usage_error("--feature-angle: " + quote(value) + " must be an angle below 180 degrees (0: no feature lines)");
     } else if(name == "--repair-rounds") {
       long long n = 0;
       if(!parse_integer(value, n) || n < 0 || n > 100)
@@ -427,6 +438,8 @@ Options parse_options(int argc, char** argv)
     usage_error("--edge-length is the edge length of the quad meshes: give --quads (or --quads2) too");
   if(seen.count("--curvature-sizing") && o.quads.empty() && o.quads2.empty())
     usage_error("--curvature-sizing sizes the quads of the quad meshes: give --quads (or --quads2) too");
+  if(seen.count("--feature-angle") && o.quads.empty() && o.quads2.empty())
+    usage_error("--feature-angle makes feature lines of the quad meshes: give --quads (or --quads2) too");
   if(seen.count("--repair-rounds") && o.quads.empty() && o.quads2.empty())
     usage_error("--repair-rounds repairs the quad meshes: give --quads (or --quads2) too");
   if(o.keep_invalid && o.quads.empty() && o.quads2.empty())
@@ -1290,6 +1303,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     CCF::Quad_mesh_options qo;
     qo.edge_length = o.edge_length; // 0: the library's default, the one computed above
     qo.curvature_sizing = o.curvature_sizing >= 0. ? o.curvature_sizing : default_curvature_sizing;
+    qo.feature_angle = o.feature_angle >= 0. ? o.feature_angle : default_feature_angle;
     qo.repair_rounds = o.repair_rounds;
     // a symmetric design is repaired in mirror couples and sized symmetrically
     if(k == 0 && !pair && o.alpha_c > 0. && !self_map.images.empty())
@@ -1422,6 +1436,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"merged_pairs\": " << r.repair_merged_pairs
         << ", \"spread_singularities\": " << r.repair_spread_singularities << "}"
         << ", \"defect_vertices\": " << json_int_list(r.parametrization.defect_vertices)
+        << ", \"feature_lines\": {\"edges\": " << r.parametrization.feature_edges
+        << ", \"released_edges\": " << r.released_feature_edges << "}"
         << ", \"curvature_sizing\": {\"factor\": " << json_number(r.parametrization.curvature_sizing)
         << ", \"smallest_size\": " << json_number(r.parametrization.smallest_size)
         << ", \"resized_area\": " << json_number(r.parametrization.resized_area) << "}"

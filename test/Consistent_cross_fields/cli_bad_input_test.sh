@@ -282,6 +282,10 @@ done
 for v in -1 1.5 x 101; do
   run_bad "--repair-rounds $v" "--repair-rounds|$v" --mesh "$OCT" --symmetry x --quads "$OUT/new.obj" --repair-rounds "$v"
 done
+for v in -1 180 200 nan abc inf 1e999 2x; do
+  run_bad "--feature-angle $v" "--feature-angle|$v" --mesh "$OCT" --symmetry x --quads "$OUT/new.obj" --feature-angle "$v"
+done
+run_bad "--feature-angle without --quads" "--feature-angle|--quads" --mesh "$OCT" --symmetry x --feature-angle 60
 run_bad "--repair-rounds without --quads" "--repair-rounds|--quads" --mesh "$OCT" --symmetry x --repair-rounds 2
 run_bad "--curvature-sizing without --quads" "--curvature-sizing|--quads" --mesh "$OCT" --symmetry x --curvature-sizing 1
 run_bad "--edge-length so small the quad mesh would be huge" "--edge-length|oct.off|quads" --mesh "$OCT" --symmetry x --quads "$OUT/pre_quads.obj" --edge-length 1e-5

@@ -41,15 +41,23 @@
 //   igp_stiffening  the local stiffening never returns more folds than it was given (and
 //               removes those of a shaken patch); the untangling never adds folds
 //   igp_exact   the exact values satisfy every seam transition exactly, on multiples of 2^-24
+//   igp_features  feature lines (internal/Feature_lines.h): the edges of a box with the field
+//               along them, of a slab thinner than half a quad one of each close parallel
+//               pair, nothing below the angle or across the field; on a sheet folded at a
+//               right angle off the grid, integer_grid_parametrization() puts the crease on an
+//               integer iso-line with feature_angle and not without it, with no fold
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 
+#include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
+#include <CGAL/Consistent_cross_fields/integer_grid_parametrization.h>
 #include <CGAL/Consistent_cross_fields/quad_extraction.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/internal/Coincident_vertex_collapse.h>
+#include <CGAL/Consistent_cross_fields/internal/Feature_lines.h>
 #include <CGAL/Consistent_cross_fields/internal/Grid_sizing.h>
 #include <CGAL/Consistent_cross_fields/internal/Integer_grid_stages.h>
 #include <CGAL/Consistent_cross_fields/internal/Parametrization_untangler.h>
@@ -2332,6 +2340,139 @@ static int case_igp_sizing()
   return failures;
 }
 
+
+// ------------------------------------------------------------------------------------------
+// feature lines (internal/Feature_lines.h and Parametrization_options::feature_angle)
+
+// the number of feature edges (each counted once)
+static int count_features(const std::vector<std::array<char, 3> >& feature)
+{
+  int n = 0;
+  for(const auto& e : feature) n += e[0] + e[1] + e[2];
+  return n / 2;
+}
+
+// a sheet folded at a right angle along y: the floor z = 0 for x in [0, a], the wall x = a
+// for z in [0, b], y in [0, c]; triangles of side about `step`
+static Mesh folded_sheet(double a, double b, double c, double step)
+{
+  Mesh m;
+  const int na = int(std::lround(a / step)), nb = int(std::lround(b / step)), nc = int(std::lround(c / step));
+  // the path across the fold, then y along
+  std::vector<K::Point_3> path;
+  for(int i = 0; i <= na; ++i) path.emplace_back(a * i / na, 0., 0.);
+  for(int i = 1; i <= nb; ++i) path.emplace_back(a, 0., b * i / nb);
+  std::vector<std::vector<Mesh::Vertex_index> > v(path.size());
+  for(std::size_t i = 0; i < path.size(); ++i)
+    for(int j = 0; j <= nc; ++j) v[i].push_back(m.add_vertex(K::Point_3(path[i].x(), c * j / nc, path[i].z())));
+  for(std::size_t i = 0; i + 1 < path.size(); ++i)
+    for(int j = 0; j < nc; ++j) {
+      // alternate diagonals, so that no direction is favoured
+      if((i + j) % 2 == 0) {
+        m.add_face(v[i][j], v[i + 1][j], v[i + 1][j + 1]);
+        m.add_face(v[i][j], v[i + 1][j + 1], v[i][j + 1]);
+      } else {
+        m.add_face(v[i][j], v[i + 1][j], v[i][j + 1]);
+        m.add_face(v[i + 1][j], v[i + 1][j + 1], v[i][j + 1]);
+      }
+    }
+  return m;
+}
+
+static int case_igp_features()
+{
+  {
+    // a box 1 x 1 x t, 8 x 8 squares a side, the field along the axes
+    for(const double t : {1., 0.1}) {
+      Mesh box = cube_mesh(8, true);
+      for(auto x : vertices(box)) box.point(x) = K::Point_3(box.point(x).x(), box.point(x).y(), t * box.point(x).z());
+      const CI::Triangle_mesh_arrays m = arrays_of(box);
+      const CCF::Face_frames frames(m);
+      std::vector<CCF::Complex> crosses(m.number_of_faces());
+      for(int f = 0; f < m.number_of_faces(); ++f) {
+        const Eigen::Vector3d n = frames.normal(f);
+        crosses[f] = frames.to_complex(f, std::abs(n.x()) < 0.5 ? Eigen::Vector3d(1., 0., 0.) : Eigen::Vector3d(0., 1., 0.));
+      }
+      const double h = 0.4 * m.scale; // world 0.4: the slab's sides (0.1) are thinner than half of it
+      const std::vector<std::array<char, 3> > feature =
+          CI::feature_edges(m, frames, crosses, 80. * M_PI / 180., 20. * M_PI / 180., h);
+      // the crease edges per side of the box: which of its 12 edges they lie on
+      std::map<std::array<int, 3>, int> per_edge;
+      for(int f = 0; f < m.number_of_faces(); ++f)
+        for(int i = 0; i < 3; ++i) {
+          if(!feature[f][i]) continue;
+          const Eigen::Vector3d p = m.to_world(0.5 * (m.corner(f, i) + m.corner(f, (i + 1) % 3)));
+          const Eigen::Vector3d top(1., 1., t);
+          std::array<int, 3> key;
+          for(int k = 0; k < 3; ++k) key[k] = p(k) < 1e-9 ? 0 : (p(k) > top(k) - 1e-9 ? 1 : 2); // 2: along
+          ++per_edge[key];
+        }
+      const int n = count_features(feature);
+      std::cout << "box 1 x 1 x " << t << ": " << n << " feature edges on " << per_edge.size() << " of its 12 edges"
+                << std::endl;
+      if(t == 1.) {
+        VERIFY(n == 12 * 8 && per_edge.size() == 12);
+      } else {
+        // the four vertical edges (8 pieces each, though shorter than h: they belong to
+        // longer chains) and one of each pair of horizontal edges t apart
+        int vertical = 0, top = 0, bottom = 0;
+        for(const auto& [key, count] : per_edge) {
+          VERIFY(count == 2 * 8); // both sides of each piece
+          if(key[2] == 2) ++vertical;
+          else (key[2] == 1 ? top : bottom) += 1;
+        }
+        VERIFY(vertical == 4 && top + bottom == 4 && n == 8 * 8);
+        for(int x = 0; x < 2; ++x) // the horizontal edges at y = 0 and y = 1 along x
+          VERIFY(per_edge.count({{2, x, 0}}) + per_edge.count({{2, x, 1}}) == 1);
+      }
+      // nothing at a larger angle than the box has, nothing where the field crosses at 45 degrees
+      VERIFY(count_features(CI::feature_edges(m, frames, crosses, 95. * M_PI / 180., 20. * M_PI / 180., h)) == 0);
+      std::vector<CCF::Complex> turned = crosses;
+      for(CCF::Complex& z : turned) z *= std::polar(1., 0.25 * M_PI);
+      VERIFY(count_features(CI::feature_edges(m, frames, turned, 80. * M_PI / 180., 20. * M_PI / 180., h)) == 0);
+    }
+  }
+  {
+    // a sheet folded at a right angle 2.7 edge lengths from one end: the crease is an
+    // integer iso-line with feature lines, not without; no fold either way
+    const double h = 0.25;
+    const Mesh sheet = folded_sheet(0.675, 0.55, 1., 0.025);
+    const CCF::Cross_field_shape shape(sheet);
+    const CI::Triangle_mesh_arrays& m = shape.mesh();
+    std::vector<CCF::Complex> crosses(m.number_of_faces());
+    for(int f = 0; f < m.number_of_faces(); ++f) crosses[f] = shape.frames().to_complex(f, Eigen::Vector3d(0., 1., 0.));
+    const std::vector<int> indices(m.number_of_vertices(), 0);
+    int off_line[2];
+    for(int pass = 0; pass < 2; ++pass) {
+      CCF::Parametrization_options o;
+      o.edge_length = h;
+      o.feature_angle = pass == 0 ? 0. : 80.;
+      CCF::Parametrization_report r;
+      const CCF::Seamless_parametrization p = CCF::integer_grid_parametrization(shape, crosses, indices, o, r);
+      VERIFY(r.flipped_triangles == 0 && r.seam_mismatches == 0 && r.inconsistent_constraints == 0);
+      // the crease edges: both ends with one coordinate equal and integer, in both faces
+      int crease = 0;
+      off_line[pass] = 0;
+      for(int f = 0; f < m.number_of_faces(); ++f)
+        for(int i = 0; i < 3; ++i) {
+          if(m.neighbor[f][i] < 0 || CI::dihedral_turn(m, shape.frames(), f, i) < 0.25 * M_PI) continue;
+          ++crease;
+          const auto& a = p.uv[f][i];
+          const auto& b = p.uv[f][(i + 1) % 3];
+          bool on_line = false;
+          for(int k = 0; k < 2; ++k) on_line = on_line || (a[k] == b[k] && a[k] == std::nearbyint(a[k]));
+          off_line[pass] += !on_line;
+        }
+      std::cout << "folded sheet, feature angle " << o.feature_angle << ": " << r.feature_edges << " feature edges, "
+                << off_line[pass] << " of " << crease << " crease edge sides off an integer iso-line" << std::endl;
+      VERIFY(crease == 2 * 40);
+      VERIFY(r.feature_edges == (pass == 0 ? 0 : 40));
+    }
+    VERIFY(off_line[0] > 0 && off_line[1] == 0);
+  }
+  return failures;
+}
+
 int main(int argc, char** argv)
 {
   const std::map<std::string, std::function<int()> > cases = {
@@ -2343,7 +2484,7 @@ int main(int argc, char** argv)
     {"quad_relax", case_relax}, {"quad_doublets", case_doublets}, {"quad_fragments", case_fragments},
     {"igp_constraints", case_igp_constraints}, {"igp_rounding", case_igp_rounding},
     {"igp_degenerate", case_igp_degenerate}, {"igp_stiffening", case_igp_stiffening},
-    {"igp_exact", case_igp_exact}, {"igp_sizing", case_igp_sizing}};
+    {"igp_exact", case_igp_exact}, {"igp_sizing", case_igp_sizing}, {"igp_features", case_igp_features}};
   if(argc < 2 || (cases.count(argv[1]) == 0 && std::string(argv[1]) != "all")) {
     std::cerr << "usage: " << argv[0] << " <case> [data directory]; cases: all";
     for(const auto& c : cases) std::cerr << " " << c.first;

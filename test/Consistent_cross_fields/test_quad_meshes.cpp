@@ -14,16 +14,20 @@
 //   quads_invariance  rigid motion and scaling of the input (and the edge length) change
 //                     nothing but the coordinates
 //   quads_bad_input   errors are reported, not crashes
+//   quads_features    the fandisk with feature lines: valid, its creases on quad edges (not
+//                     so without them), a better 1st percentile of the scaled Jacobian
 
 #include "test_support.h"
 
 #include <CGAL/Consistent_cross_fields/quad_mesh.h>
+#include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -76,7 +80,8 @@ struct Quad_result
 /// with `at_quad_scale`, the field is designed at the scale of the quads as the program does
 /// (`Design_options::edge_length`)
 static Quad_result quads_of(const Mesh& m, double alpha_c, double edge_length = 0., int axis = 0,
-                            bool at_quad_scale = false, int repair_rounds = -1)
+                            bool at_quad_scale = false, int repair_rounds = -1, double feature_angle = 0.,
+                            double curvature_sizing = 0.)
 {
   const CCF::Cross_field_shape shape(m);
   CCF::Design_options o;
@@ -90,6 +95,8 @@ static Quad_result quads_of(const Mesh& m, double alpha_c, double edge_length = 
   CCF::Quad_mesh_options qo;
   qo.edge_length = edge_length;
   if(repair_rounds >= 0) qo.repair_rounds = repair_rounds;
+  qo.feature_angle = feature_angle;
+  qo.curvature_sizing = curvature_sizing;
   q.report = CCF::quad_mesh(shape, q.field, q.quads, qo, &q.source);
   return q;
 }
@@ -368,6 +375,54 @@ static void test_quads_invariance()
         "the irregular vertices do not change under rigid motion and scaling");
 }
 
+/// the share of sample points on the sharp edges of `m` (faces turning by at least `angle`
+/// degrees; three per edge) within 1% of the edge length from an edge of the quads
+static double creases_on_quad_edges(const Mesh& m, const Quad_result& q, double angle)
+{
+  std::vector<K::Segment_3> quad_edges;
+  for(auto e : edges(q.quads)) quad_edges.emplace_back(q.quads.point(source(e, q.quads)), q.quads.point(target(e, q.quads)));
+  int samples = 0, on = 0;
+  for(auto e : edges(m)) {
+    const auto h = halfedge(e, m);
+    if(CGAL::is_border_edge(h, m)) continue;
+    const K::Vector_3 a = PMP::compute_face_normal(face(h, m), m);
+    const K::Vector_3 b = PMP::compute_face_normal(face(opposite(h, m), m), m);
+    if(std::acos(std::max(-1., std::min(1., a * b))) < angle * M_PI / 180.) continue;
+    const K::Point_3 p = m.point(source(h, m)), r = m.point(target(h, m));
+    for(const double t : {0.25, 0.5, 0.75}) {
+      const K::Point_3 x = p + t * (r - p);
+      double d = 1e300;
+      for(const auto& s : quad_edges) d = std::min(d, CGAL::squared_distance(x, s));
+      ++samples;
+      on += std::sqrt(d) < 0.01 * q.report.edge_length;
+    }
+  }
+  return samples > 0 ? double(on) / samples : 0.;
+}
+
+// The fandisk (a CAD part: creases, chamfers, corners) without and with feature lines at 80
+// degrees, with the program's curvature sizing (0.5): both valid; with them the creases lie
+// on quad edges and the corners are better
+static void test_quads_features()
+{
+  const Mesh m = load("fandisk.off");
+  const Quad_result plain = quads_of(m, 0., 0., 0, true, -1, 0., 0.5);
+  const Quad_result lined = quads_of(m, 0., 0., 0, true, -1, 80., 0.5);
+  check_quad_mesh(m, plain, "fandisk.off");
+  check_quad_mesh(m, lined, "fandisk.off with feature lines");
+  const double share[2] = {creases_on_quad_edges(m, plain, 80.), creases_on_quad_edges(m, lined, 80.)};
+  const CCF::Quad_mesh_quality qp = CCF::quad_mesh_quality(plain.quads, m);
+  const CCF::Quad_mesh_quality ql = CCF::quad_mesh_quality(lined.quads, m);
+  std::cout << "fandisk: " << lined.report.parametrization.feature_edges << " feature edges ("
+            << lined.report.released_feature_edges << " released); crease samples on quad edges " << share[0]
+            << " -> " << share[1] << ", scaled Jacobian 1st percentile " << qp.scaled_jacobian_percentile_1 << " -> "
+            << ql.scaled_jacobian_percentile_1 << std::endl;
+  VERIFY(plain.report.parametrization.feature_edges == 0 && lined.report.parametrization.feature_edges > 300,
+         "feature edges with the feature angle only");
+  VERIFY(share[0] < 0.25 && share[1] > 0.75, "the creases on quad edges with the feature lines only");
+  VERIFY(ql.scaled_jacobian_percentile_1 > qp.scaled_jacobian_percentile_1 + 0.05, "better corners along the creases");
+}
+
 static void test_quads_bad_input()
 {
   const Mesh m = load("sphere966.off");
@@ -417,5 +472,6 @@ int main(int argc, char** argv)
                         {"quads_symmetric", test_quads_symmetric},
                         {"quads_pair", test_quads_pair},
                         {"quads_invariance", test_quads_invariance},
-                        {"quads_bad_input", test_quads_bad_input}});
+                        {"quads_bad_input", test_quads_bad_input},
+                        {"quads_features", test_quads_features}});
 }

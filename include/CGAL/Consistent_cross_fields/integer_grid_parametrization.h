@@ -8,6 +8,7 @@
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
 #include <CGAL/Consistent_cross_fields/Sparse_solver_traits.h>
 #include <CGAL/Consistent_cross_fields/singularities.h>
+#include <CGAL/Consistent_cross_fields/internal/Feature_lines.h>
 #include <CGAL/Consistent_cross_fields/internal/Grid_sizing.h>
 #include <CGAL/Consistent_cross_fields/internal/Integer_grid_stages.h>
 #include <CGAL/Consistent_cross_fields/internal/Integer_grid_system.h>
@@ -58,6 +59,20 @@ struct Parametrization_options
   /// `symmetry_vertex_map()`): the sizes of the curvature sizing are then made symmetric
   /// under it, so that a symmetric design is sized the same on both sides
   std::vector<int> vertex_symmetry;
+  /// sharp edges become integer iso-lines (feature lines, as in MIQ), so that a row of quad
+  /// edges follows them: interior edges whose faces turn by at least this many degrees,
+  /// where the crosses of both faces have an axis within `feature_alignment` degrees of the
+  /// edge, in chains at least one edge length long (0: none)
+  double feature_angle = 0.;
+  /// how far, in degrees, the crosses may turn away from a sharp edge that becomes a
+  /// feature line (see `feature_angle`)
+  double feature_alignment = 20.;
+  /// vertices near which no edge is a feature line: within `feature_release_radius` edge
+  /// lengths of them (`quad_mesh()` releases the feature lines near the defects of a first
+  /// parametrization)
+  std::vector<int> feature_release_vertices;
+  /// see `feature_release_vertices`
+  double feature_release_radius = 2.;
   /// remove the fold-overs that the stiffening leaves with a barrier energy (the integers and
   /// the seams held exactly)
   bool untangle = true;
@@ -73,6 +88,7 @@ struct Parametrization_report
   int singularities = 0;         ///< vertices of nonzero index, from the combed field
   int index_mismatches = 0;      ///< vertices whose index differs from the field's `indices`
   int cut_edges = 0;             ///< interior edges of the cut graph
+  int feature_edges = 0;         ///< edges held on an integer iso-line (`Parametrization_options::feature_angle`)
   int wedges = 0;                ///< vertex copies of the cut-open mesh
   int integer_variables = 0;     ///< free integer unknowns that were rounded
   int rounding_steps = 0;        ///< factorizations of the greedy rounding
@@ -187,17 +203,11 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   report.wedges = cm.number_of_wedges;
   lap("cut graph");
 
-  // 3. unknowns and constraints: x = N y + d
-  const internal::Grid_unknowns unknowns = internal::grid_unknowns(m, cm);
-  const internal::Grid_constraints constraints = internal::eliminate_grid_constraints(m, frames, cm, unknowns);
-  report.inconsistent_constraints = constraints.inconsistent_constraints;
-  report.non_unimodular_constraints = constraints.non_unimodular_constraints;
-  lap("constraints");
-  internal::Grid_energy energy(m, frames, cm, unknowns.number_of_variables, h);
+  // 3. sizes, feature lines, unknowns and constraints: x = N y + d
+  std::vector<double> size; // empty: the edge length everywhere
   report.curvature_sizing = std::max(0., options.curvature_sizing);
   if(options.curvature_sizing > 0.) {
-    std::vector<double> size =
-        internal::curvature_sizing(m, frames, h, options.curvature_sizing, options.min_size_ratio);
+    size = internal::curvature_sizing(m, frames, h, options.curvature_sizing, options.min_size_ratio);
     if(!options.vertex_symmetry.empty()) {
       if(int(options.vertex_symmetry.size()) != nv)
         throw std::invalid_argument("the vertex symmetry must have one entry per vertex");
@@ -210,8 +220,24 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
       if(size[f] < 0.99) resized += frames.area(f);
     }
     report.resized_area = area > 0. ? resized / area : 0.;
-    energy.set_sizes(size);
   }
+  std::vector<std::array<char, 3> > feature;
+  if(options.feature_angle > 0.) {
+    std::vector<char> singular(nv, 0);
+    for(int v = 0; v < nv; ++v) singular[v] = cm.index[v] != 0;
+    feature = internal::feature_edges(
+        m, frames, cm.combed, options.feature_angle * M_PI / 180., options.feature_alignment * M_PI / 180., h, size,
+        internal::vertices_near(m, options.feature_release_vertices, options.feature_release_radius * h), singular);
+    for(const auto& e : feature) report.feature_edges += e[0] + e[1] + e[2];
+    report.feature_edges /= 2;
+  }
+  const internal::Grid_unknowns unknowns = internal::grid_unknowns(m, cm, feature);
+  const internal::Grid_constraints constraints = internal::eliminate_grid_constraints(m, frames, cm, unknowns);
+  report.inconsistent_constraints = constraints.inconsistent_constraints;
+  report.non_unimodular_constraints = constraints.non_unimodular_constraints;
+  lap("constraints");
+  internal::Grid_energy energy(m, frames, cm, unknowns.number_of_variables, h);
+  if(!size.empty()) energy.set_sizes(size);
   report.integer_variables = static_cast<int>(constraints.integers.size());
 
   // 4. greedy rounding

@@ -38,6 +38,9 @@ struct Quad_mesh_options
   double curvature_sizing = 0.;
   /// the smallest edge length the curvature sizing asks for, as a fraction of the edge length
   double min_size_ratio = 0.25;
+  /// sharp edges that become feature lines of the quads, by the angle their faces turn, in
+  /// degrees (see `Parametrization_options::feature_angle`; 0: none)
+  double feature_angle = 0.;
   /// sweeps of the relaxation of the quad vertices after the extraction (0: none). The
   /// interior vertices move along the input surface towards the position a regular grid
   /// would give them, a move being kept only if it inverts no corner and the worst corner of
@@ -91,6 +94,9 @@ struct Quad_mesh_report
   int repair_cancelled_pairs = 0;  ///< opposite singularities the kept round of repair cancelled
   int repair_merged_pairs = 0;     ///< singularities of the same sign it merged into one
   int repair_spread_singularities = 0; ///< singularities it moved away from one of the same sign
+  /// feature edges released near the defects of the first parametrization (see
+  /// `Quad_mesh_options::feature_angle`)
+  int released_feature_edges = 0;
   int defects_before_repair = 0;   ///< defect vertices of the first parametrization
   /// per input vertex: singular in the final layout (after the merges), where the quad mesh
   /// must have its irregular vertices
@@ -153,8 +159,6 @@ Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape
       integer_grid_parametrization<EigenSolver>(shape, field.crosses, field.indices, po, report.parametrization);
   report.stage_seconds = report.parametrization.stage_seconds;
   report.defects_before_repair = static_cast<int>(report.parametrization.defect_vertices.size());
-  std::vector<Complex> crosses = field.crosses;
-  std::vector<int> focus = report.parametrization.defect_vertices;
   int cancelled = 0, merged = 0, spread = 0;
   auto add_stage = [&](const std::string& stage, double seconds) {
     for(auto& st : report.stage_seconds)
@@ -164,6 +168,39 @@ Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape
       }
     report.stage_seconds.emplace_back(stage, seconds);
   };
+  std::vector<Complex> crosses = field.crosses;
+  std::vector<int> focus = report.parametrization.defect_vertices;
+  // feature lines give way first: those near the defects (and near their mirror images) are
+  // released, the field unchanged; the later rounds keep them released
+  const int first_feature_edges = report.parametrization.feature_edges;
+  Parametrization_options released = po;
+  auto release = [&](const std::vector<int>& vertices) {
+    for(int v : vertices) {
+      released.feature_release_vertices.push_back(v);
+      if(v < int(options.vertex_symmetry.size()) && options.vertex_symmetry[v] >= 0)
+        released.feature_release_vertices.push_back(options.vertex_symmetry[v]);
+    }
+  };
+  // up to two releases, the second over twice the radius; then, if the map still fails,
+  // none at all (the feature lines never leave more defects than the map without them)
+  for(int attempt = 0; attempt < 3 && !focus.empty() && report.parametrization.feature_edges > 0; ++attempt) {
+    release(focus);
+    released.feature_release_radius = po.feature_release_radius * (attempt + 1);
+    Parametrization_options o = released;
+    if(attempt == 2) o.feature_angle = 0.;
+    Parametrization_report pr;
+    Seamless_parametrization p = integer_grid_parametrization<EigenSolver>(shape, field.crosses, field.indices, o, pr);
+    for(const auto& st : pr.stage_seconds) add_stage("feature release " + st.first, st.second);
+    if(pr.defect_vertices.size() >= report.parametrization.defect_vertices.size()) {
+      if(attempt == 2) break;
+      attempt = 1; // go to the attempt without feature lines
+      continue;
+    }
+    report.parametrization = pr;
+    best = std::move(p);
+    focus = report.parametrization.defect_vertices;
+    if(attempt == 2) released = o;
+  }
   for(int round = 0; round < options.repair_rounds && !focus.empty(); ++round) {
     CGAL::Real_timer timer;
     timer.start();
@@ -185,7 +222,8 @@ Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape
     spread += sr.spread_singularities;
     const std::vector<int> indices = indices_of_crosses(shape, crosses);
     Parametrization_report pr;
-    Seamless_parametrization p = integer_grid_parametrization<EigenSolver>(shape, crosses, indices, po, pr);
+    if(first_feature_edges > 0) release(focus);
+    Seamless_parametrization p = integer_grid_parametrization<EigenSolver>(shape, crosses, indices, released, pr);
     for(const auto& st : pr.stage_seconds) add_stage("repair " + st.first, st.second);
     focus = pr.defect_vertices;
     if(pr.defect_vertices.size() < report.parametrization.defect_vertices.size()) {
@@ -196,6 +234,7 @@ Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape
       best = std::move(p);
     }
   }
+  report.released_feature_edges = first_feature_edges - report.parametrization.feature_edges;
   return best;
 }
 
@@ -254,6 +293,7 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
   po.curvature_sizing = options.curvature_sizing;
   po.min_size_ratio = options.min_size_ratio;
   po.vertex_symmetry = options.vertex_symmetry;
+  po.feature_angle = options.feature_angle;
   po.progress = options.progress;
   const Seamless_parametrization p = internal::repaired_parametrization<EigenSolver>(shape, field, po, options, report);
   timer.reset();

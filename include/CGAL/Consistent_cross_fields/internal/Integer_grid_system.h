@@ -152,8 +152,8 @@ inline Cut_mesh cut_mesh(const Triangle_mesh_arrays& m, const Face_frames& frame
 }
 
 /// The unknowns of the parametrization: \f$ (u, v) \f$ of every wedge (variables \f$ 2w \f$
-/// and \f$ 2w+1 \f$), then two integer translations per interior cut edge, then one integer
-/// line per boundary edge.
+/// and \f$ 2w+1 \f$), then two integer translations per interior cut edge and one integer
+/// line per boundary edge, then one integer line per feature edge.
 struct Grid_unknowns
 {
   int number_of_wedges = 0;
@@ -161,14 +161,18 @@ struct Grid_unknowns
   /// per face edge: the first variable of its translation (interior cut edge, on the side
   /// of the smaller face) or its line (boundary edge), -1 otherwise
   std::vector<std::array<int, 3> > edge_variable;
+  /// per face edge: the line of a feature edge (on the side of the smaller face), -1 otherwise
+  std::vector<std::array<int, 3> > feature_variable;
   /// per variable: the translations, the lines and the wedges of singular vertices
   std::vector<char> is_integer;
   /// per wedge: the vertex it is a copy of
   std::vector<int> wedge_vertex;
 };
 
-/// Lays out the unknowns of the cut-open mesh `cm` of `m` (see `Grid_unknowns`).
-inline Grid_unknowns grid_unknowns(const Triangle_mesh_arrays& m, const Cut_mesh& cm)
+/// Lays out the unknowns of the cut-open mesh `cm` of `m` (see `Grid_unknowns`); `feature`,
+/// if not empty, marks the feature edges per face edge (on both sides, `feature_edges()`).
+inline Grid_unknowns grid_unknowns(const Triangle_mesh_arrays& m, const Cut_mesh& cm,
+                                   const std::vector<std::array<char, 3> >& feature = {})
 {
   const int nf = m.number_of_faces();
   Grid_unknowns u;
@@ -186,6 +190,14 @@ inline Grid_unknowns grid_unknowns(const Triangle_mesh_arrays& m, const Cut_mesh
         n += 2;
       }
     }
+  u.feature_variable.assign(nf, {{-1, -1, -1}});
+  if(!feature.empty())
+    for(int f = 0; f < nf; ++f)
+      for(int i = 0; i < 3; ++i) {
+        const int g = m.neighbor[f][i];
+        if(feature[f][i] && g >= 0 && (f < g || (f == g && i < m.neighbor_edge[f][i])))
+          u.feature_variable[f][i] = n++;
+      }
   u.number_of_variables = n;
   u.is_integer.assign(n, 0);
   for(int j = 2 * nw; j < n; ++j) u.is_integer[j] = 1;
@@ -250,6 +262,22 @@ inline void add_boundary_constraints(const Triangle_mesh_arrays& m, const Face_f
     }
 }
 
+/// Adds the feature constraints: on every feature edge, the coordinate of
+/// `boundary_constant_coordinate()` of both endpoints (in the face that holds the line)
+/// equals the integer line of the edge.
+inline void add_feature_constraints(const Triangle_mesh_arrays& m, const Face_frames& frames, const Cut_mesh& cm,
+                                    const Grid_unknowns& u, Linear_constraint_eliminator& elim)
+{
+  const int nf = m.number_of_faces();
+  for(int f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i) {
+      const int line = u.feature_variable[f][i];
+      if(line < 0) continue;
+      const int coordinate = boundary_constant_coordinate(m, frames, cm, f, i);
+      for(int c : {3 * f + i, 3 * f + (i + 1) % 3}) elim.add({{2 * cm.wedge[c] + coordinate, 1.}, {line, -1.}}, 0.);
+    }
+}
+
 /// Pins one wedge per connected component at the origin: the first one, in breadth-first
 /// order from the component's smallest face, of a singular vertex if there is one, else of a
 /// boundary vertex if there is one.
@@ -301,7 +329,7 @@ struct Grid_constraints
   Eigen::VectorXd parameters(const Eigen::VectorXd& y) const { return N * y + d; }
 };
 
-/// Stage 3: the seam, boundary and pin constraints on the unknowns `u`, eliminated in that
+/// Stage 3: the seam, boundary, feature and pin constraints on the unknowns `u`, eliminated in that
 /// order by `Linear_constraint_eliminator`.
 inline Grid_constraints eliminate_grid_constraints(const Triangle_mesh_arrays& m, const Face_frames& frames,
                                                    const Cut_mesh& cm, const Grid_unknowns& u)
@@ -309,6 +337,7 @@ inline Grid_constraints eliminate_grid_constraints(const Triangle_mesh_arrays& m
   Linear_constraint_eliminator elim(u.is_integer);
   add_seam_constraints(m, cm, u, elim);
   add_boundary_constraints(m, frames, cm, u, elim);
+  add_feature_constraints(m, frames, cm, u, elim);
   pin_one_wedge_per_component(m, cm, elim);
   Grid_constraints c;
   c.inconsistent_constraints = elim.inconsistent_constraints();
