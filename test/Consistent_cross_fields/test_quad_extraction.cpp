@@ -2433,6 +2433,23 @@ static int case_igp_features()
     }
   }
   {
+    // separate_feature_lines() alone: long parallel segments overlapping side by side, their
+    // midpoints far apart along them (many spacings), are found; perpendicular ones, the next
+    // segment of the same line and a parallel one farther than the spacing are not
+    auto segment = [](Eigen::Vector3d a, Eigen::Vector3d b, int va, int vb, double turn) {
+      return CI::Feature_segment{0, 0, a, b, va, vb, turn, 0.1};
+    };
+    const std::vector<CI::Feature_segment> s = {
+        segment({0., 0., 0.}, {1., 0., 0.}, 0, 1, 1.5),         // kept: the sharpest
+        segment({0.6, 0.05, 0.}, {1.6, 0.05, 0.}, 2, 3, 1.4),   // 0.05 beside it, midpoints 0.6 apart: removed
+        segment({1., 0., 0.}, {2., 0., 0.}, 1, 4, 1.3),         // the next segment of the first line: kept
+        segment({0.5, -0.5, 0.}, {0.5, -0.05, 0.}, 5, 6, 1.2),  // perpendicular, 0.05 away: kept
+        segment({0., 0.3, 0.}, {1., 0.3, 0.}, 7, 8, 1.1)};      // parallel, 0.3 away: kept
+    std::vector<char> removed;
+    CI::separate_feature_lines(s, removed);
+    VERIFY((removed == std::vector<char>{0, 1, 0, 0, 0}));
+  }
+  {
     // a sheet folded at a right angle 2.7 edge lengths from one end: the crease is an
     // integer iso-line with feature lines, not without; no fold either way
     const double h = 0.25;

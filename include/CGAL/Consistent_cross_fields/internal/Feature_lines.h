@@ -20,7 +20,6 @@
 #include <array>
 #include <cmath>
 #include <complex>
-#include <limits>
 #include <map>
 #include <numeric>
 #include <vector>
@@ -88,14 +87,20 @@ struct Feature_segment
 /// one coordinate that close either round onto one line or stretch the quads between them.
 /// Of two such edges the less sharp one goes. Parallel: within 30 degrees, offset
 /// sideways by more than a tenth of the spacing (not the next edge of the same line).
-inline void separate_feature_lines(std::vector<Feature_segment>& s, std::vector<char>& removed)
+inline void separate_feature_lines(const std::vector<Feature_segment>& s, std::vector<char>& removed)
 {
   const std::size_t n = s.size();
   removed.assign(n, 0);
   if(n == 0) return;
-  double cell = 0.;
-  for(const Feature_segment& x : s) cell = std::max(cell, x.spacing);
-  if(!(cell > 0.)) return;
+  // two segments closer than their spacing have midpoints closer than the largest spacing
+  // plus the largest length: with cells that large, they lie in neighboring cells
+  double largest_spacing = 0., largest_length = 0.;
+  for(const Feature_segment& x : s) {
+    largest_spacing = std::max(largest_spacing, x.spacing);
+    largest_length = std::max(largest_length, (x.b - x.a).norm());
+  }
+  if(!(largest_spacing > 0.)) return;
+  const double cell = largest_spacing + largest_length;
   std::map<std::array<long, 3>, std::vector<int> > grid;
   auto key = [&](const Eigen::Vector3d& p) {
     return std::array<long, 3>{{long(std::floor(p.x() / cell)), long(std::floor(p.y() / cell)),
@@ -103,16 +108,14 @@ inline void separate_feature_lines(std::vector<Feature_segment>& s, std::vector<
   };
   for(std::size_t k = 0; k < n; ++k) grid[key(0.5 * (s[k].a + s[k].b))].push_back(int(k));
   auto segment_distance = [](const Feature_segment& x, const Feature_segment& y) {
-    double d = std::numeric_limits<double>::infinity();
     auto point_segment = [](const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
       const Eigen::Vector3d e = b - a;
       const double l = e.squaredNorm();
       const double t = l > 0. ? std::max(0., std::min(1., (p - a).dot(e) / l)) : 0.;
       return (a + t * e - p).norm();
     };
-    d = std::min({point_segment(x.a, y.a, y.b), point_segment(x.b, y.a, y.b), point_segment(y.a, x.a, x.b),
-                  point_segment(y.b, x.a, x.b)});
-    return d;
+    return std::min({point_segment(x.a, y.a, y.b), point_segment(x.b, y.a, y.b), point_segment(y.a, x.a, x.b),
+                     point_segment(y.b, x.a, x.b)});
   };
   // sharpest first: an edge is removed if a kept one conflicts with it
   std::vector<int> order(n);
