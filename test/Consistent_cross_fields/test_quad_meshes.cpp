@@ -444,6 +444,17 @@ static void test_quads_bad_input()
     }
     VERIFY(thrown, "edge length " + std::to_string(h) + " is refused");
   }
+  for(double a : {-1., 180., std::nan("")}) {
+    CCF::Quad_mesh_options qo;
+    qo.feature_angle = a;
+    bool thrown = false;
+    try {
+      CCF::quad_mesh(shape, f, q, qo);
+    } catch(const std::invalid_argument&) {
+      thrown = true;
+    }
+    VERIFY(thrown, "feature angle " + std::to_string(a) + " is refused");
+  }
   CCF::Cross_field wrong = f;
   wrong.crosses.pop_back();
   bool thrown = false;

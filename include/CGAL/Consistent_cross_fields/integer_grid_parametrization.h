@@ -165,8 +165,9 @@ struct Parametrization_report
 /// \param report receives what the parametrization did
 /// \return the parametrization, one chart per face
 ///
-/// Throws `std::invalid_argument` on a non-positive edge length, `std::runtime_error` if a
-/// factorization fails.
+/// Throws `std::invalid_argument` on a non-positive edge length, a feature angle out of
+/// [0, 180), a feature alignment out of [0, 45] or a negative feature release radius,
+/// `std::runtime_error` if a factorization fails.
 template <class EigenSolver = Default_parametrization_solver>
 Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& shape,
                                                       const std::vector<Complex>& crosses,
@@ -180,6 +181,12 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   if(!(options.edge_length > 0.) || !std::isfinite(options.edge_length))
     throw std::invalid_argument("the edge length must be positive");
   if(int(crosses.size()) != nf) throw std::invalid_argument("one cross per face is needed");
+  if(!(options.feature_angle >= 0. && options.feature_angle < 180.))
+    throw std::invalid_argument("the feature angle must be in [0, 180) degrees");
+  if(!(options.feature_alignment >= 0. && options.feature_alignment <= 45.))
+    throw std::invalid_argument("the feature alignment must be in [0, 45] degrees");
+  if(!(options.feature_release_radius >= 0.) || !std::isfinite(options.feature_release_radius))
+    throw std::invalid_argument("the feature release radius must be finite and at least 0");
   report = Parametrization_report();
   CGAL::Real_timer timer;
   timer.start();

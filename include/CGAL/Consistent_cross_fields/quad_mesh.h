@@ -263,7 +263,7 @@ Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape
 /// \param quads receives the quad mesh
 /// \param options the target edge length and the stiffening rounds
 /// \param source_vertex if not null, receives the input vertex under every quad vertex, or -1
-/// \throws std::invalid_argument on a non-positive edge length
+/// \throws std::invalid_argument on a non-positive edge length or a feature angle out of [0, 180)
 /// \throws std::runtime_error if a factorization fails
 template <class PolygonMesh, class EigenSolver = Default_parametrization_solver>
 Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& field, PolygonMesh& quads,
