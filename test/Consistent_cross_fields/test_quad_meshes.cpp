@@ -433,27 +433,23 @@ static void test_quads_bad_input()
   const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 0));
   const CCF::Cross_field f = CCF::design_symmetric_cross_field(shape, phi, o, r);
   Mesh q;
-  for(double h : {-1., std::nan(""), std::numeric_limits<double>::infinity()}) {
-    CCF::Quad_mesh_options qo;
-    qo.edge_length = h;
-    bool thrown = false;
+  auto refused = [&](const CCF::Quad_mesh_options& qo) {
     try {
       CCF::quad_mesh(shape, f, q, qo);
     } catch(const std::invalid_argument&) {
-      thrown = true;
+      return true;
     }
-    VERIFY(thrown, "edge length " + std::to_string(h) + " is refused");
+    return false;
+  };
+  for(double h : {-1., std::nan(""), std::numeric_limits<double>::infinity()}) {
+    CCF::Quad_mesh_options qo;
+    qo.edge_length = h;
+    VERIFY(refused(qo), "edge length " + std::to_string(h) + " is refused");
   }
   for(double a : {-1., 180., std::nan("")}) {
     CCF::Quad_mesh_options qo;
     qo.feature_angle = a;
-    bool thrown = false;
-    try {
-      CCF::quad_mesh(shape, f, q, qo);
-    } catch(const std::invalid_argument&) {
-      thrown = true;
-    }
-    VERIFY(thrown, "feature angle " + std::to_string(a) + " is refused");
+    VERIFY(refused(qo), "feature angle " + std::to_string(a) + " is refused");
   }
   CCF::Cross_field wrong = f;
   wrong.crosses.pop_back();
