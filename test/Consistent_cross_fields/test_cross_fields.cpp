@@ -523,7 +523,7 @@ static void test_simplification_merge()
     std::vector<char> focus(nv, 0);
     if(focused) focus[a] = 1;
     return CCF::internal::plan_index_moves(tm, graph, q, 0., 0., std::vector<int>(), 0., std::vector<char>(nv, 0),
-                                           focus, 0., radius, r);
+                                           focus, 0., radius, false, r);
   };
   for(const auto& [a, b] : {std::make_pair(corner, next), std::make_pair(next, corner)}) {
     CCF::Singularity_simplification_report r;
@@ -573,7 +573,7 @@ static void test_simplification_spread()
     std::vector<char> focus(nv, 0);
     if(focused) focus[a] = 1;
     return CCF::internal::plan_index_moves(tm, graph, q, 0., 0., std::vector<int>(), 0., std::vector<char>(nv, 0),
-                                           focus, 0., radius, r);
+                                           focus, 0., radius, false, r);
   };
   CCF::Singularity_simplification_report r;
   const std::vector<CCF::internal::Index_move> moves = plan(1.5 * d, true, r);
@@ -668,6 +668,66 @@ static void test_simplification_frame_invariance()
          "same cancellations");
 }
 
+// On a crumpled sphere (every vertex moved along its normal by up to 40% of the mean edge
+// length) the field as solved has dozens of singularities at vertices of large angle
+// defect. At the scale of quads three edges long the sphere needs eight quarter
+// singularities. The simplification of a `Cross_field` keeps its period jumps and gets
+// there: Poincare-Hopf, no close pair left, indices that are those of its jumps, and the
+// parametrization sees the same singularities. The crosses alone, read with their nearest
+// rotations, cannot cancel the pairs whose re-solved field turns by more than 45 degrees
+// across an edge.
+static void test_simplification_noisy()
+{
+  const Mesh m = crumpled(load("sphere966.off"), 0.4, 7);
+  const CCF::Cross_field_shape s(m);
+  const CCF::Cross_field f = design_without_map(s);
+  const int raw = static_cast<int>(f.indices.size() - std::count(f.indices.begin(), f.indices.end(), 0));
+  VERIFY(raw >= 40, "the crumpled sphere's field as solved has many singularities: " + std::to_string(raw));
+
+  // the nearest rotations as period jumps comb to the same field as none
+  const CCF::internal::Combed_cross_field c0 =
+      CCF::internal::comb_cross_field(s.mesh(), s.frames(), s.transports(), f.crosses);
+  const CCF::internal::Combed_cross_field c1 = CCF::internal::comb_cross_field(
+      s.mesh(), s.frames(), s.transports(), f.crosses, CCF::internal::nearest_period_jumps(s.mesh(), s.frames(), f.crosses));
+  VERIFY(c0.matching == c1.matching && c0.index == c1.index && c0.combed == c1.combed,
+         "nearest rotations given as period jumps: the same combing");
+
+  CCF::Singularity_simplification_options so;
+  so.edge_length = 0.1 * bounding_box_diagonal(m);
+  CCF::Singularity_simplification_report r_crosses, r_jumps;
+  const std::vector<CCF::Complex> z = CCF::simplify_singularities(s, f.crosses, so, r_crosses);
+  const CCF::Cross_field g = CCF::simplify_singularities(s, f, so, r_jumps);
+  const int after = static_cast<int>(g.indices.size() - std::count(g.indices.begin(), g.indices.end(), 0));
+  VERIFY(index_sum(g.indices) == 8, "Poincare-Hopf with the period jumps");
+  VERIFY(g.indices == CCF::internal::quarter_indices_with_jumps(s.mesh(), s.frames(), g.crosses, g.period_jumps),
+         "the indices are those of the period jumps");
+  bool opposite = true;
+  for(int h = 0; h < s.number_of_faces(); ++h)
+    for(int i = 0; i < 3; ++i) {
+      const int n = s.mesh().neighbor[h][i];
+      if(n >= 0) opposite = opposite && (g.period_jumps[h][i] + g.period_jumps[n][s.mesh().neighbor_edge[h][i]]) % 4 == 0;
+    }
+  VERIFY(opposite, "the period jumps of the two sides of every edge are opposite");
+  VERIFY(after == r_jumps.singularities_after && after <= 12 && r_jumps.close_pairs_after == 0 &&
+             r_jumps.index_mismatches == 0,
+         "the sphere's eight quarters at the scale of the quads: " + std::to_string(raw) + " -> " +
+             std::to_string(after) + " singularities, " + std::to_string(r_jumps.close_pairs_after) + " close pairs left");
+  VERIFY(r_crosses.singularities_after >= 3 * after && r_crosses.close_pairs_after > 0,
+         "the crosses alone keep " + std::to_string(r_crosses.singularities_after) + " singularities, " +
+             std::to_string(r_crosses.close_pairs_after) + " close pairs");
+  // a random frame per face changes neither the crosses nor the singularities (Proposition 1),
+  // although every representative and period jump does
+  Mesh moved = m;
+  CCF::Design_options o;
+  o.alpha_consistency = 0.;
+  o.solver_tolerance = 1e-11;
+  o.edge_length = so.edge_length;
+  const Two_frame_designs d = design_in_two_frames(moved, CCF::Pointwise_map(), o, 5);
+  VERIFY(d.indices[0] == d.indices[1] && d.indices[0] == g.indices && d.largest_difference < 1e-4,
+         "random face frames: the same simplified field (largest change " + std::to_string(d.largest_difference) +
+             " degrees)");
+}
+
 int main(int argc, char** argv)
 {
   const std::map<std::string, std::function<void()> > cases = {
@@ -680,6 +740,7 @@ int main(int argc, char** argv)
       {"simplification_spread", test_simplification_spread},
       {"simplification_no_op", test_simplification_no_op},
       {"simplification_symmetric_cow", test_simplification_symmetric_cow},
-      {"simplification_frame_invariance", test_simplification_frame_invariance}};
+      {"simplification_frame_invariance", test_simplification_frame_invariance},
+      {"simplification_noisy", test_simplification_noisy}};
   return run_test_case(argc, argv, cases);
 }

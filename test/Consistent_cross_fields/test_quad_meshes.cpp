@@ -423,6 +423,27 @@ static void test_quads_features()
   VERIFY(ql.scaled_jacobian_percentile_1 > qp.scaled_jacobian_percentile_1 + 0.05, "better corners along the creases");
 }
 
+// Noisy input: a crumpled sphere (vertices moved along their normals by up to 40% of the
+// mean edge) and libcgal-demo's femur (a scan with spikes and two small handles; angle
+// defects beyond 45 degrees at one vertex in eight). The field at the scale of the quads
+// keeps its period jumps, the parametrization sees exactly its indices, and there are few: the sphere's quad mesh is valid with its eight quarters, the femur's layout has far
+// fewer singularities than its field as solved.
+static void test_quads_noisy()
+{
+  const Mesh sphere = crumpled(load("sphere966.off"), 0.4, 7);
+  const Quad_result q = quads_of(sphere, 0., 0.1 * diagonal(sphere), 0, true);
+  check_quad_mesh(sphere, q, "crumpled sphere");
+  VERIFY(q.report.parametrization.index_mismatches == 0 && q.report.extraction.irregular_vertices <= 12,
+         "crumpled sphere: " + std::to_string(q.report.extraction.irregular_vertices) + " irregular vertices");
+  const Mesh femur = load("femur.off");
+  const Quad_result f = quads_of(femur, 0., 0., 0, true);
+  const int singular = static_cast<int>(f.field.indices.size() - std::count(f.field.indices.begin(), f.field.indices.end(), 0));
+  std::cout << "femur: " << singular << " singularities at the scale of the quads, "
+            << f.report.extraction.irregular_vertices << " irregular vertices; " << f.report.message() << std::endl;
+  VERIFY(f.report.parametrization.index_mismatches == 0, "femur: the parametrization has the indices of its field");
+  VERIFY(singular <= 60, "femur: " + std::to_string(singular) + " singularities at the scale of the quads");
+}
+
 static void test_quads_bad_input()
 {
   const Mesh m = load("sphere966.off");
@@ -480,5 +501,6 @@ int main(int argc, char** argv)
                         {"quads_pair", test_quads_pair},
                         {"quads_invariance", test_quads_invariance},
                         {"quads_bad_input", test_quads_bad_input},
-                        {"quads_features", test_quads_features}});
+                        {"quads_features", test_quads_features},
+                        {"quads_noisy", test_quads_noisy}});
 }

@@ -6,13 +6,16 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
+#include <random>
 #include <vector>
 
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -48,6 +51,22 @@ static Mesh load(const std::string& name)
 static int euler_characteristic(const Mesh& m)
 {
   return int(num_vertices(m)) - int(num_edges(m)) + int(num_faces(m));
+}
+
+/// `m` with every vertex moved along its normal by a random amount of at most `amplitude`
+/// times the mean edge length (a fixed seed): a noisy scan of the same shape, with large
+/// angle defects at many vertices
+static Mesh crumpled(Mesh m, double amplitude, unsigned seed)
+{
+  double mean = 0.;
+  for(auto e : edges(m)) mean += std::sqrt(CGAL::squared_distance(m.point(source(e, m)), m.point(target(e, m))));
+  mean /= double(num_edges(m));
+  std::vector<K::Vector_3> normal;
+  for(auto v : vertices(m)) normal.push_back(CGAL::Polygon_mesh_processing::compute_vertex_normal(v, m));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> offset(-amplitude * mean, amplitude * mean);
+  for(auto v : vertices(m)) m.point(v) = m.point(v) + offset(rng) * normal[v.idx()];
+  return m;
 }
 
 /// The cow of libcgal-demo's data, mirror-symmetric across z, with the faces on one side

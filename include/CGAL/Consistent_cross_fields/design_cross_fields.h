@@ -4,6 +4,7 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_DESIGN_CROSS_FIELDS_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_DESIGN_CROSS_FIELDS_H
 
+#include <CGAL/Consistent_cross_fields/Cross_field.h>
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/Functional_map.h>
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
@@ -102,15 +103,6 @@ struct Design_report
   }
 };
 
-/// \ingroup PkgConsistentCrossFieldsRef
-/// A designed cross field on one shape.
-struct Cross_field
-{
-  Eigen::VectorXd power;          ///< y: the power vectors, 2 reals per face, in the face frames
-  std::vector<Complex> crosses;   ///< one unit vector of the cross per face, in the face frames
-  std::vector<int> indices;       ///< per vertex, in quarters
-};
-
 namespace internal {
 
 class Stage_clock
@@ -146,8 +138,8 @@ inline void check_alphas(const Design_options& o)
 }
 
 /// The simplification at the scale of the quads (Design_options::edge_length) of the field
-/// of shape k of a design: crosses, indices and the directions of the power vectors change,
-/// and so do the singularity counts of the report.
+/// of shape k of a design: crosses, indices, period jumps and the directions of the power
+/// vectors change, and so do the singularity counts of the report.
 inline void simplify_at_scale(const Cross_field_shape& shape, Cross_field& field, const Design_options& o,
                               std::vector<int> symmetry, std::size_t k, Design_report& report)
 {
@@ -159,14 +151,7 @@ inline void simplify_at_scale(const Cross_field_shape& shape, Cross_field& field
   so.cancellation_distance = o.cancellation_distance;
   so.vertex_symmetry = std::move(symmetry);
   Singularity_simplification_report r;
-  field.crosses = simplify_singularities(shape, field.crosses, so, r);
-  for(std::size_t f = 0; f < field.crosses.size(); ++f) {
-    const double length = std::hypot(field.power(2 * f), field.power(2 * f + 1));
-    const Complex p = length * power_vector(field.crosses[f]);
-    field.power(2 * f) = p.real();
-    field.power(2 * f + 1) = p.imag();
-  }
-  field.indices = indices_of_crosses(shape, field.crosses);
+  field = simplify_singularities(shape, field, so, r);
   int count = 0;
   for(int i : field.indices) count += (i != 0);
   if(report.simplification.size() <= k) report.simplification.resize(k + 1);

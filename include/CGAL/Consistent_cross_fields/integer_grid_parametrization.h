@@ -4,6 +4,7 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTEGER_GRID_PARAMETRIZATION_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTEGER_GRID_PARAMETRIZATION_H
 
+#include <CGAL/Consistent_cross_fields/Cross_field.h>
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
 #include <CGAL/Consistent_cross_fields/Sparse_solver_traits.h>
@@ -18,6 +19,7 @@
 #include <Eigen/Sparse>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -163,6 +165,8 @@ struct Parametrization_report
 ///        report counts the vertices where the combed field disagrees
 /// \param options the target edge length (in the units of the input mesh) and the stiffening rounds
 /// \param report receives what the parametrization did
+/// \param period_jumps empty, or the period jumps of `crosses` (`Cross_field::period_jumps`),
+///        kept instead of the nearest rotations of step 1
 /// \return the parametrization, one chart per face
 ///
 /// Throws `std::invalid_argument` on a non-positive edge length, a feature angle out of
@@ -173,7 +177,8 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
                                                       const std::vector<Complex>& crosses,
                                                       const std::vector<int>& field_indices,
                                                       const Parametrization_options& options,
-                                                      Parametrization_report& report)
+                                                      Parametrization_report& report,
+                                                      const std::vector<std::array<int, 3> >& period_jumps = {})
 {
   const internal::Triangle_mesh_arrays& m = shape.mesh();
   const Face_frames& frames = shape.frames();
@@ -181,6 +186,8 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   if(!(options.edge_length > 0.) || !std::isfinite(options.edge_length))
     throw std::invalid_argument("the edge length must be positive");
   if(int(crosses.size()) != nf) throw std::invalid_argument("one cross per face is needed");
+  if(!period_jumps.empty() && int(period_jumps.size()) != nf)
+    throw std::invalid_argument("the period jumps need one entry per face");
   if(!(options.feature_angle >= 0. && options.feature_angle < 180.))
     throw std::invalid_argument("the feature angle must be in [0, 180) degrees");
   if(!(options.feature_alignment >= 0. && options.feature_alignment <= 45.))
@@ -201,7 +208,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
 
   // 1-2. combing, matchings, cut graph, wedges
   progress("cutting the mesh to disks", 0.);
-  const internal::Cut_mesh cm = internal::cut_mesh(m, frames, shape.transports(), crosses);
+  const internal::Cut_mesh cm = internal::cut_mesh(m, frames, shape.transports(), crosses, period_jumps);
   for(int v = 0; v < nv; ++v) {
     if(cm.index[v] != 0) ++report.singularities;
     if(v < int(field_indices.size()) && field_indices[v] != cm.index[v]) ++report.index_mismatches;
@@ -297,6 +304,18 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
                                report.defect_vertices.end());
   lap("exact values");
   return p;
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The same for a designed field: its crosses, indices and period jumps
+/// (`Cross_field::period_jumps`, if it has them).
+template <class EigenSolver = Default_parametrization_solver>
+Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& shape, const Cross_field& field,
+                                                      const Parametrization_options& options,
+                                                      Parametrization_report& report)
+{
+  return integer_grid_parametrization<EigenSolver>(shape, field.crosses, field.indices, options, report,
+                                                   field.period_jumps);
 }
 
 } // namespace Consistent_cross_fields

@@ -156,7 +156,7 @@ Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape
                                                   const Quad_mesh_options& options, Quad_mesh_report& report)
 {
   Seamless_parametrization best =
-      integer_grid_parametrization<EigenSolver>(shape, field.crosses, field.indices, po, report.parametrization);
+      integer_grid_parametrization<EigenSolver>(shape, field, po, report.parametrization);
   report.stage_seconds = report.parametrization.stage_seconds;
   report.defects_before_repair = static_cast<int>(report.parametrization.defect_vertices.size());
   int cancelled = 0, merged = 0, spread = 0;
@@ -168,38 +168,46 @@ Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape
       }
     report.stage_seconds.emplace_back(stage, seconds);
   };
-  std::vector<Complex> crosses = field.crosses;
+  Cross_field repaired = field;
   std::vector<int> focus = report.parametrization.defect_vertices;
   // feature lines give way first: those near the defects (and near their mirror images) are
   // released, the field unchanged; the later rounds keep them released
   const int first_feature_edges = report.parametrization.feature_edges;
   Parametrization_options released = po;
-  auto release = [&](const std::vector<int>& vertices) {
+  auto with_released = [&](Parametrization_options o, const std::vector<int>& vertices) {
     for(int v : vertices) {
-      released.feature_release_vertices.push_back(v);
+      o.feature_release_vertices.push_back(v);
       if(v < int(options.vertex_symmetry.size()) && options.vertex_symmetry[v] >= 0)
-        released.feature_release_vertices.push_back(options.vertex_symmetry[v]);
+        o.feature_release_vertices.push_back(options.vertex_symmetry[v]);
     }
+    return o;
   };
-  // up to two releases, the second over twice the radius; then, if the map still fails,
-  // none at all (the feature lines never leave more defects than the map without them)
-  for(int attempt = 0; attempt < 3 && !focus.empty() && report.parametrization.feature_edges > 0; ++attempt) {
-    release(focus);
-    released.feature_release_radius = po.feature_release_radius * (attempt + 1);
-    Parametrization_options o = released;
-    if(attempt == 2) o.feature_angle = 0.;
+  // computes the map with options `o` and keeps it (and `o`) if it has fewer defect vertices
+  auto keep_if_better = [&](const Parametrization_options& o, const std::string& stage) {
     Parametrization_report pr;
-    Seamless_parametrization p = integer_grid_parametrization<EigenSolver>(shape, field.crosses, field.indices, o, pr);
-    for(const auto& st : pr.stage_seconds) add_stage("feature release " + st.first, st.second);
-    if(pr.defect_vertices.size() >= report.parametrization.defect_vertices.size()) {
-      if(attempt == 2) break;
-      attempt = 1; // go to the attempt without feature lines
-      continue;
-    }
+    Seamless_parametrization p = integer_grid_parametrization<EigenSolver>(shape, field, o, pr);
+    for(const auto& st : pr.stage_seconds) add_stage(stage + " " + st.first, st.second);
+    if(pr.defect_vertices.size() >= report.parametrization.defect_vertices.size()) return;
     report.parametrization = pr;
     best = std::move(p);
     focus = report.parametrization.defect_vertices;
-    if(attempt == 2) released = o;
+    released = o;
+  };
+  // the lines within the release radius of the defects, then within twice that radius; if
+  // the map still fails, none at all (feature lines never leave more defects than the map
+  // without them)
+  if(first_feature_edges > 0) {
+    for(double factor : {1., 2.}) {
+      if(focus.empty()) break;
+      Parametrization_options o = with_released(released, focus);
+      o.feature_release_radius = po.feature_release_radius * factor;
+      keep_if_better(o, "feature release");
+    }
+    if(!focus.empty()) {
+      Parametrization_options o = released;
+      o.feature_angle = 0.;
+      keep_if_better(o, "feature release");
+    }
   }
   for(int round = 0; round < options.repair_rounds && !focus.empty(); ++round) {
     CGAL::Real_timer timer;
@@ -213,17 +221,16 @@ Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape
     so.focus_vertices = focus;
     so.focus_distance = options.repair_distance;
     Singularity_simplification_report sr;
-    crosses = simplify_singularities(shape, crosses, so, sr);
+    repaired = simplify_singularities(shape, repaired, so, sr);
     add_stage("layout repair", timer.time());
     ++report.repair_rounds;
     if(sr.cancelled_pairs + sr.merged_singularities + sr.spread_singularities == 0) break;
     cancelled += sr.cancelled_pairs;
     merged += sr.merged_singularities;
     spread += sr.spread_singularities;
-    const std::vector<int> indices = indices_of_crosses(shape, crosses);
     Parametrization_report pr;
-    if(first_feature_edges > 0) release(focus);
-    Seamless_parametrization p = integer_grid_parametrization<EigenSolver>(shape, crosses, indices, released, pr);
+    if(first_feature_edges > 0) released = with_released(released, focus);
+    Seamless_parametrization p = integer_grid_parametrization<EigenSolver>(shape, repaired, released, pr);
     for(const auto& st : pr.stage_seconds) add_stage("repair " + st.first, st.second);
     focus = pr.defect_vertices;
     if(pr.defect_vertices.size() < report.parametrization.defect_vertices.size()) {

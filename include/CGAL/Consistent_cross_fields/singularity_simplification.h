@@ -4,6 +4,7 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_SINGULARITY_SIMPLIFICATION_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_SINGULARITY_SIMPLIFICATION_H
 
+#include <CGAL/Consistent_cross_fields/Cross_field.h>
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/singularities.h>
@@ -14,6 +15,7 @@
 #include <Eigen/Sparse>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -205,16 +207,18 @@ public:
   Period_jump_field(const Triangle_mesh_arrays& m, const Face_frames& frames,
                     const std::vector<Edge_transport>& transports, const Combed_cross_field& combed)
       : m_mesh(m), m_theta(m.number_of_faces()), m_c(m.number_of_faces(), {{0., 0., 0.}}),
-        m_weight(m.number_of_faces(), {{0., 0., 0.}})
+        m_frame_change(m.number_of_faces(), {{0., 0., 0.}}), m_weight(m.number_of_faces(), {{0., 0., 0.}})
   {
     const int nf = m.number_of_faces();
     for(int f = 0; f < nf; ++f) m_theta[f] = std::arg(combed.combed[f]);
     for(int f = 0; f < nf; ++f)
+      for(int i = 0; i < 3; ++i)
+        if(m.neighbor[f][i] >= 0) m_frame_change[f][i] = frame_change_angle(m, frames, f, i);
+    for(int f = 0; f < nf; ++f)
       for(int i = 0; i < 3; ++i) {
         const int g = m.neighbor[f][i];
         if(g < 0 || g < f || (g == f && m.neighbor_edge[f][i] < i)) continue;
-        const double target =
-            m_theta[f] + frame_change_angle(m, frames, f, i) + 0.5 * M_PI * combed.matching[f][i];
+        const double target = m_theta[f] + m_frame_change[f][i] + 0.5 * M_PI * combed.matching[f][i];
         const double turn = std::remainder(m_theta[g] - target, 2. * M_PI);
         m_c[f][i] = m_theta[g] - m_theta[f] - turn;
         m_c[g][m.neighbor_edge[f][i]] = -m_c[f][i];
@@ -291,6 +295,20 @@ public:
     for(int a = 0; a < n; ++a) m_theta[free_faces[a]] = x(a);
   }
 
+  /// the period jump of every face edge between the crosses of `crosses()`
+  /// (`Cross_field::period_jumps`): \f$ c_{fg} \f$ is the frame change plus k quarter turns
+  std::vector<std::array<int, 3> > period_jumps() const
+  {
+    std::vector<std::array<int, 3> > k(m_c.size(), {{0, 0, 0}});
+    for(std::size_t f = 0; f < m_c.size(); ++f)
+      for(int i = 0; i < 3; ++i)
+        if(m_mesh.neighbor[f][i] >= 0) {
+          const long q = std::lround((m_c[f][i] - m_frame_change[f][i]) / (0.5 * M_PI));
+          k[f][i] = static_cast<int>(((q % 4) + 4) % 4);
+        }
+    return k;
+  }
+
   /// the unit cross of every face, in the face frames
   std::vector<Complex> crosses() const
   {
@@ -303,6 +321,7 @@ private:
   const Triangle_mesh_arrays& m_mesh;
   std::vector<double> m_theta;
   std::vector<std::array<double, 3> > m_c;
+  std::vector<std::array<double, 3> > m_frame_change;
   std::vector<std::array<double, 3> > m_weight;
 };
 
@@ -392,13 +411,16 @@ inline int singularities_without_mirror(const Triangle_mesh_arrays& m, const Ver
 /// first; with a symmetry, each pair together with its mirror image) and split indices
 /// beyond a quarter. A singularity marked in `focus` is cancelled with an opposite one up to
 /// `focus_radius` away. `quarters` are four times the indices; paths run through interior
-/// vertices.
+/// vertices. With `exact_jumps` (the period jumps are kept, not read from the turns) a pair
+/// cancels whatever the angle defects of its vertices; otherwise only where both can carry
+/// their new index (`Admissible_indices`).
 inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, const Vertex_graph& graph,
                                                 const std::vector<int>& quarters, double radius,
                                                 double split_distance, const std::vector<int>& symmetry,
                                                 double mirror_radius, const std::vector<char>& frozen,
                                                 const std::vector<char>& focus, double focus_radius,
-                                                double merge_radius, Singularity_simplification_report& report)
+                                                double merge_radius, bool exact_jumps,
+                                                Singularity_simplification_report& report)
 {
   const int nv = m.number_of_vertices();
   Bounded_dijkstra search(graph);
@@ -438,7 +460,7 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
   };
   auto cancel = [&](int a, int b, double d) {
     const int delta = quarters[a] > 0 ? -1 : 1;
-    if(!admissible(a, quarters[a] + delta) || !admissible(b, quarters[b] - delta)) return false;
+    if(!exact_jumps && (!admissible(a, quarters[a] + delta) || !admissible(b, quarters[b] - delta))) return false;
     if(!move(a, b, delta, 2. * (std::max)(radius, d))) return false;
     used[a] = used[b] = 1;
     cancelled[a] = cancelled[b] = 1;
@@ -655,13 +677,17 @@ inline int count_close_opposite_pairs(const Triangle_mesh_arrays& m, const Verte
 }
 
 /// Applies `moves` to the period jumps of the combed field and re-solves the angles on the
-/// faces within `radius` of their paths; where a turn of the result exceeds 45 degrees
-/// (the index differs from the planned one) the region grows around it, a few times.
-/// Returns the crosses; `region` receives the faces re-solved and `mismatched` the
-/// vertices whose index is still not the planned one.
+/// faces within `radius` of their paths. Returns the crosses; `region` receives the faces
+/// re-solved and `mismatched` the vertices whose index is not the planned one.
+///
+/// With `jumps` null the result is read with the nearest rotations: where a turn exceeds 45
+/// degrees the index differs from the planned one, and the region grows around it, a few
+/// times. Otherwise `jumps` receives the period jumps of the result, and its indices are
+/// those planned.
 inline std::vector<Complex> apply_index_moves(const Cross_field_shape& shape, const Vertex_graph& graph,
                                               const Combed_cross_field& combed, const std::vector<Index_move>& moves,
-                                              double radius, std::vector<char>& region, std::vector<int>& mismatched)
+                                              double radius, std::vector<char>& region, std::vector<int>& mismatched,
+                                              std::vector<std::array<int, 3> >* jumps = nullptr)
 {
   const Triangle_mesh_arrays& m = shape.mesh();
   const int nv = m.number_of_vertices(), nf = m.number_of_faces();
@@ -676,7 +702,9 @@ inline std::vector<Complex> apply_index_moves(const Cross_field_shape& shape, co
     mark_faces_near(m, graph, seeds, radius, region);
     field.relax(marked_faces(region));
     z = field.crosses();
-    const std::vector<int> now = indices_of_crosses(shape, z);
+    if(jumps) *jumps = field.period_jumps();
+    const std::vector<int> now =
+        jumps ? quarter_indices_with_jumps(m, shape.frames(), z, *jumps) : indices_of_crosses(shape, z);
     seeds.clear();
     for(int v = 0; v < nv; ++v)
       if(now[v] != planned[v]) seeds.push_back(v);
@@ -733,33 +761,17 @@ inline std::vector<int> symmetry_vertex_map(const Pointwise_map& self_map)
   return s;
 }
 
-/// \ingroup PkgConsistentCrossFieldsRef
-/// Removes the structure of a cross field that is finer than the quads it is for (edge
-/// length h): opposite singularities closer than `cancellation_distance` h are cancelled,
-/// closest first, and indices beyond a quarter split into quarter singularities h apart.
-///
-/// The field is written as one angle per face with fixed period jumps (MIQ's form, Bommes
-/// et al. 2009). Cancelling a pair is changing the period jumps by a quarter turn across
-/// the edges of a shortest path between the two singularities: the indices are then those
-/// planned, exactly, whatever the angles. The angles are re-solved (harmonic fill-in with
-/// the new period jumps) on the faces within `relaxation_radius` h of the paths, and kept
-/// elsewhere, so that what the field was designed for (alignment, consistency) is kept away
-/// from the changes. With `vertex_symmetry`, every cancellation is made together with its
-/// mirror image, so that a symmetric field stays symmetric. Up to `rounds` rounds, as long
-/// as a round changes something.
-///
-/// \param shape the shape the field was designed on
-/// \param crosses one representative of the cross of every face, in the face frames
-/// \param options the edge length and the thresholds
-/// \param report receives the counts before and after
-/// \return the unit crosses of the simplified field, in the face frames
-/// \throws std::invalid_argument on a non-positive edge length, a wrong number of crosses
-///         or a symmetry map of the wrong size or range
+namespace internal {
+
+/// `simplify_singularities()`: with `jumps` null the field is read with its nearest
+/// rotations (the crosses alone); otherwise `*jumps` holds the period jumps of `crosses`
+/// (or is empty: the nearest rotations) and receives those of the result.
 inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shape, const std::vector<Complex>& crosses,
                                                    const Singularity_simplification_options& options,
-                                                   Singularity_simplification_report& report)
+                                                   Singularity_simplification_report& report,
+                                                   std::vector<std::array<int, 3> >* jumps)
 {
-  const internal::Triangle_mesh_arrays& m = shape.mesh();
+  const Triangle_mesh_arrays& m = shape.mesh();
   const int nv = m.number_of_vertices(), nf = m.number_of_faces();
   if(!(options.edge_length > 0.) || !std::isfinite(options.edge_length))
     throw std::invalid_argument("simplify_singularities(): the edge length must be positive");
@@ -776,25 +788,25 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
   CGAL::Real_timer timer;
   timer.start();
   const double h = options.edge_length * m.scale; // on the unit-area mesh
-  const internal::Vertex_graph graph(m);
+  const Vertex_graph graph(m);
   std::vector<Complex> z = crosses;
   std::vector<char> relaxed(nf, 0);
   std::vector<char> frozen(nv, 0);
   for(int round = 0; round < options.rounds; ++round) {
-    const internal::Combed_cross_field combed =
-        internal::comb_cross_field(m, shape.frames(), shape.transports(), z);
+    const Combed_cross_field combed = comb_cross_field(
+        m, shape.frames(), shape.transports(), z, jumps ? *jumps : std::vector<std::array<int, 3> >());
     if(round == 0) {
       report.singularities_before = static_cast<int>(nv - std::count(combed.index.begin(), combed.index.end(), 0));
       report.close_pairs_before =
-          internal::count_close_opposite_pairs(m, graph, combed.index, options.cancellation_distance * h);
-      report.singularities_without_mirror = internal::singularities_without_mirror(m, graph, combed.index,
+          count_close_opposite_pairs(m, graph, combed.index, options.cancellation_distance * h);
+      report.singularities_without_mirror = singularities_without_mirror(m, graph, combed.index,
                                                                                   options.vertex_symmetry, h);
     }
     // the singularities near the focus vertices reach farther
     std::vector<char> focus;
     if(!options.focus_vertices.empty()) {
       focus.assign(nv, 0);
-      internal::Bounded_dijkstra search(graph);
+      Bounded_dijkstra search(graph);
       for(int v : options.focus_vertices)
         for(int w : search.run(v, h, [](int) { return true; }))
           if(combed.index[w] != 0) focus[w] = 1;
@@ -803,41 +815,110 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
     // moves near the vertices that differ: their singularities are frozen where they are
     Singularity_simplification_report attempt_report;
     std::vector<Complex> result;
+    std::vector<std::array<int, 3> > result_jumps;
     std::vector<char> region;
     bool changed = false;
     for(int attempt = 0; attempt < 4; ++attempt) {
       attempt_report = report;
-      const std::vector<internal::Index_move> moves = internal::plan_index_moves(
+      const std::vector<Index_move> moves = plan_index_moves(
           m, graph, combed.index, options.cancellation_distance * h, options.split_high_indices ? h : 0.,
           options.vertex_symmetry, h, frozen, focus, options.focus_distance * h, options.merge_distance * h,
-          attempt_report);
+          jumps != nullptr, attempt_report);
       if(moves.empty()) break;
       std::vector<int> mismatched;
-      result = internal::apply_index_moves(shape, graph, combed, moves, options.relaxation_radius * h, region,
-                                           mismatched);
+      result = apply_index_moves(shape, graph, combed, moves, options.relaxation_radius * h, region,
+                                           mismatched, jumps ? &result_jumps : nullptr);
       changed = true;
       if(mismatched.empty()) break;
-      internal::freeze_moves_near(m, graph, moves, mismatched, options.cancellation_distance * h, frozen);
-      if(!options.vertex_symmetry.empty()) internal::freeze_mirror_images(graph, options.vertex_symmetry, h, frozen);
+      freeze_moves_near(m, graph, moves, mismatched, options.cancellation_distance * h, frozen);
+      if(!options.vertex_symmetry.empty()) freeze_mirror_images(graph, options.vertex_symmetry, h, frozen);
       attempt_report.index_mismatches = static_cast<int>(mismatched.size());
       changed = attempt == 3; // the last attempt is kept as it is
     }
     if(!changed) break;
     report = attempt_report;
     z.swap(result);
+    if(jumps) jumps->swap(result_jumps);
     for(int f = 0; f < nf; ++f) relaxed[f] = relaxed[f] || region[f];
     ++report.rounds;
   }
   report.relaxed_faces = static_cast<int>(std::count(relaxed.begin(), relaxed.end(), char(1)));
-  const std::vector<int> final_indices = internal::indices_of_crosses(shape, z);
+  const std::vector<int> final_indices =
+      jumps && !jumps->empty() ? quarter_indices_with_jumps(m, shape.frames(), z, *jumps) : indices_of_crosses(shape, z);
   report.singularities_after = static_cast<int>(nv - std::count(final_indices.begin(), final_indices.end(), 0));
   report.close_pairs_after =
-      internal::count_close_opposite_pairs(m, graph, final_indices, options.cancellation_distance * h);
+      count_close_opposite_pairs(m, graph, final_indices, options.cancellation_distance * h);
   report.singularities_without_mirror_after =
-      internal::singularities_without_mirror(m, graph, final_indices, options.vertex_symmetry, h);
+      singularities_without_mirror(m, graph, final_indices, options.vertex_symmetry, h);
   if(report.rounds == 0) report.singularities_after = report.singularities_before;
   report.seconds = timer.time();
   return z;
+}
+
+} // namespace internal
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// Removes the structure of a cross field that is finer than the quads it is for (edge
+/// length h): opposite singularities closer than `cancellation_distance` h are cancelled,
+/// closest first, and indices beyond a quarter split into quarter singularities h apart.
+///
+/// The field is written as one angle per face with fixed period jumps (MIQ's form, Bommes
+/// et al. 2009). Cancelling a pair is changing the period jumps by a quarter turn across
+/// the edges of a shortest path between the two singularities: the indices are then those
+/// planned, exactly, whatever the angles. The angles are re-solved (harmonic fill-in with
+/// the new period jumps) on the faces within `relaxation_radius` h of the paths, and kept
+/// elsewhere, so that what the field was designed for (alignment, consistency) is kept away
+/// from the changes. With `vertex_symmetry`, every cancellation is made together with its
+/// mirror image, so that a symmetric field stays symmetric. Up to `rounds` rounds, as long
+/// as a round changes something.
+///
+/// The result keeps the period jumps it was given (`Cross_field::period_jumps`): on a noisy
+/// or coarse mesh the re-solved field may turn by more than 45 degrees across an edge (at a
+/// vertex of large angle defect whose singularity was cancelled), and its nearest rotations
+/// would bring back a pair of singularities there that the period jumps do not have.
+///
+/// \param shape the shape the field was designed on
+/// \param field the field (crosses, and period jumps if it has them)
+/// \param options the edge length and the thresholds
+/// \param report receives the counts before and after
+/// \return the simplified field: unit crosses in the face frames, their period jumps and
+///         indices, and power vectors of the lengths of `field.power` (if it has one per face)
+/// \throws std::invalid_argument on a non-positive edge length, a wrong number of crosses
+///         or period jumps, or a symmetry map of the wrong size or range
+inline Cross_field simplify_singularities(const Cross_field_shape& shape, const Cross_field& field,
+                                          const Singularity_simplification_options& options,
+                                          Singularity_simplification_report& report)
+{
+  const internal::Triangle_mesh_arrays& m = shape.mesh();
+  Cross_field result;
+  result.period_jumps = field.period_jumps;
+  result.crosses = internal::simplify_singularities(shape, field.crosses, options, report, &result.period_jumps);
+  if(result.period_jumps.empty()) // nothing changed: the nearest rotations
+    result.period_jumps = internal::nearest_period_jumps(m, shape.frames(), field.crosses);
+  result.indices = internal::quarter_indices_with_jumps(m, shape.frames(), result.crosses, result.period_jumps);
+  const std::size_t nf = result.crosses.size();
+  const bool lengths = std::size_t(field.power.size()) == 2 * nf;
+  result.power.resize(2 * nf);
+  for(std::size_t f = 0; f < nf; ++f) {
+    const double length = lengths ? std::hypot(field.power(2 * f), field.power(2 * f + 1)) : 1.;
+    const Complex p = length * power_vector(result.crosses[f]);
+    result.power(2 * f) = p.real();
+    result.power(2 * f + 1) = p.imag();
+  }
+  return result;
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The same for crosses alone, read with their nearest rotations, before and after: a
+/// cancellation whose re-solved field would turn by more than 45 degrees across an edge
+/// (and so would not have the planned indices) is not made.
+///
+/// \return the unit crosses of the simplified field, in the face frames
+inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shape, const std::vector<Complex>& crosses,
+                                                   const Singularity_simplification_options& options,
+                                                   Singularity_simplification_report& report)
+{
+  return internal::simplify_singularities(shape, crosses, options, report, nullptr);
 }
 
 } // namespace Consistent_cross_fields

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace CGAL {
@@ -49,19 +50,68 @@ inline Complex power_of_i(int k)
   return p[((k % 4) + 4) % 4];
 }
 
+/// the period jumps of `crosses` that are the nearest rotations (the field's own matching)
+inline std::vector<std::array<int, 3> > nearest_period_jumps(const Triangle_mesh_arrays& m, const Face_frames& frames,
+                                                             const std::vector<Complex>& crosses)
+{
+  std::vector<std::array<int, 3> > k(m.number_of_faces(), {{0, 0, 0}});
+  for(int f = 0; f < m.number_of_faces(); ++f)
+    for(int i = 0; i < 3; ++i) {
+      const int g = m.neighbor[f][i];
+      if(g >= 0) k[f][i] = best_matching(crosses[g], crosses[f] * std::polar(1., frame_change_angle(m, frames, f, i)));
+    }
+  return k;
+}
+
+/// The index of every vertex, in quarters, of the field `crosses` with the period jumps
+/// `jumps` (see `Cross_field::period_jumps`): around an interior vertex the turns
+/// \f$ \arg(z_g / (i^k z_f \text{ moved to } g)) \f$, each in \f$ (-\pi, \pi] \f$, and the
+/// angle defect, as in `singularity_indices()`; the same indices as that function where
+/// every k is the nearest rotation.
+inline std::vector<int> quarter_indices_with_jumps(const Triangle_mesh_arrays& m, const Face_frames& frames,
+                                                   const std::vector<Complex>& crosses,
+                                                   const std::vector<std::array<int, 3> >& jumps)
+{
+  return quarter_indices_from_turns(m, [&](int f, int e, int g) {
+    const Complex moved = crosses[f] * std::polar(1., frame_change_angle(m, frames, f, e)) * power_of_i(jumps[f][e]);
+    return std::abs(moved) > 0. && std::abs(crosses[g]) > 0. ? 4. * std::arg(crosses[g] / moved) : 0.;
+  });
+}
+
 /// Combs `crosses` (one representative per face, any length; zero gives the frame's first
 /// axis) along a breadth-first dual spanning forest, then reads off the matchings and the
-/// indices (those of `singularity_indices()`, so that indices and period jumps agree).
+/// indices. Without `jumps` the period jump of an edge is the nearest rotation and the
+/// indices are those of `singularity_indices()`; with `jumps` (per face edge, of `crosses`,
+/// see `Cross_field::period_jumps`) those are kept, whatever the turns. Either way indices
+/// and matchings agree.
 inline Combed_cross_field comb_cross_field(const Triangle_mesh_arrays& m, const Face_frames& frames,
                                            const std::vector<Edge_transport>& transports,
-                                           const std::vector<Complex>& crosses)
+                                           const std::vector<Complex>& crosses,
+                                           const std::vector<std::array<int, 3> >& jumps = {})
 {
   const int nf = m.number_of_faces();
+  const bool given = !jumps.empty();
+  if(given) {
+    if(int(jumps.size()) != nf) throw std::invalid_argument("the period jumps need one entry per face");
+    for(int f = 0; f < nf; ++f)
+      for(int i = 0; i < 3; ++i) {
+        const int g = m.neighbor[f][i];
+        if(g >= 0 && (jumps[f][i] + jumps[g][m.neighbor_edge[f][i]]) % 4 != 0)
+          throw std::invalid_argument("the period jumps of the two sides of an edge must be opposite");
+      }
+  }
   Combed_cross_field c;
   c.combed.resize(nf);
   for(int f = 0; f < nf; ++f)
     c.combed[f] = std::abs(crosses[f]) > 0. ? crosses[f] / std::abs(crosses[f]) : Complex(1., 0.);
+  const std::vector<Complex> unit = c.combed;
+  // combed[f] = unit[f] i^-turned[f]
+  std::vector<int> turned(nf, 0);
   auto moved = [&](int f, int i, const Complex& z) { return z * std::polar(1., frame_change_angle(m, frames, f, i)); };
+  // the period jump of edge i of f between the representatives `unit`
+  auto jump = [&](int f, int i) {
+    return given ? jumps[f][i] : best_matching(unit[m.neighbor[f][i]], moved(f, i, unit[f]));
+  };
   c.tree.assign(nf, {{0, 0, 0}});
   std::vector<char> seen(nf, 0);
   std::vector<int> queue;
@@ -77,8 +127,9 @@ inline Combed_cross_field comb_cross_field(const Triangle_mesh_arrays& m, const 
         const int g = m.neighbor[f][i];
         if(g < 0 || seen[g]) continue;
         seen[g] = 1;
-        const int k = best_matching(c.combed[g], moved(f, i, c.combed[f]));
-        c.combed[g] *= power_of_i(4 - k);
+        // unit[g] ~ i^k moved(unit[f]): combed[g] ~ i^(k + turned[f] - turned[g]) moved(combed[f])
+        turned[g] = ((jump(f, i) + turned[f]) % 4 + 4) % 4;
+        c.combed[g] = unit[g] * power_of_i(4 - turned[g]);
         c.tree[f][i] = c.tree[g][m.neighbor_edge[f][i]] = 1;
         queue.push_back(g);
       }
@@ -87,10 +138,14 @@ inline Combed_cross_field comb_cross_field(const Triangle_mesh_arrays& m, const 
   c.matching.assign(nf, {{0, 0, 0}});
   for(int f = 0; f < nf; ++f)
     for(int i = 0; i < 3; ++i)
-      if(m.neighbor[f][i] >= 0) c.matching[f][i] = best_matching(c.combed[m.neighbor[f][i]], moved(f, i, c.combed[f]));
-  std::vector<Complex> powers(nf);
-  for(int f = 0; f < nf; ++f) powers[f] = power_vector(c.combed[f]);
-  c.index = singularity_indices(m, transports, powers);
+      if(m.neighbor[f][i] >= 0) c.matching[f][i] = ((jump(f, i) + turned[f] - turned[m.neighbor[f][i]]) % 4 + 4) % 4;
+  if(given) {
+    c.index = quarter_indices_with_jumps(m, frames, c.combed, c.matching);
+  } else {
+    std::vector<Complex> powers(nf);
+    for(int f = 0; f < nf; ++f) powers[f] = power_vector(c.combed[f]);
+    c.index = singularity_indices(m, transports, powers);
+  }
   return c;
 }
 

@@ -59,15 +59,16 @@ struct Cut_mesh
   int interior_cut_edges = 0;
 };
 
-/// Stages 1 and 2: combs the crosses, cuts the mesh along the edges the dual forest does not
-/// cross (pruned of the branches that end at regular vertices, boundary edges included) and
-/// numbers the wedges. Throws `std::runtime_error` if a period jump is left off the cut.
+/// Stages 1 and 2: combs the crosses (with their period jumps, if given), cuts the mesh
+/// along the edges the dual forest does not cross (pruned of the branches that end at
+/// regular vertices, boundary edges included) and numbers the wedges. Throws `std::runtime_error` if a period jump is left off the cut.
 inline Cut_mesh cut_mesh(const Triangle_mesh_arrays& m, const Face_frames& frames,
-                         const std::vector<Edge_transport>& transports, const std::vector<Complex>& crosses)
+                         const std::vector<Edge_transport>& transports, const std::vector<Complex>& crosses,
+                         const std::vector<std::array<int, 3> >& period_jumps = {})
 {
   const int nf = m.number_of_faces(), nv = m.number_of_vertices();
   Cut_mesh c;
-  Combed_cross_field combing = comb_cross_field(m, frames, transports, crosses);
+  Combed_cross_field combing = comb_cross_field(m, frames, transports, crosses, period_jumps);
   c.combed.swap(combing.combed);
   c.matching.swap(combing.matching);
   c.index.swap(combing.index);
