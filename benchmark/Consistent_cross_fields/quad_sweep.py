@@ -6,11 +6,13 @@ Jacobian, singularities before and after the design's simplification, times).
 
     python3 benchmark/Consistent_cross_fields/quad_sweep.py build/consistent_cross_fields \\
         /usr/share/doc/libcgal-dev/data.tar.gz [--meshes cow camel ...] [--fractions 0.01 0.02 0.04] \\
-        [--program-args "--curvature-sizing 0.5"]
+        [--program-args "--curvature-sizing 0.5"] [--noise 0.3]
 
 Not a test: it takes minutes. The meshes are unpacked from libcgal-demo's data to a
-temporary directory."""
-import argparse, json, os, subprocess, tarfile, tempfile, time
+temporary directory. With --noise A every mesh is first made a noisy scan of itself: each
+vertex moves along its normal by a uniform random amount in [-A, A] times the mean edge
+length (the seed is fixed per mesh name, so runs are repeatable)."""
+import argparse, json, os, random, subprocess, tarfile, tempfile, time, zlib
 
 DEFAULT_MESHES = ["cow", "camel", "elephant", "homer", "triceratops", "bunny00", "armadillo", "femur",
                   "mannequin-devil", "knot1", "knot2", "eight", "fandisk", "joint", "mushroom",
@@ -31,6 +33,52 @@ def bbox_diagonal(path):
             lo[k] = min(lo[k], x)
             hi[k] = max(hi[k], x)
     return sum((h - l) ** 2 for l, h in zip(lo, hi)) ** 0.5
+
+
+def read_off(path):
+    with open(path) as f:
+        words = f.read().split()
+    i = 1 if words[0].endswith("OFF") else 0
+    nv, nf = int(words[i]), int(words[i + 1])
+    i += 3
+    points = [[float(words[i + 3 * v + k]) for k in range(3)] for v in range(nv)]
+    i += 3 * nv
+    faces = []
+    for _ in range(nf):
+        k = int(words[i])
+        faces.append([int(x) for x in words[i + 1:i + 1 + k]])
+        i += 1 + k
+    return points, faces
+
+
+def add_noise(path, amplitude, seed):
+    """moves every vertex of the OFF file `path` along its (area-weighted) normal by a uniform
+    random amount in [-amplitude, amplitude] times the mean edge length; rewrites the file"""
+    points, faces = read_off(path)
+    normal = [[0., 0., 0.] for _ in points]
+    edge_sum, edges = 0., 0
+    for f in faces:
+        a, b, c = (points[v] for v in f[:3])
+        u = [b[k] - a[k] for k in range(3)]
+        w = [c[k] - a[k] for k in range(3)]
+        n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]]
+        for v in f:
+            for k in range(3):
+                normal[v][k] += n[k]
+        for j in range(len(f)):
+            p, q = points[f[j]], points[f[(j + 1) % len(f)]]
+            edge_sum += sum((p[k] - q[k]) ** 2 for k in range(3)) ** 0.5
+            edges += 1
+    mean_edge = edge_sum / max(1, edges)
+    rng = random.Random(seed)
+    with open(path, "w") as out:
+        out.write("OFF\n%d %d 0\n" % (len(points), len(faces)))
+        for p, n in zip(points, normal):
+            length = sum(x * x for x in n) ** 0.5
+            t = rng.uniform(-amplitude, amplitude) * mean_edge / length if length > 0. else 0.
+            out.write("%.17g %.17g %.17g\n" % tuple(p[k] + t * n[k] for k in range(3)))
+        for f in faces:
+            out.write("%d %s\n" % (len(f), " ".join(str(v) for v in f)))
 
 
 def run(program, mesh, fraction, alpha_c, workdir, extra=()):
@@ -82,6 +130,8 @@ def main():
     ap.add_argument("--fractions", nargs="*", type=float, default=[0.01, 0.02, 0.04])
     ap.add_argument("--alpha-c", nargs="*", type=float, default=[0.9, 0.0])
     ap.add_argument("--program-args", default="", help="more options for every run, e.g. '--curvature-sizing 0.5'")
+    ap.add_argument("--noise", type=float, default=0.,
+                    help="make every mesh a noisy scan of itself first (normal offsets up to this times the mean edge)")
     a = ap.parse_args()
     work = tempfile.mkdtemp(prefix="quad_sweep_")
     with tarfile.open(a.data) as t:
@@ -92,6 +142,8 @@ def main():
                 continue
             member.name = os.path.basename(member.name)
             t.extract(member, work)
+            if a.noise > 0.:
+                add_noise(os.path.join(work, member.name), a.noise, zlib.crc32(m.encode()))
     print("| mesh | h | alpha_c | valid | quads | irregular | folded triangles | winding defects | degenerate triangles "
           "| holes closed "
           "| boundary loops | doublets | inverted corners (relaxation) | SJ 1st pct | topology | singularities "
