@@ -128,12 +128,29 @@ bool parse_integer(const std::string& s, long long& x)
   return end == s.c_str() + s.size() && errno == 0;
 }
 
+/// the whitespace-separated fields of `line`, into `out` (cleared first; reusing it avoids
+/// allocations when reading large files line by line)
+void split_fields(const std::string& line, std::vector<std::string>& out)
+{
+  std::size_t n = 0;
+  const char* c = line.data();
+  const char* const end = c + line.size();
+  while(c < end) {
+    while(c < end && std::isspace(static_cast<unsigned char>(*c))) ++c;
+    const char* start = c;
+    while(c < end && !std::isspace(static_cast<unsigned char>(*c))) ++c;
+    if(c == start) break;
+    if(n < out.size()) out[n].assign(start, c);
+    else out.emplace_back(start, c);
+    ++n;
+  }
+  out.resize(n);
+}
+
 std::vector<std::string> split_fields(const std::string& line)
 {
   std::vector<std::string> out;
-  std::istringstream in(line);
-  std::string tok;
-  while(in >> tok) out.push_back(tok);
+  split_fields(line, out);
   return out;
 }
 
@@ -595,22 +612,27 @@ bool read_with_cgal(const std::string& path, Soup& soup)
 /// CGAL's reader.
 void read_off(const std::string& path, Soup& soup)
 {
-  const std::vector<std::string> raw = read_lines(path, "mesh file");
-  // lines without comments, as token lists
-  std::vector<std::vector<std::string> > tokens(raw.size());
-  for(std::size_t i = 0; i < raw.size(); ++i) {
-    std::string l = raw[i];
-    const std::size_t hash = l.find('#');
-    if(hash != std::string::npos) l.erase(hash);
-    tokens[i] = split_fields(l);
-  }
-  std::size_t line = 0; // index of the next line to look at
+  std::vector<std::string> raw = read_lines(path, "mesh file");
+  // the fields of the current line, comments removed
+  std::size_t line = 0;     // index of the next line to look at
+  std::size_t split = ~std::size_t(0); // the line whose fields `fields` holds
+  std::vector<std::string> fields;
+  auto fields_of = [&](std::size_t i) -> const std::vector<std::string>& {
+    if(split != i) {
+      std::string& l = raw[i];
+      const std::size_t hash = l.find('#');
+      if(hash != std::string::npos) l.erase(hash);
+      split_fields(l, fields);
+      split = i;
+    }
+    return fields;
+  };
   auto next_nonblank = [&]() {
-    while(line < tokens.size() && tokens[line].empty()) ++line;
-    return line < tokens.size();
+    while(line < raw.size() && fields_of(line).empty()) ++line;
+    return line < raw.size();
   };
   if(!next_nonblank()) fail(at(path) + "the file is empty");
-  std::vector<std::string> head = tokens[line];
+  std::vector<std::string> head = fields_of(line);
   long head_line = long(line) + 1;
   std::size_t first_count = 0;
   const std::string& h = head[0];
@@ -636,7 +658,7 @@ void read_off(const std::string& path, Soup& soup)
   ++line;
   if(counts.empty()) {
     if(!next_nonblank()) fail(at(path) + "the file ends before the counts 'vertices faces edges'");
-    counts = tokens[line];
+    counts = fields_of(line);
     counts_line = long(line) + 1;
     ++line;
   }
@@ -652,7 +674,7 @@ void read_off(const std::string& path, Soup& soup)
     if(!next_nonblank())
       fail(at(path) + "the file ends after " + std::to_string(v) + " of the " + std::to_string(nv) +
            " vertices announced on line " + std::to_string(counts_line));
-    const std::vector<std::string>& t = tokens[line];
+    const std::vector<std::string>& t = fields_of(line);
     const long l = long(line) + 1;
     if(t.size() < 3)
       fail(at(path, l) + "vertex " + std::to_string(v) + ": expected 3 coordinates, found " +
@@ -672,7 +694,7 @@ void read_off(const std::string& path, Soup& soup)
     if(!next_nonblank())
       fail(at(path) + "the file ends after " + std::to_string(f) + " of the " + std::to_string(nf) +
            " faces announced on line " + std::to_string(counts_line));
-    const std::vector<std::string>& t = tokens[line];
+    const std::vector<std::string>& t = fields_of(line);
     const long l = long(line) + 1;
     long long n = 0;
     if(!parse_integer(t[0], n) || n < 0)
@@ -682,6 +704,7 @@ void read_off(const std::string& path, Soup& soup)
       fail(at(path, l) + "face " + std::to_string(f) + ": expected " + std::to_string(n) +
            " vertex indices, found " + std::to_string(t.size() - 1));
     std::vector<std::size_t> face;
+    face.reserve(std::size_t(n));
     for(long long i = 1; i <= n; ++i) {
       long long id = 0;
       if(!parse_integer(t[i], id))
@@ -692,7 +715,7 @@ void read_off(const std::string& path, Soup& soup)
              " is out of range (the mesh has " + std::to_string(nv) + " vertices)");
       face.push_back(std::size_t(id));
     }
-    soup.faces.push_back(face);
+    soup.faces.push_back(std::move(face));
     soup.face_line.push_back(l);
     ++line;
   }
@@ -701,6 +724,56 @@ void read_off(const std::string& path, Soup& soup)
 std::string line_note(long l) { return l > 0 ? " (line " + std::to_string(l) + ")" : ""; }
 
 /// Rejects what the package cannot use as it is, saying why. Nothing is repaired.
+/// Whether the triangles `faces` (vertices below `nv`, three distinct per face) form an
+/// oriented manifold: every oriented edge is used once, and the faces around every vertex
+/// form one fan. The same answer as CGAL's is_polygon_soup_a_polygon_mesh() for triangles,
+/// in time linear in the faces up to a sort.
+bool is_oriented_manifold_soup(const std::vector<std::vector<std::size_t> >& faces, std::size_t nv)
+{
+  std::vector<std::pair<std::size_t, std::size_t> > oriented;
+  oriented.reserve(3 * faces.size());
+  for(const auto& t : faces)
+    for(int i = 0; i < 3; ++i) oriented.emplace_back(t[i], t[(i + 1) % 3]);
+  std::sort(oriented.begin(), oriented.end());
+  if(std::adjacent_find(oriented.begin(), oriented.end()) != oriented.end()) return false;
+  // the faces around every vertex (compressed rows), each with its two other vertices
+  std::vector<std::size_t> start(nv + 1, 0);
+  for(const auto& t : faces)
+    for(std::size_t v : t) ++start[v + 1];
+  for(std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  std::vector<std::size_t> slot(start.begin(), start.end() - 1), around(start[nv]);
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    for(std::size_t v : faces[f]) around[slot[v]++] = f;
+  std::vector<std::size_t> parent;
+  std::vector<std::pair<std::size_t, std::size_t> > ends; // (other vertex, local face)
+  for(std::size_t v = 0; v < nv; ++v) {
+    const std::size_t d = start[v + 1] - start[v];
+    if(d <= 1) continue;
+    parent.resize(d);
+    for(std::size_t i = 0; i < d; ++i) parent[i] = i;
+    auto find = [&](std::size_t x) {
+      while(parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    ends.clear();
+    for(std::size_t i = 0; i < d; ++i)
+      for(std::size_t w : faces[around[start[v] + i]])
+        if(w != v) ends.emplace_back(w, i);
+    std::sort(ends.begin(), ends.end());
+    std::size_t fans = d;
+    for(std::size_t j = 1; j < ends.size(); ++j)
+      if(ends[j].first == ends[j - 1].first) {
+        const std::size_t a = find(ends[j].second), b = find(ends[j - 1].second);
+        if(a != b) {
+          parent[a] = b;
+          --fans;
+        }
+      }
+    if(fans != 1) return false;
+  }
+  return true;
+}
+
 void validate_soup(const std::string& path, const Soup& s)
 {
   const std::size_t nv = s.points.size(), nf = s.faces.size();
@@ -716,16 +789,17 @@ void validate_soup(const std::string& path, const Soup& s)
   }
   for(std::size_t f = 0; f < nf; ++f) {
     const std::vector<std::size_t>& t = s.faces[f];
-    const std::string where = at(path, s.face_line_of(f)) + "face " + std::to_string(f);
+    // the face and its line, for the messages (built only when one is needed)
+    auto where = [&]() { return at(path, s.face_line_of(f)) + "face " + std::to_string(f); };
     for(std::size_t v : t)
       if(v >= nv)
-        fail(where + " refers to vertex " + std::to_string(v) + ", but the mesh has " +
+        fail(where() + " refers to vertex " + std::to_string(v) + ", but the mesh has " +
              std::to_string(nv) + " vertices");
     if(t.size() != 3)
-      fail(where + " has " + std::to_string(t.size()) +
+      fail(where() + " has " + std::to_string(t.size()) +
            " vertices: only triangle meshes are supported");
     if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
-      fail(where + " uses a vertex twice (" + std::to_string(t[0]) + " " + std::to_string(t[1]) +
+      fail(where() + " uses a vertex twice (" + std::to_string(t[0]) + " " + std::to_string(t[1]) +
            " " + std::to_string(t[2]) + ")");
   }
   std::vector<char> used(nv, 0);
@@ -735,7 +809,7 @@ void validate_soup(const std::string& path, const Soup& s)
     if(!used[v])
       fail(at(path, s.vertex_line_of(v)) + "vertex " + std::to_string(v) +
            " is not used by any face (isolated vertices are not supported)");
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(s.faces)) {
+  if(!is_oriented_manifold_soup(s.faces, nv)) {
     // name the first offending edge if there is one
     std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t> > edges;
     for(std::size_t f = 0; f < nf; ++f)

@@ -102,6 +102,31 @@ OFF
 3 0 1 4
 EOF
 
+# the octahedron with one face turned over: every edge has two faces, one of them is
+# traversed twice in the same direction
+sed '9s/.*/3 4 2 0/' "$IN/oct.off" > "$IN/flipped.off"
+
+# two tetrahedra that touch at one vertex (0): every edge is fine, vertex 0 has two fans
+cat > "$IN/bowtie.off" <<'EOF'
+OFF
+7 8 0
+0 0 0
+1 0 0
+0 1 0
+0 0 1
+-1 0 0
+0 -1 0
+0 0 -1
+3 0 2 1
+3 0 1 3
+3 0 3 2
+3 1 2 3
+3 0 5 4
+3 0 4 6
+3 0 6 5
+3 4 5 6
+EOF
+
 # a good mesh in a format the program does not read
 cp "$IN/oct.off" "$IN/oct.xyz"
 
@@ -224,6 +249,8 @@ run_bad "missing mesh file" "missing.off|No such file" --mesh "$IN/missing.off" 
 run_bad "unreadable mesh file (a directory)" "directory.off" --mesh "$IN/directory.off" --symmetry x
 run_bad "non-triangle face" "quad.off|line 12|face 4" --mesh "$IN/quad.off" --symmetry x
 run_bad "non-manifold mesh" "nonmanifold.off|non-manifold|edge (0, 1)" --mesh "$IN/nonmanifold.off" --symmetry x
+run_bad "inconsistently oriented mesh" "flipped.off|inconsistent orientation" --mesh "$IN/flipped.off" --symmetry x
+run_bad "non-manifold vertex" "bowtie.off|vertex 0 form 2 separate fans" --mesh "$IN/bowtie.off" --symmetry x
 run_bad "NaN coordinate" "nan.off|line 6|vertex 3" --mesh "$IN/nan.off" --symmetry x
 run_bad "inf coordinate" "inf.off|line 7|vertex 4" --mesh "$IN/inf.off" --symmetry x
 run_bad "unsupported mesh format" "oct.xyz|format" --mesh "$IN/oct.xyz" --symmetry x
