@@ -50,9 +50,9 @@ struct Quad_extraction_report
   int failed_traces = 0;      ///< directions whose iso-line trace failed (see `extract_quad_mesh()`)
   int dropped_faces = 0;      ///< face loops that were not written: open, not quads, or not manifold
   /// holes (boundary loops away from the input's boundary, left by the failures above)
-  /// closed with quads between their vertices, and the quads added for them
+  /// closed with quads between their vertices
   int filled_holes = 0;
-  int hole_quads = 0;
+  int hole_quads = 0;         ///< the quads added to close the `filled_holes`
   int open_holes = 0;         ///< holes left open: odd length, too long, or no quadrangulation without inversion
 
   /// no failed trace, no dropped face, no flipped triangle
