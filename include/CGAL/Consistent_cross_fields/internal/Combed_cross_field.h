@@ -105,13 +105,11 @@ inline Combed_cross_field comb_cross_field(const Triangle_mesh_arrays& m, const 
   for(int f = 0; f < nf; ++f)
     c.combed[f] = std::abs(crosses[f]) > 0. ? crosses[f] / std::abs(crosses[f]) : Complex(1., 0.);
   const std::vector<Complex> unit = c.combed;
-  // combed[f] = unit[f] i^-turned[f]
+  // the period jumps between the representatives `unit`; combed[f] = unit[f] i^-turned[f]
+  std::vector<std::array<int, 3> > nearest;
+  if(!given) nearest = nearest_period_jumps(m, frames, unit);
+  const std::vector<std::array<int, 3> >& jump = given ? jumps : nearest;
   std::vector<int> turned(nf, 0);
-  auto moved = [&](int f, int i, const Complex& z) { return z * std::polar(1., frame_change_angle(m, frames, f, i)); };
-  // the period jump of edge i of f between the representatives `unit`
-  auto jump = [&](int f, int i) {
-    return given ? jumps[f][i] : best_matching(unit[m.neighbor[f][i]], moved(f, i, unit[f]));
-  };
   c.tree.assign(nf, {{0, 0, 0}});
   std::vector<char> seen(nf, 0);
   std::vector<int> queue;
@@ -128,7 +126,7 @@ inline Combed_cross_field comb_cross_field(const Triangle_mesh_arrays& m, const 
         if(g < 0 || seen[g]) continue;
         seen[g] = 1;
         // unit[g] ~ i^k moved(unit[f]): combed[g] ~ i^(k + turned[f] - turned[g]) moved(combed[f])
-        turned[g] = ((jump(f, i) + turned[f]) % 4 + 4) % 4;
+        turned[g] = ((jump[f][i] + turned[f]) % 4 + 4) % 4;
         c.combed[g] = unit[g] * power_of_i(4 - turned[g]);
         c.tree[f][i] = c.tree[g][m.neighbor_edge[f][i]] = 1;
         queue.push_back(g);
@@ -138,7 +136,7 @@ inline Combed_cross_field comb_cross_field(const Triangle_mesh_arrays& m, const 
   c.matching.assign(nf, {{0, 0, 0}});
   for(int f = 0; f < nf; ++f)
     for(int i = 0; i < 3; ++i)
-      if(m.neighbor[f][i] >= 0) c.matching[f][i] = ((jump(f, i) + turned[f] - turned[m.neighbor[f][i]]) % 4 + 4) % 4;
+      if(m.neighbor[f][i] >= 0) c.matching[f][i] = ((jump[f][i] + turned[f] - turned[m.neighbor[f][i]]) % 4 + 4) % 4;
   if(given) {
     c.index = quarter_indices_with_jumps(m, frames, c.combed, c.matching);
   } else {

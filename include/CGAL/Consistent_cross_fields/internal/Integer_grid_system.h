@@ -61,7 +61,8 @@ struct Cut_mesh
 
 /// Stages 1 and 2: combs the crosses (with their period jumps, if given), cuts the mesh
 /// along the edges the dual forest does not cross (pruned of the branches that end at
-/// regular vertices, boundary edges included) and numbers the wedges. Throws `std::runtime_error` if a period jump is left off the cut.
+/// regular vertices, boundary edges included) and numbers the wedges. Throws
+/// `std::runtime_error` if a period jump is left off the cut.
 inline Cut_mesh cut_mesh(const Triangle_mesh_arrays& m, const Face_frames& frames,
                          const std::vector<Edge_transport>& transports, const std::vector<Complex>& crosses,
                          const std::vector<std::array<int, 3> >& period_jumps = {})
