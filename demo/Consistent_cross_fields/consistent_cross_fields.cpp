@@ -16,6 +16,7 @@
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/inverse_pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
+#include <CGAL/Consistent_cross_fields/mirror_symmetric_quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
@@ -189,6 +190,7 @@ struct Options
   double feature_angle = -1.;    // -1: default_feature_angle
   int repair_rounds = CCF::Quad_mesh_options().repair_rounds;
   double cancellation_distance = CCF::Design_options().cancellation_distance; // in edge lengths
+  std::string quad_layout;    // "", "mirror", "independent"; "": mirror with --symmetry and alpha_c > 0
   bool quiet = false;
   bool keep_invalid = false;  // write a quad mesh that is not valid (exit status 3)
   bool unit_length = false;   // the nonlinear variant
@@ -280,6 +282,11 @@ void print_help(std::ostream& out)
       << "  --feature-angle DEG sharp edges whose faces turn by at least DEG degrees (0 < DEG < 180),\n"
       << "                      along the field and in chains of at least an edge length, become\n"
       << "                      lines of quad edges; 0: none (default " << default_feature_angle << ")\n"
+      << "  --quad-layout L     mirror: with --symmetry, the quads of one half of A (cut along\n"
+      << "                      the plane, its own field aligned with the cut) and their mirror\n"
+      << "                      image, glued along the plane: a quad mesh the mirror carries\n"
+      << "                      onto itself; independent: the quads of the whole field. Default\n"
+      << "                      mirror with --symmetry and an alpha-c above 0, else independent\n"
       << "  --repair-rounds N   where the integer-grid map still folds, change the singularities\n"
       << "                      near the folds and compute it again, at most N times (default "
       << CCF::Quad_mesh_options().repair_rounds << ";\n"
@@ -323,7 +330,7 @@ Options parse_options(int argc, char** argv)
                                             "--mesh2", "--map12", "--map21", "--field2",
                                             "--singularities2", "--quads", "--quads2",
                                             "--edge-length", "--cancellation-distance", "--curvature-sizing",
-                                            "--repair-rounds", "--feature-angle",
+                                            "--repair-rounds", "--feature-angle", "--quad-layout",
                                             "--unit-length-solver",
                                             "--unit-length-iterations"};
   const std::set<std::string> flags = {"--quiet", "--unit-length", "--keep-invalid"};
@@ -410,7 +417,11 @@ Options parse_options(int argc, char** argv)
         usage_error("--unit-length-iterations: " + quote(value) + " must be a positive integer");
       o.unit_length_iterations = static_cast<int>(n);
     }
-    else if(name == "--symmetry") {
+    else if(name == "--quad-layout") {
+      if(value != "mirror" && value != "independent")
+        usage_error("--quad-layout: " + quote(value) + " must be mirror or independent");
+      o.quad_layout = value;
+    } else if(name == "--symmetry") {
       if(value != "x" && value != "y" && value != "z" && value != "auto")
         usage_error("--symmetry: " + quote(value) + " must be x, y, z or auto");
       o.symmetry = value;
@@ -459,6 +470,10 @@ Options parse_options(int argc, char** argv)
     usage_error("--feature-angle makes feature lines of the quad meshes: give --quads (or --quads2) too");
   if(seen.count("--repair-rounds") && o.quads.empty() && o.quads2.empty())
     usage_error("--repair-rounds repairs the quad meshes: give --quads (or --quads2) too");
+  if(!o.quad_layout.empty() && o.quads.empty())
+    usage_error("--quad-layout chooses how the quad mesh of A is laid out: give --quads too");
+  if(o.quad_layout == "mirror" && o.symmetry.empty())
+    usage_error("--quad-layout mirror needs a mirror plane: give --symmetry x|y|z|auto");
   if(o.keep_invalid && o.quads.empty() && o.quads2.empty())
     usage_error("--keep-invalid keeps quad meshes that are not valid: give --quads (or --quads2) too");
   const bool no_consistency = o.alpha_c_given && o.alpha_c == 0.;
@@ -1365,6 +1380,11 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     Mesh mesh;
     CCF::Quad_mesh_report report;
     CCF::Quad_mesh_quality quality; // SPEC 5 and 6, measured against the input mesh
+    bool mirrored = false;          // laid out as a half and its mirror image
+    CCF::Mirror_quad_mesh_report mirror;
+    std::string mirror_fallback;    // why the mirrored layout was tried and not kept
+    bool consistency_measured = false; // under the mirror of --symmetry (SPEC 6)
+    CCF::Quad_mesh_consistency consistency;
     bool valid = false;
     std::string message;
   };
@@ -1387,15 +1407,64 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       if(s != last) progress.say(s);
       last = s;
     };
+    q.mirrored = k == 0 && !pair && !o.symmetry.empty() &&
+                 (o.quad_layout == "mirror" || (o.quad_layout.empty() && o.alpha_c > 0.));
     try {
       std::vector<int> source;
-      q.report = CCF::quad_mesh(k == 0 ? shape : *shape2, fields[std::size_t(k)], q.mesh, qo, &source);
       CGAL::Real_timer quality_timer;
-      quality_timer.start();
-      // the irregular vertices belong at the singularities of the final layout
-      if(q.mesh.number_of_faces() > 0)
-        q.quality = CCF::quad_mesh_quality(q.mesh, k == 0 ? mesh : mesh2, source, q.report.singular_vertices);
+      if(q.mirrored) {
+        // the half's own field and quads, glued to their mirror image
+        CCF::Mirror_quad_mesh_options mo;
+        mo.design = options;
+        mo.quads = qo;
+        mo.quads.vertex_symmetry.clear();
+        CCF::mirror_symmetric_quad_mesh(mesh, plane, q.mesh, mo, q.mirror);
+        q.report = q.mirror.half;
+        q.report.stage_seconds = q.mirror.stage_seconds;
+        quality_timer.start();
+        if(q.mesh.number_of_faces() > 0) q.quality = CCF::quad_mesh_quality(q.mesh, mesh);
+        q.report.stage_seconds.emplace_back("mirror quality", quality_timer.time());
+        const bool mirror_valid = q.mirror.valid() && q.mesh.number_of_faces() > 0 && q.quality.valid();
+        if(!mirror_valid && o.quad_layout.empty()) {
+          // the default: the independent layout where the mirrored one is not valid (kept if
+          // it is valid, or if the mesh is not symmetric at this scale)
+          Quads independent;
+          progress.say("the mirrored layout is not valid (" + q.mirror.message() +
+                       (q.mirror.valid() ? q.quality.message() : std::string()) + "): trying the independent layout");
+          independent.report = CCF::quad_mesh(shape, fields[0], independent.mesh, qo, &source);
+          for(auto& st : independent.report.stage_seconds) st.first = "independent " + st.first;
+          quality_timer.reset();
+          if(independent.mesh.number_of_faces() > 0)
+            independent.quality = CCF::quad_mesh_quality(independent.mesh, mesh, source, independent.report.singular_vertices);
+          const bool not_symmetric = q.mirror.largest_vertex_mirror_gap > q.mirror.max_mirror_gap ||
+                                     q.mirror.largest_mirror_gap > q.mirror.max_mirror_gap;
+          if(not_symmetric || (independent.report.valid() && independent.quality.valid() &&
+                               independent.mesh.number_of_faces() > 0)) {
+            q.mirror_fallback = q.mirror.valid() ? q.quality.message() : q.mirror.message();
+            std::vector<std::pair<std::string, double> > times = q.report.stage_seconds;
+            times.insert(times.end(), independent.report.stage_seconds.begin(), independent.report.stage_seconds.end());
+            q.mesh = std::move(independent.mesh);
+            q.report = independent.report;
+            q.report.stage_seconds = times;
+            q.quality = independent.quality;
+            q.mirrored = false;
+          }
+          quality_timer.reset();
+        }
+      } else {
+        q.report = CCF::quad_mesh(k == 0 ? shape : *shape2, fields[std::size_t(k)], q.mesh, qo, &source);
+        quality_timer.start();
+        // the irregular vertices belong at the singularities of the final layout
+        if(q.mesh.number_of_faces() > 0)
+          q.quality = CCF::quad_mesh_quality(q.mesh, k == 0 ? mesh : mesh2, source, q.report.singular_vertices);
+      }
       q.report.stage_seconds.emplace_back("quality", quality_timer.time());
+      if(k == 0 && !pair && !o.symmetry.empty() && q.mesh.number_of_faces() > 0) {
+        quality_timer.reset();
+        q.consistency = CCF::quad_mesh_consistency(q.mesh, q.mesh, [&](const Eigen::Vector3d& x) { return plane.reflect_point(x); });
+        q.consistency_measured = true;
+        q.report.stage_seconds.emplace_back("consistency", quality_timer.time());
+      }
     } catch(const std::bad_alloc&) {
       throw;
     } catch(const std::exception& e) {
@@ -1403,8 +1472,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     }
     for(const auto& s : q.report.stage_seconds) stages.emplace_back((k == 0 ? "quads " : "quads2 ") + s.first, s.second);
     stage.reset();
-    q.valid = q.report.valid() && q.mesh.number_of_faces() > 0 && q.quality.valid();
-    q.message = q.report.message();
+    q.valid = (q.mirrored ? q.mirror.valid() : q.report.valid()) && q.mesh.number_of_faces() > 0 && q.quality.valid();
+    q.message = q.mirrored ? q.mirror.message() : q.report.message();
     if(q.mesh.number_of_faces() > 0 && !q.quality.valid())
       append_new_parts(q.message, q.quality.message());
     if(q.mesh.number_of_faces() == 0)
@@ -1498,7 +1567,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       const int loops = boundary_loops(m);
       std::ostringstream s;
       s << "{\"edge_length\": " << json_number(r.edge_length) << ", \"quads\": " << f << ", \"vertices\": " << v
-        << ", \"irregular_vertices\": " << r.extraction.irregular_vertices
+        << ", \"irregular_vertices\": " << (q.mirrored ? q.quality.irregular_interior_vertices + q.quality.irregular_boundary_vertices
+                                                        : r.extraction.irregular_vertices)
         << ", \"flipped_triangles\": " << r.parametrization.flipped_triangles
         << ", \"degenerate_triangles\": " << r.parametrization.degenerate_triangles
         << ", \"folded_before_untangling\": " << r.parametrization.flipped_before_untangling
@@ -1534,7 +1604,26 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"valid\": " << (q.valid ? "true" : "false") << ", \"message\": " << json_string(q.message)
         << ", \"closed\": " << (loops == 0 ? "true" : "false") << ", \"boundary_loops\": " << loops
         << ", \"euler_characteristic\": " << (v - static_cast<long long>(m.number_of_edges()) + f)
-        << ", \"quality\": " << quality_json(q.quality) << "}";
+        << ", \"quality\": " << quality_json(q.quality);
+      s << ", \"layout\": " << json_string(q.mirrored ? "mirror" : "independent");
+      if(!q.mirror_fallback.empty()) s << ", \"mirror_layout_not_kept\": " << json_string(q.mirror_fallback);
+      if(q.mirrored)
+        s << ", \"mirror\": {\"side\": " << q.mirror.side << ", \"half_vertices\": " << q.mirror.half_vertices
+          << ", \"half_faces\": " << q.mirror.half_faces << ", \"cut_points\": " << q.mirror.cut_points
+          << ", \"snapped_vertices\": " << q.mirror.snapped_vertices
+          << ", \"faces_in_plane\": " << q.mirror.faces_in_plane
+          << ", \"half_singularities\": " << q.mirror.design.singularities
+          << ", \"plane_vertices\": " << q.mirror.plane_vertices
+          << ", \"irregular_plane_vertices\": " << q.mirror.irregular_plane_vertices
+          << ", \"largest_mirror_gap\": " << json_number(q.mirror.largest_mirror_gap) << "}";
+      if(q.consistency_measured)
+        s << ", \"consistency\": {\"median_distance\": " << json_number(q.consistency.median_distance)
+          << ", \"max_distance\": " << json_number(q.consistency.max_distance)
+          << ", \"landed_share\": " << json_number(q.consistency.landed_share)
+          << ", \"irregular_vertices\": " << q.consistency.irregular_vertices
+          << ", \"matched_irregular_vertices\": " << q.consistency.matched_irregular_vertices
+          << ", \"matched_irregular_share\": " << json_number(q.consistency.matched_irregular_share) << "}";
+      s << "}";
       return s.str();
     };
     // the simplification at the scale of the quads, as more members of "singularities"

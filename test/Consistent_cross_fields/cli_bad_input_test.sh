@@ -517,6 +517,33 @@ else
   fail "good run: --quads2 only: no quad stats for mesh 1" "$(cat "$OUT/q.json" 2>&1)"
 fi
 
+# the layouts: mirrored (the default with --symmetry) and independent, both measured under the mirror
+for layout in mirror independent; do
+  reset_outputs
+  "$EXE" --mesh "$ICO" --symmetry x --quad-layout $layout --quads "$OUT/q.obj" --stats "$OUT/q.json" --quiet > "$W/stdout" 2> "$W/stderr"
+  status=$?
+  check_quads "good run: --quad-layout $layout" $status "$OUT/q.obj" obj "$OUT/q.json" quads
+  if python3 -c '
+import json, sys
+q = json.load(open(sys.argv[1]))["quads"]
+assert q["layout"] == sys.argv[2], q["layout"]
+c = q["consistency"]
+assert 0 <= c["landed_share"] <= 1 and c["median_distance"] >= 0 and c["irregular_vertices"] >= 0
+if sys.argv[2] == "mirror":
+    # an exact symmetry: the mirror carries the quads onto themselves
+    assert c["landed_share"] >= 0.95 and c["matched_irregular_share"] >= 0.95, c
+    assert q["mirror"]["plane_vertices"] > 0 and q["mirror"]["largest_mirror_gap"] < 0.1, q["mirror"]
+' "$OUT/q.json" $layout 2> "$W/py_err"; then
+    pass "--quad-layout $layout: the layout and its consistency in the stats"
+  else
+    fail "--quad-layout $layout: the layout and its consistency in the stats" "$(cat "$W/py_err")"
+  fi
+done
+run_bad "--quad-layout with a bad value" "--quad-layout|sideways" --mesh "$ICO" --symmetry x --quads "$OUT/q.obj" --quad-layout sideways
+run_bad "--quad-layout mirror without --symmetry" "--quad-layout mirror|--symmetry" --mesh "$ICO" --alpha-c 0 \
+  --quads "$OUT/q.obj" --quad-layout mirror
+run_bad "--quad-layout without --quads" "--quad-layout|--quads" --mesh "$ICO" --symmetry x --quad-layout mirror
+
 # a quad mesh that is not valid (here empty: quads larger than the mesh) is not a result:
 # exit status 3 and nothing written, or everything written with --keep-invalid, still 3
 run_bad "quad mesh not valid (edge length larger than the mesh)" "ico2.off|not valid|no quad|--keep-invalid" \

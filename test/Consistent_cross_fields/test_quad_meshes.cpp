@@ -14,11 +14,18 @@
 //   quads_invariance  rigid motion and scaling of the input (and the edge length) change
 //                     nothing but the coordinates
 //   quads_bad_input   errors are reported, not crashes
+//   quads_mirror_parts the cut along a mirror plane, the gluing to the mirror image and the
+//                     consistency measure, each alone, on meshes with known answers
+//   quads_mirror      mirror-symmetric quad meshes (`mirror_symmetric_quad_mesh()`) of
+//                     symmetric shapes, one with a non-symmetric triangulation: valid, and
+//                     carried onto themselves by the mirror (SPEC 6), unlike the independent
+//                     layout of the symmetric field; a plane that is no symmetry is refused
 //   quads_features    the fandisk with feature lines: valid, its creases on quad edges (not
 //                     so without them), a better 1st percentile of the scaled Jacobian
 
 #include "test_support.h"
 
+#include <CGAL/Consistent_cross_fields/mirror_symmetric_quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
@@ -248,6 +255,191 @@ static std::vector<double> mirror_distances(const Mesh& m, const Quad_result& q,
     d.push_back(std::sqrt(s.begin()->second) / q.report.edge_length);
   }
   return d;
+}
+
+
+/// the vertices of `m` as Eigen points and its faces as index triples
+static void mesh_arrays(const Mesh& m, std::vector<Eigen::Vector3d>& points, std::vector<std::array<int, 3> >& triangles)
+{
+  points.clear();
+  triangles.clear();
+  for(auto v : vertices(m)) points.emplace_back(m.point(v).x(), m.point(v).y(), m.point(v).z());
+  for(auto f : faces(m)) {
+    std::array<int, 3> t;
+    int i = 0;
+    for(auto v : vertices_around_face(halfedge(f, m), m)) t[i++] = int(v.idx());
+    triangles.push_back(t);
+  }
+}
+
+static void test_quads_mirror_parts()
+{
+  // 1. the cut: the ellipsoid across its x plane is two disks of half the area each, whose
+  // boundaries lie in the plane (without snapping, which moves vertices, they add up exactly)
+  const Mesh m = load("ellipsoid.off");
+  const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m, 0);
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<int, 3> > triangles;
+  mesh_arrays(m, points, triangles);
+  double areas[2];
+  for(int side : {1, -1}) {
+    const CCF::internal::Mirror_soup soup = CCF::internal::split_along_plane(points, triangles, plane, side, 0.);
+    Mesh half;
+    CCF::internal::half_mesh(soup, half);
+    areas[side > 0] = PMP::area(half);
+    const std::string tag = "ellipsoid, half " + std::to_string(side) + ": ";
+    VERIFY(CGAL::is_valid_polygon_mesh(half) && CGAL::is_triangle_mesh(half), tag + "a triangle mesh");
+    VERIFY(euler_characteristic(half) == 1, tag + "a disk (Euler characteristic 1)");
+    VERIFY(soup.faces_in_plane == 0, tag + "no face in the plane");
+    double off_side = 0., off_plane = 0.;
+    for(auto v : vertices(half)) {
+      const Eigen::Vector3d p(half.point(v).x(), half.point(v).y(), half.point(v).z());
+      const double d = (p - plane.point).dot(plane.normal);
+      off_side = (std::max)(off_side, -side * d);
+      if(CGAL::is_border(v, half)) off_plane = (std::max)(off_plane, std::abs(d));
+    }
+    VERIFY(off_side <= 1e-12, tag + "every vertex on its side of the plane");
+    VERIFY(off_plane <= 1e-12, tag + "its boundary in the plane");
+  }
+  const double total = PMP::area(m);
+  VERIFY(std::abs(areas[0] + areas[1] - total) <= 1e-9 * total, "ellipsoid: the halves add up to the area of the mesh");
+  VERIFY(std::abs(areas[0] - areas[1]) <= 0.02 * total, "ellipsoid: the halves have the same area (2%)");
+
+  // 2. the gluing: a 3 x 2 grid of quads with one side on the plane x = 0, glued to its image,
+  // is a 6 x 2 grid: shared vertices on the plane, reversed faces, consistent orientation
+  std::vector<Eigen::Vector3d> grid;
+  std::vector<char> on_plane;
+  for(int j = 0; j <= 2; ++j)
+    for(int i = 0; i <= 3; ++i) {
+      grid.emplace_back(double(i), double(j), 0.);
+      on_plane.push_back(i == 0);
+    }
+  std::vector<std::vector<std::size_t> > quads;
+  for(int j = 0; j < 2; ++j)
+    for(int i = 0; i < 3; ++i) {
+      const std::size_t a = std::size_t(4 * j + i);
+      quads.push_back({a, a + 1, a + 5, a + 4});
+    }
+  CCF::Reflection_plane yz;
+  yz.normal = Eigen::Vector3d::UnitX();
+  std::vector<char> mirrored;
+  const CCF::internal::Mirror_soup glued = CCF::internal::glue_mirror_image(grid, quads, on_plane, yz, &mirrored);
+  VERIFY(glued.points.size() == 12 + 9 && glued.polygons.size() == 12, "grid: 21 vertices (3 shared) and 12 quads");
+  VERIFY(CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(glued.polygons), "grid: glued into a polygon mesh");
+  std::vector<K::Point_3> gp;
+  for(const Eigen::Vector3d& p : glued.points) gp.emplace_back(p.x(), p.y(), p.z());
+  Mesh gm;
+  PMP::polygon_soup_to_polygon_mesh(gp, glued.polygons, gm);
+  VERIFY(euler_characteristic(gm) == 1 && CGAL::is_quad_mesh(gm), "grid: one disk of quads");
+  bool upward = true;
+  for(auto f : faces(gm)) upward = upward && PMP::compute_face_normal(f, gm).z() > 0.;
+  VERIFY(upward, "grid: every quad of both copies faces the same way");
+  bool images = true;
+  for(std::size_t v = 12; v < glued.points.size(); ++v) images = images && mirrored[v] && glued.points[v].x() < 0.;
+  VERIFY(images, "grid: the new vertices are the mirror images");
+
+  // 3. the consistency measure: the identity carries a mesh onto itself; a shift by half an
+  // edge lands no vertex; a shift by one edge lands the interior of the grid
+  const Quad_result q = quads_of(load("eight.off"), 0.);
+  auto same = [](const Eigen::Vector3d& x) { return x; };
+  const CCF::Quad_mesh_consistency c0 = CCF::quad_mesh_consistency(q.quads, q.quads, same);
+  VERIFY(c0.median_distance == 0. && c0.landed_share == 1. && c0.matched_irregular_share == 1. &&
+             c0.irregular_vertices > 0,
+         "consistency: the identity lands every vertex, every irregular one matched");
+  Mesh regular = gm;
+  const CCF::Quad_mesh_consistency half_shift =
+      CCF::quad_mesh_consistency(regular, regular, [](const Eigen::Vector3d& x) { return Eigen::Vector3d(x + Eigen::Vector3d(0.5, 0., 0.)); });
+  VERIFY(std::abs(half_shift.median_distance - 0.5) < 1e-9 && half_shift.landed_share == 0.,
+         "consistency: a shift by half an edge is 0.5 edge away, nothing landed (" +
+             std::to_string(half_shift.median_distance) + ")");
+  const CCF::Quad_mesh_consistency one_shift =
+      CCF::quad_mesh_consistency(regular, regular, [](const Eigen::Vector3d& x) { return Eigen::Vector3d(x + Eigen::Vector3d(1., 0., 0.)); });
+  VERIFY(std::abs(one_shift.landed_share - 18. / 21.) < 1e-12, "consistency: a shift by one edge lands 18 of the 21 vertices");
+}
+
+/// the mirror-symmetric quad mesh of `m` across `plane`, checked as every quad mesh, with its
+/// consistency under the mirror: at least `min_landed` of the mirrored quad vertices within 0.1
+/// edge of a quad vertex
+static CCF::Quad_mesh_consistency check_mirror_quads(const Mesh& m, const CCF::Reflection_plane& plane, const std::string& name,
+                                                     double min_landed)
+{
+  CCF::Mirror_quad_mesh_options o;
+  CCF::Mirror_quad_mesh_report r;
+  Mesh quads;
+  CCF::mirror_symmetric_quad_mesh(m, plane, quads, o, r);
+  const CCF::Quad_mesh_quality q = CCF::quad_mesh_quality(quads, m);
+  const CCF::Quad_mesh_consistency c =
+      CCF::quad_mesh_consistency(quads, quads, [&](const Eigen::Vector3d& x) { return plane.reflect_point(x); });
+  std::cout << name << ": " << num_faces(quads) << " quads, " << q.irregular_interior_vertices << " irregular, half "
+            << r.half_faces << " faces, " << r.plane_vertices << " quad vertices on the plane, mirror gap "
+            << r.largest_mirror_gap << " h; consistency median " << c.median_distance << ", landed " << c.landed_share
+            << ", irregular matched " << c.matched_irregular_share << " of " << c.irregular_vertices << std::endl;
+  VERIFY(r.valid(), name + ": the half's quad mesh is valid (" + r.message() + ")");
+  VERIFY(q.valid(), name + ": the quad mesh is valid (" + q.message() + ")");
+  VERIFY(CGAL::is_closed(quads) == CGAL::is_closed(m) && euler_characteristic(quads) == euler_characteristic(m),
+         name + ": the topology of the input");
+  VERIFY(c.landed_share >= min_landed, name + ": " + std::to_string(int(100. * min_landed)) +
+                                            "% of the mirrored quad vertices within 0.1 edge of a quad vertex");
+  VERIFY(c.median_distance <= 0.1, name + ": the median mirrored quad vertex within 0.1 edge of a quad vertex");
+  VERIFY(c.matched_irregular_share >= 0.95, name + ": 95% of the irregular vertices matched by valence");
+  return c;
+}
+
+static void test_quads_mirror()
+{
+  // the ellipsoid, the eight (genus 2) and the mushroom (boundary), and the ellipsoid with
+  // the faces on one side remeshed: a symmetric surface with a non-symmetric triangulation
+  Mesh lopsided = load("ellipsoid.off");
+  {
+    double mean = 0.;
+    for(auto e : edges(lopsided))
+      mean += std::sqrt(CGAL::squared_distance(lopsided.point(source(e, lopsided)), lopsided.point(target(e, lopsided))));
+    mean /= num_edges(lopsided);
+    const double c = CCF::axis_reflection_plane(lopsided, 0).point.x();
+    std::vector<Mesh::Face_index> side;
+    for(auto f : faces(lopsided)) {
+      double x = 0.;
+      for(auto v : vertices_around_face(halfedge(f, lopsided), lopsided)) x += lopsided.point(v).x();
+      if(x / 3. > c) side.push_back(f);
+    }
+    PMP::isotropic_remeshing(side, 0.6 * mean, lopsided, CGAL::parameters::number_of_iterations(3));
+    lopsided.collect_garbage();
+  }
+  // the eight's triangles are larger than the quads and not symmetric: its surface is up to
+  // 0.31 edge from its mirror image, and that much of the quads' consistency is lost to it
+  struct Case
+  {
+    std::string name;
+    Mesh mesh;
+    int axis;
+    double min_landed;
+  };
+  const std::vector<Case> cases = {{"ellipsoid", load("ellipsoid.off"), 0, 0.95},
+                                   {"eight", load("eight.off"), -1, 0.6},
+                                   {"mushroom", load("mushroom.off"), 1, 0.95},
+                                   {"ellipsoid remeshed on one side", lopsided, 0, 0.95}};
+  for(const Case& k : cases) {
+    const CCF::Reflection_plane plane =
+        k.axis >= 0 ? CCF::axis_reflection_plane(k.mesh, k.axis) : CCF::best_reflection_plane(k.mesh);
+    const CCF::Quad_mesh_consistency mirrored = check_mirror_quads(k.mesh, plane, k.name + " (mirror layout)", k.min_landed);
+    // the independent layout of the symmetric design, for comparison
+    if(k.axis >= 0) {
+      const Quad_result independent = quads_of(k.mesh, 0.9, 0., k.axis);
+      const CCF::Quad_mesh_consistency c = CCF::quad_mesh_consistency(
+          independent.quads, independent.quads, [&](const Eigen::Vector3d& x) { return plane.reflect_point(x); });
+      std::cout << k.name << " (independent layout): consistency median " << c.median_distance << ", landed "
+                << c.landed_share << ", irregular matched " << c.matched_irregular_share << std::endl;
+      VERIFY(mirrored.landed_share > c.landed_share + 0.3,
+             k.name + ": the mirror layout lands far more vertices than the independent one");
+    }
+  }
+  // a plane that is not a symmetry: the cow across x (its plane is z)
+  const Mesh cow = load("cow.off");
+  CCF::Mirror_quad_mesh_report r;
+  Mesh quads;
+  CCF::mirror_symmetric_quad_mesh(cow, CCF::axis_reflection_plane(cow, 0), quads, CCF::Mirror_quad_mesh_options(), r);
+  VERIFY(!r.valid() && num_faces(quads) == 0 && r.message().find("not symmetric") != std::string::npos,
+         "cow across x: refused as not symmetric (" + r.message() + ")");
 }
 
 static void test_quads_symmetric()
@@ -502,5 +694,7 @@ int main(int argc, char** argv)
                         {"quads_invariance", test_quads_invariance},
                         {"quads_bad_input", test_quads_bad_input},
                         {"quads_features", test_quads_features},
-                        {"quads_noisy", test_quads_noisy}});
+                        {"quads_noisy", test_quads_noisy},
+                        {"quads_mirror_parts", test_quads_mirror_parts},
+                        {"quads_mirror", test_quads_mirror}});
 }

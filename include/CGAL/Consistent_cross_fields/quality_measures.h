@@ -8,6 +8,7 @@
 
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/internal/Border_cycles.h>
+#include <CGAL/Consistent_cross_fields/internal/Point_grid.h>
 #include <CGAL/Consistent_cross_fields/internal/Scaled_jacobian.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
@@ -702,6 +703,114 @@ Quad_mesh_quality quad_mesh_quality(const QuadMesh& quads, const TriangleMesh& i
   internal::measure_quad_jacobians(quads, vim, points, surface, q);
   internal::measure_quad_edge_lengths(quads, vim, points, q);
   return q;
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// How consistent a quad mesh A is with a quad mesh B under a map (SPEC 6, "Quad
+/// consistency"), as computed by `quad_mesh_consistency()`. The distance of a point to B is
+/// its distance to the nearest vertex of B, divided by B's mean edge length at that vertex.
+struct Quad_mesh_consistency
+{
+  /// the relative distance under which a mapped vertex counts as landing on a vertex of B
+  static constexpr double landing_distance = 0.1;
+  /// the relative distance under which a mapped irregular vertex counts as matched by a
+  /// vertex of B of the same valence
+  static constexpr double matching_distance = 0.5;
+
+  int vertices = 0;              ///< vertices of A
+  double median_distance = 0.;   ///< the median over the vertices of A of the relative distance of their images to B
+  double max_distance = 0.;      ///< the largest of these distances
+  /// the share of the vertices of A whose image lies within `landing_distance` of a vertex of B
+  double landed_share = 0.;
+  int irregular_vertices = 0;         ///< irregular vertices of A (valence other than 4 inside, 3 on the boundary)
+  int matched_irregular_vertices = 0; ///< those whose image lies within `matching_distance` of a B vertex of the same valence
+  /// `matched_irregular_vertices / irregular_vertices` (1 if A has no irregular vertex)
+  double matched_irregular_share = 1.;
+};
+
+namespace internal {
+
+/// the mean length of the edges at every vertex of `m`, by vertex index (0 for an isolated vertex)
+template <class PolygonMesh, class VertexIndexMap>
+std::vector<double> mean_edge_length_at_vertices(const PolygonMesh& m, VertexIndexMap vim,
+                                                 const std::vector<Eigen::Vector3d>& points)
+{
+  std::vector<double> sum(points.size(), 0.);
+  std::vector<int> count(points.size(), 0);
+  for(auto e : edges(m)) {
+    const std::size_t a = get(vim, source(e, m)), b = get(vim, target(e, m));
+    const double l = (points[a] - points[b]).norm();
+    sum[a] += l;
+    sum[b] += l;
+    ++count[a];
+    ++count[b];
+  }
+  for(std::size_t v = 0; v < sum.size(); ++v) sum[v] = count[v] > 0 ? sum[v] / count[v] : 0.;
+  return sum;
+}
+
+} // namespace internal
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// How consistent the quad mesh `a` is with the quad mesh `b` under the map `f` (SPEC 6):
+/// every vertex p of `a` is carried to f(p), and its distance to the nearest vertex of `b`
+/// is divided by `b`'s mean edge length at that vertex. Reports the median and the largest
+/// of these distances, the share below `Quad_mesh_consistency::landing_distance`, and the
+/// share of the irregular vertices of `a` whose image lies within
+/// `Quad_mesh_consistency::matching_distance` of a vertex of `b` of the same valence. For a
+/// symmetry, `b` is `a` and `f` the symmetry, e.g. `Reflection_plane::reflect_point()`.
+///
+/// \tparam QuadMeshA a model of `FaceGraph` with points in its internal vertex point map
+/// \tparam QuadMeshB the same
+/// \tparam PointMap a callable taking an `Eigen::Vector3d` (a point of `a`) and returning an
+///         `Eigen::Vector3d` (its image, in the coordinates of `b`)
+/// \throws std::invalid_argument if `a` or `b` has no vertex
+template <class QuadMeshA, class QuadMeshB, class PointMap>
+Quad_mesh_consistency quad_mesh_consistency(const QuadMeshA& a, const QuadMeshB& b, const PointMap& f)
+{
+  if(num_vertices(a) == 0 || num_vertices(b) == 0)
+    throw std::invalid_argument("quad_mesh_consistency: a quad mesh has no vertex");
+  const auto avim = CGAL::get_initialized_vertex_index_map(a);
+  const auto bvim = CGAL::get_initialized_vertex_index_map(b);
+  const std::vector<Eigen::Vector3d> pa = internal::quality_points(a, avim), pb = internal::quality_points(b, bvim);
+  const std::vector<double> local = internal::mean_edge_length_at_vertices(b, bvim, pb);
+  const internal::Quality_vertex_incidences ia = internal::quality_vertex_incidences(a, avim),
+                                            ib = internal::quality_vertex_incidences(b, bvim);
+  double mean_edge = 0.;
+  for(double l : local) mean_edge += l;
+  mean_edge /= double(local.size());
+  const internal::Point_grid grid(pb, mean_edge > 0. ? mean_edge : 1.);
+  auto relative = [&](std::size_t w, const Eigen::Vector3d& x) {
+    return internal::relative_length((pb[w] - x).norm(), local[w]);
+  };
+  Quad_mesh_consistency c;
+  c.vertices = static_cast<int>(pa.size());
+  std::vector<double> distance(pa.size());
+  int landed = 0;
+  for(std::size_t v = 0; v < pa.size(); ++v) {
+    const Eigen::Vector3d x = f(pa[v]);
+    const long w = grid.nearest(x);
+    distance[v] = relative(std::size_t(w), x);
+    landed += distance[v] <= Quad_mesh_consistency::landing_distance;
+    c.max_distance = (std::max)(c.max_distance, distance[v]);
+    if(!internal::quality_irregular(v, ia)) continue;
+    ++c.irregular_vertices;
+    // any vertex of b of the same valence and boundary status within the matching distance
+    const double radius = Quad_mesh_consistency::matching_distance * 4. * mean_edge + local[std::size_t(w)];
+    for(std::size_t u : grid.within(x, radius))
+      if(ib.in[u] == ia.in[v] && ib.on_boundary(u) == ia.on_boundary(v) &&
+         relative(u, x) <= Quad_mesh_consistency::matching_distance) {
+        ++c.matched_irregular_vertices;
+        break;
+      }
+  }
+  std::vector<double> sorted = distance;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = sorted.size();
+  c.median_distance = n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  c.landed_share = double(landed) / double(n);
+  c.matched_irregular_share = c.irregular_vertices > 0 ? double(c.matched_irregular_vertices) / c.irregular_vertices : 1.;
+  return c;
 }
 
 } // namespace Consistent_cross_fields

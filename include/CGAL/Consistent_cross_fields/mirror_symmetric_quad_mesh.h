@@ -1,0 +1,331 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A quad mesh that a mirror carries onto itself. Two independent roundings of the two sides
+// of a symmetric field make independent choices, so the quads of `quad_mesh()` are only as
+// symmetric as the field is. Here the symmetry is built in: the mesh is cut along the mirror
+// plane, the half on one side gets its cross field (aligned with the cut, which is a line of
+// curvature of a symmetric surface) and its quad mesh, with the cut as a boundary made of
+// quad edges, and the quads of the other side are the mirror images of those, glued along
+// the plane and put onto the input surface by closest point.
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_MIRROR_SYMMETRIC_QUAD_MESH_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_MIRROR_SYMMETRIC_QUAD_MESH_H
+
+#include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
+#include <CGAL/Consistent_cross_fields/design_cross_fields.h>
+#include <CGAL/Consistent_cross_fields/internal/Mirror_halves.h>
+#include <CGAL/Consistent_cross_fields/quad_mesh.h>
+#include <CGAL/Consistent_cross_fields/symmetry_map.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Real_timer.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The parameters of `mirror_symmetric_quad_mesh()`.
+struct Mirror_quad_mesh_options
+{
+  /// the design of the half's cross field: smoothness and curvature alignment
+  /// (`Design_options::alpha_alignment`), and the simplification at the scale of the quads
+  /// (`Design_options::cancellation_distance`); the consistency weight and the edge length
+  /// are ignored (the half has no map, and its scale is that of `quads`)
+  Design_options design;
+  /// the quads of the half: the edge length (0 for the default fraction of the diagonal of
+  /// the whole mesh's bounding box), the sizing, the relaxation and the repairs
+  Quad_mesh_options quads;
+  /// the half that is quadrangulated: +1 the side the plane's normal points to, -1 the
+  /// other, 0 the side with more input vertices (its triangulation is the finer)
+  int side = 0;
+  /// input vertices closer to the plane than this fraction of the mean edge length are moved
+  /// onto it before the cut, so that the cut leaves no sliver next to them
+  double snap = 0.05;
+  /// the largest distance, in edge lengths, of a mirrored quad vertex to the input surface
+  /// for which the mesh counts as symmetric at the scale of the quads; beyond it the result
+  /// is not `Mirror_quad_mesh_report::valid()` (the plane is not a symmetry of the mesh)
+  double max_mirror_gap = 1.;
+};
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// What `mirror_symmetric_quad_mesh()` did.
+struct Mirror_quad_mesh_report
+{
+  int side = 0;                ///< the half that was quadrangulated (+1 or -1, see `Mirror_quad_mesh_options::side`)
+  int half_vertices = 0;       ///< vertices of the half triangle mesh
+  int half_faces = 0;          ///< faces of the half triangle mesh
+  int cut_points = 0;          ///< points where an edge crosses the plane (new vertices of the half)
+  int snapped_vertices = 0;    ///< input vertices moved onto the plane before the cut
+  int faces_in_plane = 0;      ///< input faces lying in the plane (neither half has them: not valid)
+  Design_report design;        ///< the design of the half's field
+  Quad_mesh_report half;       ///< the quad mesh of the half
+  int plane_vertices = 0;      ///< quad vertices on the plane, shared by the two halves
+  /// quad vertices on the plane whose valence in the whole mesh is not 4: the corners of
+  /// the half's layout on the cut (a valence-2 corner becomes a +1/2 vertex)
+  int irregular_plane_vertices = 0;
+  /// the largest distance of a mirrored quad vertex to the input surface, before it was put
+  /// onto it, relative to the edge length: how far the input is from the symmetry
+  double largest_mirror_gap = 0.;
+  /// the same over the vertices of the input: if it exceeds `max_mirror_gap`, nothing else is
+  /// computed and `quads` is left empty
+  double largest_vertex_mirror_gap = 0.;
+  double max_mirror_gap = 1.; ///< the bound `largest_mirror_gap` was held to (`Mirror_quad_mesh_options::max_mirror_gap`)
+  /// quad vertices on the plane where the quads of the two halves do not close up (the half's
+  /// mesh has a hole that reaches the plane): duplicated, so that the result is a manifold mesh
+  int unglued_plane_vertices = 0;
+  std::vector<std::pair<std::string, double> > stage_seconds; ///< in the order they ran
+
+  /// the half's quad mesh is valid (`Quad_mesh_report::valid()`) and no face of the input
+  /// lies in the plane
+  bool valid() const
+  {
+    return half.valid() && faces_in_plane == 0 && unglued_plane_vertices == 0 && largest_mirror_gap <= max_mirror_gap &&
+           largest_vertex_mirror_gap <= max_mirror_gap;
+  }
+  /// what went wrong, in one line (empty if `valid()`)
+  std::string message() const
+  {
+    std::ostringstream s;
+    const char* sep = "";
+    if(largest_vertex_mirror_gap > max_mirror_gap) {
+      s << "the mesh is not symmetric across the plane at the scale of the quads (the mirror image of a vertex "
+        << "lies " << largest_vertex_mirror_gap << " edge lengths off the surface)";
+      return s.str();
+    }
+    if(largest_mirror_gap > max_mirror_gap) {
+      s << "the mesh is not symmetric across the plane at the scale of the quads (a mirrored quad vertex lies "
+        << largest_mirror_gap << " edge lengths off the surface)";
+      sep = "; ";
+    }
+    if(faces_in_plane > 0) {
+      s << sep << faces_in_plane << " input face(s) lie in the mirror plane";
+      sep = "; ";
+    }
+    if(unglued_plane_vertices > 0) {
+      s << sep << unglued_plane_vertices << " quad vertex(es) on the plane where the halves do not close up";
+      sep = "; ";
+    }
+    if(!half.valid()) s << sep << "the half: " << half.message();
+    return s.str();
+  }
+};
+
+namespace internal {
+
+/// The half of `points` and `triangles` on `side` of `plane`, as a triangle mesh; throws
+/// `std::runtime_error` if it is not a manifold surface.
+template <class Mesh>
+void half_mesh(const Mirror_soup& soup, Mesh& half)
+{
+  typedef typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type
+      Point;
+  std::vector<Point> points;
+  points.reserve(soup.points.size());
+  for(const Eigen::Vector3d& p : soup.points) points.emplace_back(p.x(), p.y(), p.z());
+  if(soup.polygons.empty()) throw std::runtime_error("the mirror plane leaves nothing on the side to quadrangulate");
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(soup.polygons))
+    throw std::runtime_error("the mirror plane cuts the mesh into a half that is not a manifold surface");
+  clear(half);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.polygons, half);
+}
+
+/// the side of `plane` with more vertices of `points` (+1 on a tie)
+inline int fuller_side(const std::vector<Eigen::Vector3d>& points, const Reflection_plane& plane)
+{
+  long balance = 0;
+  for(const Eigen::Vector3d& p : points) {
+    const double d = (p - plane.point).dot(plane.normal);
+    balance += d > 0. ? 1 : d < 0. ? -1 : 0;
+  }
+  return balance >= 0 ? 1 : -1;
+}
+
+} // namespace internal
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// A quad mesh of `tm` that the reflection across `plane` carries onto itself: the half of
+/// `tm` on one side of the plane is cut off (its boundary along the plane lies in the plane),
+/// its cross field is designed with smoothness and curvature alignment and aligned with the
+/// cut (`Cross_field_shape` aligns the faces of a boundary with it), simplified at the scale
+/// of the quads, and quadrangulated by `quad_mesh()` with the cut as a boundary of quad
+/// edges. The mirror images of these quads, reversed, are glued to them along the plane, and
+/// every quad vertex is put onto `tm` by closest point.
+///
+/// By construction the mirror image of every quad vertex is a quad vertex of the same
+/// valence, up to how far `tm` itself is from the symmetry (`largest_mirror_gap`). The quad
+/// vertices on the plane have twice their valence in the half less 2: where the half's
+/// layout turns a corner on the cut they are irregular (`irregular_plane_vertices`). The
+/// field of the half, not a field of the whole mesh, decides the layout: a symmetric design
+/// of the whole (`design_symmetric_cross_field()`) is that field up to the alignment with the
+/// plane, which a symmetric field satisfies or misses by exactly 45 degrees.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`, triangles only, with points in its internal
+///         vertex point map
+/// \tparam PolygonMesh a model of `MutableFaceGraph`, e.g. `CGAL::Surface_mesh`
+/// \param tm the mesh, closed or with boundary, with a mirror symmetry across `plane`
+/// \param plane the mirror plane (`best_reflection_plane()`, `axis_reflection_plane()`)
+/// \param quads receives the quad mesh (cleared first), the half's vertices first
+/// \param options the design and the quads of the half, the side and the snapping
+/// \param report receives what was done, the half's quad mesh report and the times
+/// \throws std::invalid_argument if `tm` is empty, or if `plane` has no unit normal
+/// \throws std::runtime_error if the half is empty or not a manifold surface (the plane
+///         misses the mesh or grazes it), or if a stage fails
+template <class TriangleMesh, class PolygonMesh>
+void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& plane, PolygonMesh& quads,
+                                const Mirror_quad_mesh_options& options, Mirror_quad_mesh_report& report)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+  typedef CGAL::Surface_mesh<K::Point_3> Half;
+  report = Mirror_quad_mesh_report();
+  if(num_faces(tm) == 0) throw std::invalid_argument("mirror_symmetric_quad_mesh: the mesh has no face");
+  if(!(std::abs(plane.normal.norm() - 1.) < 1e-6))
+    throw std::invalid_argument("mirror_symmetric_quad_mesh: the plane's normal must be a unit vector");
+  CGAL::Real_timer timer;
+  timer.start();
+  auto lap = [&](const std::string& stage) {
+    report.stage_seconds.emplace_back(stage, timer.time());
+    timer.reset();
+  };
+
+  // 1. the half
+  const std::vector<Eigen::Vector3d> points = internal::vertex_positions(tm, CGAL::parameters::default_values());
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  std::vector<std::array<int, 3> > triangles;
+  triangles.reserve(num_faces(tm));
+  double edge_sum = 0.;
+  Eigen::Vector3d lo = points.front(), hi = points.front();
+  for(const Eigen::Vector3d& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  for(auto f : faces(tm)) {
+    std::array<int, 3> t;
+    int i = 0;
+    for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
+      if(i < 3) t[i] = static_cast<int>(get(vim, v));
+      ++i;
+    }
+    if(i != 3) throw std::invalid_argument("mirror_symmetric_quad_mesh: the mesh has a face that is not a triangle");
+    for(int k = 0; k < 3; ++k) edge_sum += (points[t[k]] - points[t[(k + 1) % 3]]).norm();
+    triangles.push_back(t);
+  }
+  const double mean_edge = edge_sum / (3. * triangles.size());
+  report.max_mirror_gap = options.max_mirror_gap;
+  const double edge_length = options.quads.edge_length > 0.
+                                 ? options.quads.edge_length
+                                 : Quad_mesh_options::default_edge_length_fraction * (hi - lo).norm();
+  if(!(edge_length > 0.) || !std::isfinite(edge_length))
+    throw std::invalid_argument("mirror_symmetric_quad_mesh: the edge length must be positive");
+  typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type Input_points;
+  const internal::Closest_surface_point<TriangleMesh, Input_points> surface(tm, get(CGAL::vertex_point, tm));
+  // is the plane a symmetry at this scale?
+  for(const Eigen::Vector3d& p : points) {
+    double squared = 0.;
+    surface.query(plane.reflect_point(p), vim, &squared);
+    report.largest_vertex_mirror_gap = (std::max)(report.largest_vertex_mirror_gap, std::sqrt(squared) / edge_length);
+  }
+  if(report.largest_vertex_mirror_gap > options.max_mirror_gap) {
+    clear(quads);
+    lap("mirror cut");
+    return;
+  }
+  report.side = options.side != 0 ? (options.side > 0 ? 1 : -1) : internal::fuller_side(points, plane);
+  const internal::Mirror_soup soup =
+      internal::split_along_plane(points, triangles, plane, report.side, options.snap * mean_edge);
+  report.faces_in_plane = soup.faces_in_plane;
+  for(std::size_t v = 0; v < soup.points.size(); ++v) {
+    if(soup.source_vertex[v] < 0) ++report.cut_points;
+    else report.snapped_vertices += soup.points[v] != points[std::size_t(soup.source_vertex[v])];
+  }
+  Half half;
+  internal::half_mesh(soup, half);
+  report.half_vertices = static_cast<int>(num_vertices(half));
+  report.half_faces = static_cast<int>(num_faces(half));
+  lap("mirror cut");
+
+  // 2. its field, at the scale of the quads of the whole mesh
+  Quad_mesh_options qo = options.quads;
+  qo.edge_length = edge_length;
+  qo.vertex_symmetry.clear();
+  const Cross_field_shape shape(half);
+  Design_options design = options.design;
+  design.alpha_consistency = 0.;
+  design.edge_length = design.cancellation_distance > 0. ? qo.edge_length : 0.;
+  const Cross_field field = design_symmetric_cross_field(shape, Pointwise_map(), design, report.design);
+  lap("half field");
+
+  // 3. its quads
+  Half half_quads;
+  report.half = quad_mesh(shape, field, half_quads, qo);
+  for(const auto& s : report.half.stage_seconds) report.stage_seconds.push_back(s);
+  timer.reset();
+
+  // 4. glued to their mirror image along the plane, then onto the surface
+  const auto qvim = CGAL::get_initialized_vertex_index_map(half_quads);
+  std::vector<Eigen::Vector3d> qpoints(num_vertices(half_quads));
+  std::vector<char> on_plane(qpoints.size(), 0);
+  std::vector<int> half_degree(qpoints.size(), 0);
+  const double plane_tolerance = 1e-9 * (hi - lo).norm();
+  for(auto v : vertices(half_quads)) {
+    const std::size_t i = get(qvim, v);
+    const K::Point_3& p = half_quads.point(v);
+    qpoints[i] = Eigen::Vector3d(p.x(), p.y(), p.z());
+    half_degree[i] = static_cast<int>(degree(v, half_quads));
+    on_plane[i] = CGAL::is_border(v, half_quads) && std::abs((qpoints[i] - plane.point).dot(plane.normal)) <= plane_tolerance;
+  }
+  std::vector<std::vector<std::size_t> > polygons;
+  polygons.reserve(num_faces(half_quads));
+  for(auto f : faces(half_quads)) {
+    std::vector<std::size_t> polygon;
+    for(auto v : vertices_around_face(halfedge(f, half_quads), half_quads)) polygon.push_back(get(qvim, v));
+    polygons.push_back(polygon);
+  }
+  std::vector<char> mirrored;
+  internal::Mirror_soup glued = internal::glue_mirror_image(qpoints, polygons, on_plane, plane, &mirrored);
+  for(std::size_t v = 0; v < on_plane.size(); ++v)
+    if(on_plane[v]) {
+      ++report.plane_vertices;
+      report.irregular_plane_vertices += 2 * half_degree[v] - 2 != 4;
+    }
+  for(std::size_t v = 0; v < glued.points.size(); ++v) {
+    double squared = 0.;
+    const Surface_point s = surface.query(glued.points[v], vim, &squared);
+    Eigen::Vector3d x = Eigen::Vector3d::Zero();
+    for(int k = 0; k < 3; ++k) x += s.weights[k] * points[std::size_t(s.vertices[k])];
+    if(mirrored[v]) report.largest_mirror_gap = (std::max)(report.largest_mirror_gap, std::sqrt(squared) / qo.edge_length);
+    glued.points[v] = x;
+  }
+  typedef typename boost::property_traits<
+      typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type Out_point;
+  std::vector<Out_point> out_points;
+  out_points.reserve(glued.points.size());
+  for(const Eigen::Vector3d& p : glued.points) out_points.emplace_back(p.x(), p.y(), p.z());
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(glued.polygons)) {
+    // where a hole of the half's quads reaches the plane, the two copies meet at a vertex only
+    const std::size_t before = out_points.size();
+    CGAL::Polygon_mesh_processing::orient_polygon_soup(out_points, glued.polygons);
+    report.unglued_plane_vertices = static_cast<int>(out_points.size() - before);
+  }
+  clear(quads);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(out_points, glued.polygons, quads);
+  lap("mirror glue");
+}
+
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif // CGAL_CONSISTENT_CROSS_FIELDS_MIRROR_SYMMETRIC_QUAD_MESH_H
