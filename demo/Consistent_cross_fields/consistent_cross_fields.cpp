@@ -1421,16 +1421,14 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         CCF::mirror_symmetric_quad_mesh(mesh, plane, q.mesh, mo, q.mirror);
         q.report = q.mirror.half;
         q.report.stage_seconds = q.mirror.stage_seconds;
+        q.quality = q.mirror.quality;
         quality_timer.start();
-        if(q.mesh.number_of_faces() > 0) q.quality = CCF::quad_mesh_quality(q.mesh, mesh);
-        q.report.stage_seconds.emplace_back("mirror quality", quality_timer.time());
-        const bool mirror_valid = q.mirror.valid() && q.mesh.number_of_faces() > 0 && q.quality.valid();
+        const bool mirror_valid = q.mirror.valid() && q.mesh.number_of_faces() > 0;
         if(!mirror_valid && o.quad_layout.empty()) {
           // the default: the independent layout where the mirrored one is not valid (kept if
           // it is valid, or if the mesh is not symmetric at this scale)
           Quads independent;
-          progress.say("the mirrored layout is not valid (" + q.mirror.message() +
-                       (q.mirror.valid() ? q.quality.message() : std::string()) + "): trying the independent layout");
+          progress.say("the mirrored layout is not valid (" + q.mirror.message() + "): trying the independent layout");
           independent.report = CCF::quad_mesh(shape, fields[0], independent.mesh, qo, &source);
           for(auto& st : independent.report.stage_seconds) st.first = "independent " + st.first;
           quality_timer.reset();
@@ -1440,7 +1438,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
                                      q.mirror.largest_mirror_gap > q.mirror.max_mirror_gap;
           if(not_symmetric || (independent.report.valid() && independent.quality.valid() &&
                                independent.mesh.number_of_faces() > 0)) {
-            q.mirror_fallback = q.mirror.valid() ? q.quality.message() : q.mirror.message();
+            q.mirror_fallback = q.mirror.message();
             std::vector<std::pair<std::string, double> > times = q.report.stage_seconds;
             times.insert(times.end(), independent.report.stage_seconds.begin(), independent.report.stage_seconds.end());
             q.mesh = std::move(independent.mesh);
@@ -1615,7 +1613,9 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
           << ", \"half_singularities\": " << q.mirror.design.singularities
           << ", \"plane_vertices\": " << q.mirror.plane_vertices
           << ", \"irregular_plane_vertices\": " << q.mirror.irregular_plane_vertices
-          << ", \"largest_mirror_gap\": " << json_number(q.mirror.largest_mirror_gap) << "}";
+          << ", \"largest_mirror_gap\": " << json_number(q.mirror.largest_mirror_gap)
+          << ", \"largest_vertex_mirror_gap\": " << json_number(q.mirror.largest_vertex_mirror_gap)
+          << ", \"sides_tried\": " << q.mirror.sides_tried << "}";
       if(q.consistency_measured)
         s << ", \"consistency\": {\"median_distance\": " << json_number(q.consistency.median_distance)
           << ", \"max_distance\": " << json_number(q.consistency.max_distance)

@@ -16,6 +16,7 @@
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/internal/Mirror_halves.h>
 #include <CGAL/Consistent_cross_fields/quad_mesh.h>
+#include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -89,12 +90,18 @@ struct Mirror_quad_mesh_report
   int unglued_plane_vertices = 0;
   std::vector<std::pair<std::string, double> > stage_seconds; ///< in the order they ran
 
-  /// the half's quad mesh is valid (`Quad_mesh_report::valid()`) and no face of the input
-  /// lies in the plane
+  /// the quality of the whole quad mesh against the input (`quad_mesh_quality()`, without
+  /// the singularities: the half's report has matched them)
+  Quad_mesh_quality quality;
+  int sides_tried = 0; ///< halves quadrangulated: 2 when the first one's quads were not valid
+
+  /// the half's quad mesh is valid (`Quad_mesh_report::valid()`), the whole is valid
+  /// (`Quad_mesh_quality::valid()`), the mesh is symmetric at the scale of the quads, no face
+  /// of the input lies in the plane and the halves close up along it
   bool valid() const
   {
-    return half.valid() && faces_in_plane == 0 && unglued_plane_vertices == 0 && largest_mirror_gap <= max_mirror_gap &&
-           largest_vertex_mirror_gap <= max_mirror_gap;
+    return half.valid() && quality.valid() && faces_in_plane == 0 && unglued_plane_vertices == 0 &&
+           largest_mirror_gap <= max_mirror_gap && largest_vertex_mirror_gap <= max_mirror_gap;
   }
   /// what went wrong, in one line (empty if `valid()`)
   std::string message() const
@@ -119,7 +126,11 @@ struct Mirror_quad_mesh_report
       s << sep << unglued_plane_vertices << " quad vertex(es) on the plane where the halves do not close up";
       sep = "; ";
     }
-    if(!half.valid()) s << sep << "the half: " << half.message();
+    if(!half.valid()) {
+      s << sep << "the half: " << half.message();
+      sep = "; ";
+    }
+    if(!quality.valid()) s << sep << quality.message();
     return s.str();
   }
 };
@@ -156,6 +167,157 @@ inline int fuller_side(const std::vector<Eigen::Vector3d>& points, const Reflect
 
 } // namespace internal
 
+namespace internal {
+
+/// The triangles of a mesh as arrays, with its mean edge length and bounding box.
+struct Mirror_input
+{
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<int, 3> > triangles;
+  double mean_edge = 0.;
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+
+  template <class TriangleMesh>
+  explicit Mirror_input(const TriangleMesh& tm)
+      : points(vertex_positions(tm, CGAL::parameters::default_values()))
+  {
+    const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+    lo = hi = points.front();
+    for(const Eigen::Vector3d& p : points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    triangles.reserve(num_faces(tm));
+    double edge_sum = 0.;
+    for(auto f : faces(tm)) {
+      std::array<int, 3> t;
+      int i = 0;
+      for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
+        if(i < 3) t[i] = static_cast<int>(get(vim, v));
+        ++i;
+      }
+      if(i != 3) throw std::invalid_argument("mirror_symmetric_quad_mesh: the mesh has a face that is not a triangle");
+      for(int k = 0; k < 3; ++k) edge_sum += (points[t[k]] - points[t[(k + 1) % 3]]).norm();
+      triangles.push_back(t);
+    }
+    mean_edge = edge_sum / (3. * triangles.size());
+  }
+  double diagonal() const { return (hi - lo).norm(); }
+};
+
+/// Steps 1 to 3 of `mirror_symmetric_quad_mesh()` on `side`: the half, its field, its quads
+/// (into `half_quads`); the counts and times go to `report`.
+template <class Mesh>
+void quads_of_half(const Mirror_input& in, const Reflection_plane& plane, int side, double edge_length,
+                   const Mirror_quad_mesh_options& options, Mesh& half_quads, Mirror_quad_mesh_report& report)
+{
+  CGAL::Real_timer timer;
+  timer.start();
+  report.side = side;
+  const Mirror_soup soup = split_along_plane(in.points, in.triangles, plane, side, options.snap * in.mean_edge);
+  report.faces_in_plane = soup.faces_in_plane;
+  for(std::size_t v = 0; v < soup.points.size(); ++v) {
+    if(soup.source_vertex[v] < 0) ++report.cut_points;
+    else report.snapped_vertices += soup.points[v] != in.points[std::size_t(soup.source_vertex[v])];
+  }
+  Mesh half;
+  half_mesh(soup, half);
+  report.half_vertices = static_cast<int>(num_vertices(half));
+  report.half_faces = static_cast<int>(num_faces(half));
+  report.stage_seconds.emplace_back("mirror cut", timer.time());
+  timer.reset();
+
+  // its field, at the scale of the quads of the whole mesh
+  Quad_mesh_options qo = options.quads;
+  qo.edge_length = edge_length;
+  qo.vertex_symmetry.clear();
+  const Cross_field_shape shape(half);
+  Design_options design = options.design;
+  design.alpha_consistency = 0.;
+  design.edge_length = design.cancellation_distance > 0. ? edge_length : 0.;
+  const Cross_field field = design_symmetric_cross_field(shape, Pointwise_map(), design, report.design);
+  report.stage_seconds.emplace_back("half field", timer.time());
+
+  report.half = quad_mesh(shape, field, half_quads, qo);
+  for(const auto& s : report.half.stage_seconds) report.stage_seconds.push_back(s);
+}
+
+/// Step 4 of `mirror_symmetric_quad_mesh()`: `half_quads` glued to its mirror image along
+/// the plane, every vertex put onto `input` (onto its boundary if it is on the half's part of
+/// it), into `quads`.
+template <class Mesh, class TriangleMesh, class PolygonMesh>
+void glue_half_quads(const Mesh& half_quads, const Reflection_plane& plane, const Quality_input_surface<TriangleMesh>& input,
+                     double edge_length, PolygonMesh& quads, Mirror_quad_mesh_report& report)
+{
+  CGAL::Real_timer timer;
+  timer.start();
+  const auto qvim = CGAL::get_initialized_vertex_index_map(half_quads);
+  const std::size_t n = num_vertices(half_quads);
+  std::vector<Eigen::Vector3d> qpoints(n);
+  std::vector<char> on_plane(n, 0), on_border(n, 0);
+  std::vector<int> half_degree(n, 0);
+  const double plane_tolerance = 1e-9 * input.diagonal();
+  for(auto v : vertices(half_quads)) {
+    const std::size_t i = get(qvim, v);
+    qpoints[i] = quality_vector(get(CGAL::vertex_point, half_quads, v));
+    half_degree[i] = static_cast<int>(degree(v, half_quads));
+    on_border[i] = CGAL::is_border(v, half_quads) != boost::none;
+    on_plane[i] = on_border[i] && std::abs((qpoints[i] - plane.point).dot(plane.normal)) <= plane_tolerance;
+  }
+  std::vector<std::vector<std::size_t> > polygons;
+  polygons.reserve(num_faces(half_quads));
+  for(auto f : faces(half_quads)) {
+    std::vector<std::size_t> polygon;
+    for(auto v : vertices_around_face(halfedge(f, half_quads), half_quads)) polygon.push_back(get(qvim, v));
+    polygons.push_back(polygon);
+  }
+  std::vector<char> mirrored;
+  Mirror_soup glued = glue_mirror_image(qpoints, polygons, on_plane, plane, &mirrored);
+  for(std::size_t v = 0; v < n; ++v)
+    if(on_plane[v]) {
+      ++report.plane_vertices;
+      report.irregular_plane_vertices += 2 * half_degree[v] - 2 != 4;
+    }
+  // the vertices on the input's boundary (not on the plane), in both copies
+  std::vector<char> on_input_boundary(glued.points.size(), 0);
+  for(std::size_t w = 0, image = n; w < n; ++w) {
+    const char b = on_border[w] && !on_plane[w];
+    on_input_boundary[w] = b;
+    if(!on_plane[w]) on_input_boundary[image++] = b;
+  }
+  for(std::size_t v = 0; v < glued.points.size(); ++v) {
+    const Eigen::Vector3d x =
+        on_input_boundary[v] ? input.closest_boundary_point(glued.points[v]) : input.closest_point(glued.points[v]);
+    if(mirrored[v]) report.largest_mirror_gap = (std::max)(report.largest_mirror_gap, (x - glued.points[v]).norm() / edge_length);
+    glued.points[v] = x;
+  }
+  typedef typename boost::property_traits<typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type
+      Out_point;
+  std::vector<Out_point> out_points;
+  out_points.reserve(glued.points.size());
+  for(const Eigen::Vector3d& p : glued.points) out_points.emplace_back(p.x(), p.y(), p.z());
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(glued.polygons)) {
+    // where a hole of the half's quads reaches the plane, the two copies meet at a vertex only
+    const std::size_t before = out_points.size();
+    CGAL::Polygon_mesh_processing::orient_polygon_soup(out_points, glued.polygons);
+    report.unglued_plane_vertices = static_cast<int>(out_points.size() - before);
+  }
+  clear(quads);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(out_points, glued.polygons, quads);
+  report.stage_seconds.emplace_back("mirror glue", timer.time());
+}
+
+/// whether the result `a` is better than `b`: valid, else the input's topology, else fewer
+/// inverted corners
+inline bool better_mirror_result(const Mirror_quad_mesh_report& a, const Mirror_quad_mesh_report& b)
+{
+  if(a.valid() != b.valid()) return a.valid();
+  if(a.quality.topology_matches != b.quality.topology_matches) return a.quality.topology_matches;
+  return a.quality.inverted_corners < b.quality.inverted_corners;
+}
+
+} // namespace internal
+
 /// \ingroup PkgConsistentCrossFieldsRef
 /// A quad mesh of `tm` that the reflection across `plane` carries onto itself: the half of
 /// `tm` on one side of the plane is cut off (its boundary along the plane lies in the plane),
@@ -163,7 +325,10 @@ inline int fuller_side(const std::vector<Eigen::Vector3d>& points, const Reflect
 /// cut (`Cross_field_shape` aligns the faces of a boundary with it), simplified at the scale
 /// of the quads, and quadrangulated by `quad_mesh()` with the cut as a boundary of quad
 /// edges. The mirror images of these quads, reversed, are glued to them along the plane, and
-/// every quad vertex is put onto `tm` by closest point.
+/// every quad vertex is put onto `tm` by closest point (onto its boundary where the half's
+/// quads have theirs). With `Mirror_quad_mesh_options::side` 0, the fuller half is
+/// quadrangulated first and, if the result is not `Mirror_quad_mesh_report::valid()`, the
+/// other one: the better of the two is kept.
 ///
 /// By construction the mirror image of every quad vertex is a quad vertex of the same
 /// valence, up to how far `tm` itself is from the symmetry (`largest_mirror_gap`). The quad
@@ -188,141 +353,53 @@ template <class TriangleMesh, class PolygonMesh>
 void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& plane, PolygonMesh& quads,
                                 const Mirror_quad_mesh_options& options, Mirror_quad_mesh_report& report)
 {
-  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-  typedef CGAL::Surface_mesh<K::Point_3> Half;
+  typedef CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> Half;
   report = Mirror_quad_mesh_report();
   if(num_faces(tm) == 0) throw std::invalid_argument("mirror_symmetric_quad_mesh: the mesh has no face");
   if(!(std::abs(plane.normal.norm() - 1.) < 1e-6))
     throw std::invalid_argument("mirror_symmetric_quad_mesh: the plane's normal must be a unit vector");
   CGAL::Real_timer timer;
   timer.start();
-  auto lap = [&](const std::string& stage) {
-    report.stage_seconds.emplace_back(stage, timer.time());
-    timer.reset();
-  };
-
-  // 1. the half
-  const std::vector<Eigen::Vector3d> points = internal::vertex_positions(tm, CGAL::parameters::default_values());
-  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
-  std::vector<std::array<int, 3> > triangles;
-  triangles.reserve(num_faces(tm));
-  double edge_sum = 0.;
-  Eigen::Vector3d lo = points.front(), hi = points.front();
-  for(const Eigen::Vector3d& p : points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  for(auto f : faces(tm)) {
-    std::array<int, 3> t;
-    int i = 0;
-    for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
-      if(i < 3) t[i] = static_cast<int>(get(vim, v));
-      ++i;
-    }
-    if(i != 3) throw std::invalid_argument("mirror_symmetric_quad_mesh: the mesh has a face that is not a triangle");
-    for(int k = 0; k < 3; ++k) edge_sum += (points[t[k]] - points[t[(k + 1) % 3]]).norm();
-    triangles.push_back(t);
-  }
-  const double mean_edge = edge_sum / (3. * triangles.size());
-  report.max_mirror_gap = options.max_mirror_gap;
+  const internal::Mirror_input in(tm);
   const double edge_length = options.quads.edge_length > 0.
                                  ? options.quads.edge_length
-                                 : Quad_mesh_options::default_edge_length_fraction * (hi - lo).norm();
+                                 : Quad_mesh_options::default_edge_length_fraction * in.diagonal();
   if(!(edge_length > 0.) || !std::isfinite(edge_length))
     throw std::invalid_argument("mirror_symmetric_quad_mesh: the edge length must be positive");
-  typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type Input_points;
-  const internal::Closest_surface_point<TriangleMesh, Input_points> surface(tm, get(CGAL::vertex_point, tm));
-  // is the plane a symmetry at this scale?
-  for(const Eigen::Vector3d& p : points) {
-    double squared = 0.;
-    surface.query(plane.reflect_point(p), vim, &squared);
-    report.largest_vertex_mirror_gap = (std::max)(report.largest_vertex_mirror_gap, std::sqrt(squared) / edge_length);
-  }
-  if(report.largest_vertex_mirror_gap > options.max_mirror_gap) {
-    clear(quads);
-    lap("mirror cut");
-    return;
-  }
-  report.side = options.side != 0 ? (options.side > 0 ? 1 : -1) : internal::fuller_side(points, plane);
-  const internal::Mirror_soup soup =
-      internal::split_along_plane(points, triangles, plane, report.side, options.snap * mean_edge);
-  report.faces_in_plane = soup.faces_in_plane;
-  for(std::size_t v = 0; v < soup.points.size(); ++v) {
-    if(soup.source_vertex[v] < 0) ++report.cut_points;
-    else report.snapped_vertices += soup.points[v] != points[std::size_t(soup.source_vertex[v])];
-  }
-  Half half;
-  internal::half_mesh(soup, half);
-  report.half_vertices = static_cast<int>(num_vertices(half));
-  report.half_faces = static_cast<int>(num_faces(half));
-  lap("mirror cut");
-
-  // 2. its field, at the scale of the quads of the whole mesh
-  Quad_mesh_options qo = options.quads;
-  qo.edge_length = edge_length;
-  qo.vertex_symmetry.clear();
-  const Cross_field_shape shape(half);
-  Design_options design = options.design;
-  design.alpha_consistency = 0.;
-  design.edge_length = design.cancellation_distance > 0. ? qo.edge_length : 0.;
-  const Cross_field field = design_symmetric_cross_field(shape, Pointwise_map(), design, report.design);
-  lap("half field");
-
-  // 3. its quads
-  Half half_quads;
-  report.half = quad_mesh(shape, field, half_quads, qo);
-  for(const auto& s : report.half.stage_seconds) report.stage_seconds.push_back(s);
-  timer.reset();
-
-  // 4. glued to their mirror image along the plane, then onto the surface
-  const auto qvim = CGAL::get_initialized_vertex_index_map(half_quads);
-  std::vector<Eigen::Vector3d> qpoints(num_vertices(half_quads));
-  std::vector<char> on_plane(qpoints.size(), 0);
-  std::vector<int> half_degree(qpoints.size(), 0);
-  const double plane_tolerance = 1e-9 * (hi - lo).norm();
-  for(auto v : vertices(half_quads)) {
-    const std::size_t i = get(qvim, v);
-    const K::Point_3& p = half_quads.point(v);
-    qpoints[i] = Eigen::Vector3d(p.x(), p.y(), p.z());
-    half_degree[i] = static_cast<int>(degree(v, half_quads));
-    on_plane[i] = CGAL::is_border(v, half_quads) && std::abs((qpoints[i] - plane.point).dot(plane.normal)) <= plane_tolerance;
-  }
-  std::vector<std::vector<std::size_t> > polygons;
-  polygons.reserve(num_faces(half_quads));
-  for(auto f : faces(half_quads)) {
-    std::vector<std::size_t> polygon;
-    for(auto v : vertices_around_face(halfedge(f, half_quads), half_quads)) polygon.push_back(get(qvim, v));
-    polygons.push_back(polygon);
-  }
-  std::vector<char> mirrored;
-  internal::Mirror_soup glued = internal::glue_mirror_image(qpoints, polygons, on_plane, plane, &mirrored);
-  for(std::size_t v = 0; v < on_plane.size(); ++v)
-    if(on_plane[v]) {
-      ++report.plane_vertices;
-      report.irregular_plane_vertices += 2 * half_degree[v] - 2 != 4;
-    }
-  for(std::size_t v = 0; v < glued.points.size(); ++v) {
-    double squared = 0.;
-    const Surface_point s = surface.query(glued.points[v], vim, &squared);
-    Eigen::Vector3d x = Eigen::Vector3d::Zero();
-    for(int k = 0; k < 3; ++k) x += s.weights[k] * points[std::size_t(s.vertices[k])];
-    if(mirrored[v]) report.largest_mirror_gap = (std::max)(report.largest_mirror_gap, std::sqrt(squared) / qo.edge_length);
-    glued.points[v] = x;
-  }
-  typedef typename boost::property_traits<
-      typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type Out_point;
-  std::vector<Out_point> out_points;
-  out_points.reserve(glued.points.size());
-  for(const Eigen::Vector3d& p : glued.points) out_points.emplace_back(p.x(), p.y(), p.z());
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(glued.polygons)) {
-    // where a hole of the half's quads reaches the plane, the two copies meet at a vertex only
-    const std::size_t before = out_points.size();
-    CGAL::Polygon_mesh_processing::orient_polygon_soup(out_points, glued.polygons);
-    report.unglued_plane_vertices = static_cast<int>(out_points.size() - before);
-  }
+  const internal::Quality_input_surface<TriangleMesh> input(tm);
   clear(quads);
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(out_points, glued.polygons, quads);
-  lap("mirror glue");
+  // is the plane a symmetry at this scale?
+  report.max_mirror_gap = options.max_mirror_gap;
+  for(const Eigen::Vector3d& p : in.points)
+    report.largest_vertex_mirror_gap =
+        (std::max)(report.largest_vertex_mirror_gap, input.distance(plane.reflect_point(p)) / edge_length);
+  report.stage_seconds.emplace_back("mirror check", timer.time());
+  if(report.largest_vertex_mirror_gap > options.max_mirror_gap) return;
+
+  // the given side, or the fuller one and, if its quads are not valid, the other one
+  const int first = options.side != 0 ? (options.side > 0 ? 1 : -1) : internal::fuller_side(in.points, plane);
+  for(int side : {first, -first}) {
+    if(side != first && (options.side != 0 || report.valid())) break;
+    Mirror_quad_mesh_report r;
+    r.max_mirror_gap = report.max_mirror_gap;
+    r.largest_vertex_mirror_gap = report.largest_vertex_mirror_gap;
+    r.sides_tried = report.sides_tried + 1;
+    r.stage_seconds = report.stage_seconds;
+    Half half_quads;
+    PolygonMesh glued;
+    internal::quads_of_half(in, plane, side, edge_length, options, half_quads, r);
+    internal::glue_half_quads(half_quads, plane, input, edge_length, glued, r);
+    timer.reset();
+    if(num_faces(glued) > 0) r.quality = quad_mesh_quality(glued, tm);
+    r.stage_seconds.emplace_back("mirror quality", timer.time());
+    if(side == first || internal::better_mirror_result(r, report)) {
+      report = std::move(r);
+      quads = std::move(glued);
+    } else {
+      report.stage_seconds = r.stage_seconds; // the times of both
+      report.sides_tried = r.sides_tried;
+    }
+  }
 }
 
 } // namespace Consistent_cross_fields

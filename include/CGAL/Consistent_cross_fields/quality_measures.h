@@ -410,6 +410,16 @@ public:
     return std::sqrt(CGAL::to_double(m_boundary.squared_distance(point(p))));
   }
 
+  /// the closest point of the surface to `p`
+  Eigen::Vector3d closest_point(const Eigen::Vector3d& p) const { return quality_vector(m_faces.closest_point(point(p))); }
+
+  /// the closest point of the boundary to `p`; the closest point of the surface if the input is closed
+  Eigen::Vector3d closest_boundary_point(const Eigen::Vector3d& p) const
+  {
+    if(m_segments.empty()) return closest_point(p);
+    return quality_vector(m_boundary.closest_point(point(p)));
+  }
+
   /// the unit normal of the input face closest to `p` (zero if that face is degenerate)
   Eigen::Vector3d normal_near(const Eigen::Vector3d& p) const
   {
