@@ -1,2 +1,4 @@
 add_executable(benchmark_cross_fields benchmark_cross_fields.cpp)
 target_link_libraries(benchmark_cross_fields PRIVATE Consistent_cross_fields)
+add_executable(remesh_one_side remesh_one_side.cpp)
+target_link_libraries(remesh_one_side PRIVATE Consistent_cross_fields)

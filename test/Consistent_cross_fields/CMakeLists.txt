@@ -42,7 +42,7 @@ endforeach()
 
 add_executable(test_quad_meshes test_quad_meshes.cpp)
 target_link_libraries(test_quad_meshes PRIVATE Consistent_cross_fields)
-foreach(case quads_closed quads_organic quads_boundary quads_symmetric quads_pair quads_invariance quads_bad_input quads_features quads_noisy quads_mirror_parts quads_mirror)
+foreach(case quads_closed quads_organic quads_boundary quads_symmetric quads_pair quads_invariance quads_bad_input quads_features quads_noisy quads_mirror_parts quads_mirror quads_transfer)
   add_test(NAME quads_${case} COMMAND test_quad_meshes ${case} ${CCF_TEST_DATA})
 endforeach()
 

@@ -20,6 +20,9 @@
 //                     symmetric shapes, one with a non-symmetric triangulation: valid, and
 //                     carried onto themselves by the mirror (SPEC 6), unlike the independent
 //                     layout of the symmetric field; a plane that is no symmetry is refused
+//   quads_transfer    a shape and a remeshed copy under a known deformation (a similarity, a
+//                     bend): the quad mesh carried by the map is valid and consistent with the
+//                     deformation (SPEC 6), far more than the quads of the consistent fields
 //   quads_features    the fandisk with feature lines: valid, its creases on quad edges (not
 //                     so without them), a better 1st percentile of the scaled Jacobian
 
@@ -27,6 +30,7 @@
 
 #include <CGAL/Consistent_cross_fields/mirror_symmetric_quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quad_mesh.h>
+#include <CGAL/Consistent_cross_fields/transferred_quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
@@ -442,6 +446,91 @@ static void test_quads_mirror()
          "cow across x: refused as not symmetric (" + r.message() + ")");
 }
 
+
+static void test_quads_transfer()
+{
+  const Mesh m1 = load("ellipsoid.off");
+  double mean = 0.;
+  for(auto e : edges(m1)) mean += std::sqrt(CGAL::squared_distance(m1.point(source(e, m1)), m1.point(target(e, m1))));
+  mean /= num_edges(m1);
+  Mesh remeshed = m1;
+  PMP::isotropic_remeshing(faces(remeshed), 0.8 * mean, remeshed, CGAL::parameters::number_of_iterations(3));
+  remeshed.collect_garbage();
+  // the long axis of the ellipsoid and the bend around it
+  const CGAL::Bbox_3 box = PMP::bbox(m1);
+  const double length = box.xmax() - box.xmin();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1., 2., 3.).normalized()).toRotationMatrix();
+  const std::vector<std::pair<std::string, std::function<Eigen::Vector3d(const Eigen::Vector3d&)> > > deformations = {
+      {"similarity", [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(2. * (R * p) + Eigen::Vector3d(0.3, -1., 2.)); }},
+      {"bend", [&](const Eigen::Vector3d& p) {
+         const double radius = length; // a quarter turn over the length
+         const double a = p.x() / radius, r = radius + p.y();
+         return Eigen::Vector3d(r * std::sin(a), r * std::cos(a) - radius, p.z());
+       }}};
+  const Quad_result q1 = quads_of(m1, 0.);
+  check_quad_mesh(m1, q1, "ellipsoid (source of the transfers)");
+  const CCF::Pointwise_map map12 = closest_point_map(m1, remeshed);
+  for(const auto& [name, deform] : deformations) {
+    Mesh m2 = remeshed;
+    for(auto v : vertices(m2)) {
+      const Eigen::Vector3d y = deform(Eigen::Vector3d(remeshed.point(v).x(), remeshed.point(v).y(), remeshed.point(v).z()));
+      m2.point(v) = K::Point_3(y.x(), y.y(), y.z());
+    }
+    const std::string tag = "ellipsoid, remeshed, " + name;
+    Mesh q2;
+    CCF::Quad_transfer_report tr;
+    CCF::transfer_quad_mesh(q1.quads, m1, m2, map12, q2, CCF::Quad_transfer_options(), tr);
+    VERIFY(tr.valid(), tag + ": the transferred quad mesh is valid (" + tr.message() + ")");
+    VERIFY(num_faces(q2) == num_faces(q1.quads) && euler_characteristic(q2) == euler_characteristic(m2),
+           tag + ": the same quads, the topology of the target");
+    const CCF::Quad_mesh_consistency c = CCF::quad_mesh_consistency(q1.quads, q2, deform);
+    const CCF::Quad_mesh_consistency by_map =
+        CCF::quad_mesh_consistency(q1.quads, q2, CCF::Extended_pointwise_map<Mesh, Mesh>(m1, m2, map12));
+    // the quads of the consistent fields, for comparison
+    const CCF::Cross_field_shape s1(m1), s2(m2);
+    CCF::Design_options o;
+    CCF::Design_report dr;
+    const auto fields = CCF::design_consistent_cross_fields(s1, s2, map12, closest_point_map(remeshed, m1), o, dr);
+    Mesh independent;
+    CCF::Quad_mesh_options qo;
+    qo.edge_length = q1.report.edge_length * (name == "similarity" ? 2. : 1.);
+    CCF::quad_mesh(s2, fields[1], independent, qo);
+    const CCF::Quad_mesh_consistency ci = CCF::quad_mesh_consistency(q1.quads, independent, deform);
+    std::cout << tag << ": transferred median " << c.median_distance << ", landed " << c.landed_share
+              << ", irregular matched " << c.matched_irregular_share << " of " << c.irregular_vertices
+              << "; under the map itself landed " << by_map.landed_share << "; quads of the consistent fields median "
+              << ci.median_distance << ", landed " << ci.landed_share << ", matched " << ci.matched_irregular_share << std::endl;
+    VERIFY(c.median_distance <= 0.15, tag + ": median distance at most 0.15 edge under the deformation");
+    VERIFY(c.matched_irregular_share >= 0.8, tag + ": 80% of the irregular vertices matched under the deformation");
+    VERIFY(by_map.landed_share == 1., tag + ": under the map itself every vertex lands");
+    VERIFY(c.median_distance < 0.5 * ci.median_distance, tag + ": closer than the quads of the consistent fields");
+  }
+  // a map that tears: the vertices of one half sent to their mirror images
+  {
+    const CCF::Pointwise_map mirror = CCF::reflection_symmetry_map(m1, CCF::axis_reflection_plane(m1, 0));
+    const double c = CCF::axis_reflection_plane(m1, 0).point.x();
+    CCF::Pointwise_map torn = CCF::reflection_symmetry_map(m1, CCF::axis_reflection_plane(m1, 1));
+    for(auto v : vertices(m1))
+      if(m1.point(v).x() > c) torn.images[v.idx()] = mirror.images[v.idx()];
+    Mesh q2;
+    CCF::Quad_transfer_report tr;
+    CCF::transfer_quad_mesh(q1.quads, m1, m1, torn, q2, CCF::Quad_transfer_options(), tr);
+    VERIFY(tr.torn_vertices > 0 && !tr.valid(), "a map that tears: torn vertices, not valid (" + tr.message() + ")");
+  }
+  // a map that does not fit
+  CCF::Pointwise_map bad = map12;
+  bad.images.pop_back();
+  Mesh q2;
+  CCF::Quad_transfer_report tr;
+  bool refused = false;
+  try {
+    CCF::transfer_quad_mesh(q1.quads, m1, remeshed, bad, q2, CCF::Quad_transfer_options(), tr);
+  } catch(const std::invalid_argument&) {
+    refused = true;
+  }
+  VERIFY(refused, "a map with too few images is refused");
+}
+
 static void test_quads_symmetric()
 {
   // the ellipsoid (mirror across x) and the mushroom (across y, with a boundary)
@@ -696,5 +785,6 @@ int main(int argc, char** argv)
                         {"quads_features", test_quads_features},
                         {"quads_noisy", test_quads_noisy},
                         {"quads_mirror_parts", test_quads_mirror_parts},
-                        {"quads_mirror", test_quads_mirror}});
+                        {"quads_mirror", test_quads_mirror},
+                        {"quads_transfer", test_quads_transfer}});
 }
