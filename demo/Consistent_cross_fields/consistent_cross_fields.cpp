@@ -18,6 +18,7 @@
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/mirror_symmetric_quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quad_mesh.h>
+#include <CGAL/Consistent_cross_fields/transferred_quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
@@ -286,7 +287,11 @@ void print_help(std::ostream& out)
       << "                      the plane, its own field aligned with the cut) and their mirror\n"
       << "                      image, glued along the plane: a quad mesh the mirror carries\n"
       << "                      onto itself; independent: the quads of the whole field. Default\n"
-      << "                      mirror with --symmetry and an alpha-c above 0, else independent\n"
+      << "                      mirror with --symmetry and an alpha-c above 0, else independent;\n"
+      << "                      transfer: with two meshes and a pointwise map, the quads of B are\n"
+      << "                      those of A carried by the map from A to B (the default with\n"
+      << "                      --quads, --quads2 and an alpha-c above 0). A consistent layout that\n"
+      << "                      is not valid gives way to a valid independent one unless asked for\n"
       << "  --repair-rounds N   where the integer-grid map still folds, change the singularities\n"
       << "                      near the folds and compute it again, at most N times (default "
       << CCF::Quad_mesh_options().repair_rounds << ";\n"
@@ -418,8 +423,8 @@ Options parse_options(int argc, char** argv)
       o.unit_length_iterations = static_cast<int>(n);
     }
     else if(name == "--quad-layout") {
-      if(value != "mirror" && value != "independent")
-        usage_error("--quad-layout: " + quote(value) + " must be mirror or independent");
+      if(value != "mirror" && value != "transfer" && value != "independent")
+        usage_error("--quad-layout: " + quote(value) + " must be mirror, transfer or independent");
       o.quad_layout = value;
     } else if(name == "--symmetry") {
       if(value != "x" && value != "y" && value != "z" && value != "auto")
@@ -471,9 +476,11 @@ Options parse_options(int argc, char** argv)
   if(seen.count("--repair-rounds") && o.quads.empty() && o.quads2.empty())
     usage_error("--repair-rounds repairs the quad meshes: give --quads (or --quads2) too");
   if(!o.quad_layout.empty() && o.quads.empty())
-    usage_error("--quad-layout chooses how the quad mesh of A is laid out: give --quads too");
+    usage_error("--quad-layout chooses how the quad meshes are laid out: give --quads too");
   if(o.quad_layout == "mirror" && o.symmetry.empty())
     usage_error("--quad-layout mirror needs a mirror plane: give --symmetry x|y|z|auto");
+  if(o.quad_layout == "transfer" && (o.mesh2.empty() || o.quads2.empty() || (o.map12.empty() && o.map21.empty())))
+    usage_error("--quad-layout transfer carries the quads of A to B: give --mesh2, a map and --quads2 too");
   if(o.keep_invalid && o.quads.empty() && o.quads2.empty())
     usage_error("--keep-invalid keeps quad meshes that are not valid: give --quads (or --quads2) too");
   const bool no_consistency = o.alpha_c_given && o.alpha_c == 0.;
@@ -1332,6 +1339,9 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       else map21 = CCF::inverse_pointwise_map(shape.mesh(), shape2->mesh(), map12);
     }
     map_description = std::string(functional ? "functional" : "pointwise") + " maps" + derived;
+    if(functional && o.quad_layout == "transfer")
+      usage_error("--quad-layout transfer carries the quads by a pointwise map: " + quote(o.map12.empty() ? o.map21 : o.map12) +
+                  " is a functional map");
   }
   stages.emplace_back("map", stage.time());
   stage.reset();
@@ -1382,7 +1392,9 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     CCF::Quad_mesh_quality quality; // SPEC 5 and 6, measured against the input mesh
     bool mirrored = false;          // laid out as a half and its mirror image
     CCF::Mirror_quad_mesh_report mirror;
-    std::string mirror_fallback;    // why the mirrored layout was tried and not kept
+    bool transferred = false;       // B's quads: A's carried by the map
+    CCF::Quad_transfer_report transfer;
+    std::string mirror_fallback;    // why the mirrored or transferred layout was tried and not kept
     bool consistency_measured = false; // under the mirror of --symmetry (SPEC 6)
     CCF::Quad_mesh_consistency consistency;
     bool valid = false;
@@ -1409,9 +1421,37 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     };
     q.mirrored = k == 0 && !pair && !o.symmetry.empty() &&
                  (o.quad_layout == "mirror" || (o.quad_layout.empty() && o.alpha_c > 0.));
+    q.transferred = k == 1 && pair && !functional && want_quads[0] && quads[0].mesh.number_of_faces() > 0 &&
+                    (o.quad_layout == "transfer" || (o.quad_layout.empty() && o.alpha_c > 0.));
     try {
-      std::vector<int> source;
-      CGAL::Real_timer quality_timer;
+      // the quads of mesh k's own field, their irregular vertices matched with its singularities
+      auto independent_layout = [&](Quads& r) {
+        std::vector<int> source;
+        r.report = CCF::quad_mesh(k == 0 ? shape : *shape2, fields[std::size_t(k)], r.mesh, qo, &source);
+        CGAL::Real_timer t;
+        t.start();
+        if(r.mesh.number_of_faces() > 0)
+          r.quality = CCF::quad_mesh_quality(r.mesh, k == 0 ? mesh : mesh2, source, r.report.singular_vertices);
+        r.report.stage_seconds.emplace_back("quality", t.time());
+      };
+      // the default: the independent layout where the consistent one is not valid, kept if it
+      // is valid (or if `always`)
+      auto fall_back = [&](const std::string& why, bool always) {
+        Quads independent;
+        progress.say("the " + std::string(q.mirrored ? "mirrored" : "transferred") + " layout is not valid (" + why +
+                     "): trying the independent layout");
+        independent_layout(independent);
+        if(!always && !(independent.report.valid() && independent.quality.valid() && independent.mesh.number_of_faces() > 0))
+          return;
+        q.mirror_fallback = why;
+        std::vector<std::pair<std::string, double> > times = q.report.stage_seconds;
+        for(const auto& st : independent.report.stage_seconds) times.emplace_back("independent " + st.first, st.second);
+        q.mesh = std::move(independent.mesh);
+        q.report = independent.report;
+        q.report.stage_seconds = times;
+        q.quality = independent.quality;
+        q.mirrored = q.transferred = false;
+      };
       if(q.mirrored) {
         // the half's own field and quads, glued to their mirror image
         CCF::Mirror_quad_mesh_options mo;
@@ -1422,46 +1462,33 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         q.report = q.mirror.half;
         q.report.stage_seconds = q.mirror.stage_seconds;
         q.quality = q.mirror.quality;
-        quality_timer.start();
-        const bool mirror_valid = q.mirror.valid() && q.mesh.number_of_faces() > 0;
-        if(!mirror_valid && o.quad_layout.empty()) {
-          // the default: the independent layout where the mirrored one is not valid (kept if
-          // it is valid, or if the mesh is not symmetric at this scale)
-          Quads independent;
-          progress.say("the mirrored layout is not valid (" + q.mirror.message() + "): trying the independent layout");
-          independent.report = CCF::quad_mesh(shape, fields[0], independent.mesh, qo, &source);
-          for(auto& st : independent.report.stage_seconds) st.first = "independent " + st.first;
-          quality_timer.reset();
-          if(independent.mesh.number_of_faces() > 0)
-            independent.quality = CCF::quad_mesh_quality(independent.mesh, mesh, source, independent.report.singular_vertices);
-          const bool not_symmetric = q.mirror.largest_vertex_mirror_gap > q.mirror.max_mirror_gap ||
-                                     q.mirror.largest_mirror_gap > q.mirror.max_mirror_gap;
-          if(not_symmetric || (independent.report.valid() && independent.quality.valid() &&
-                               independent.mesh.number_of_faces() > 0)) {
-            q.mirror_fallback = q.mirror.message();
-            std::vector<std::pair<std::string, double> > times = q.report.stage_seconds;
-            times.insert(times.end(), independent.report.stage_seconds.begin(), independent.report.stage_seconds.end());
-            q.mesh = std::move(independent.mesh);
-            q.report = independent.report;
-            q.report.stage_seconds = times;
-            q.quality = independent.quality;
-            q.mirrored = false;
-          }
-          quality_timer.reset();
-        }
+        if(!(q.mirror.valid() && q.mesh.number_of_faces() > 0) && o.quad_layout.empty())
+          fall_back(q.mirror.message(), q.mirror.largest_vertex_mirror_gap > q.mirror.max_mirror_gap ||
+                                            q.mirror.largest_mirror_gap > q.mirror.max_mirror_gap);
+      } else if(q.transferred) {
+        // the quads of A carried to B by the map
+        CCF::transfer_quad_mesh(quads[0].mesh, mesh, mesh2, map12, q.mesh, CCF::Quad_transfer_options(), q.transfer);
+        q.report = CCF::Quad_mesh_report();
+        q.report.edge_length = quads[0].report.edge_length * q.transfer.median_stretch;
+        q.report.stage_seconds = q.transfer.stage_seconds;
+        q.quality = q.transfer.quality;
+        if(!q.transfer.valid() && o.quad_layout.empty()) fall_back(q.transfer.message(), false);
       } else {
-        q.report = CCF::quad_mesh(k == 0 ? shape : *shape2, fields[std::size_t(k)], q.mesh, qo, &source);
-        quality_timer.start();
-        // the irregular vertices belong at the singularities of the final layout
-        if(q.mesh.number_of_faces() > 0)
-          q.quality = CCF::quad_mesh_quality(q.mesh, k == 0 ? mesh : mesh2, source, q.report.singular_vertices);
+        independent_layout(q);
       }
-      q.report.stage_seconds.emplace_back("quality", quality_timer.time());
+      CGAL::Real_timer consistency_timer;
+      consistency_timer.start();
       if(k == 0 && !pair && !o.symmetry.empty() && q.mesh.number_of_faces() > 0) {
-        quality_timer.reset();
         q.consistency = CCF::quad_mesh_consistency(q.mesh, q.mesh, [&](const Eigen::Vector3d& x) { return plane.reflect_point(x); });
         q.consistency_measured = true;
-        q.report.stage_seconds.emplace_back("consistency", quality_timer.time());
+        q.report.stage_seconds.emplace_back("consistency", consistency_timer.time());
+      }
+      if(k == 1 && pair && !functional && want_quads[0] && quads[0].mesh.number_of_faces() > 0 && q.mesh.number_of_faces() > 0) {
+        // A's quads carried by the map from A to B, against B's
+        q.consistency = CCF::quad_mesh_consistency(quads[0].mesh, q.mesh,
+                                                   CCF::Extended_pointwise_map<Mesh, Mesh>(mesh, mesh2, map12));
+        q.consistency_measured = true;
+        q.report.stage_seconds.emplace_back("consistency", consistency_timer.time());
       }
     } catch(const std::bad_alloc&) {
       throw;
@@ -1470,8 +1497,9 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     }
     for(const auto& s : q.report.stage_seconds) stages.emplace_back((k == 0 ? "quads " : "quads2 ") + s.first, s.second);
     stage.reset();
-    q.valid = (q.mirrored ? q.mirror.valid() : q.report.valid()) && q.mesh.number_of_faces() > 0 && q.quality.valid();
-    q.message = q.mirrored ? q.mirror.message() : q.report.message();
+    q.valid = (q.mirrored ? q.mirror.valid() : q.transferred ? q.transfer.valid() : q.report.valid()) &&
+              q.mesh.number_of_faces() > 0 && q.quality.valid();
+    q.message = q.mirrored ? q.mirror.message() : q.transferred ? q.transfer.message() : q.report.message();
     if(q.mesh.number_of_faces() > 0 && !q.quality.valid())
       append_new_parts(q.message, q.quality.message());
     if(q.mesh.number_of_faces() == 0)
@@ -1565,7 +1593,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       const int loops = boundary_loops(m);
       std::ostringstream s;
       s << "{\"edge_length\": " << json_number(r.edge_length) << ", \"quads\": " << f << ", \"vertices\": " << v
-        << ", \"irregular_vertices\": " << (q.mirrored ? q.quality.irregular_interior_vertices + q.quality.irregular_boundary_vertices
+        << ", \"irregular_vertices\": " << (q.mirrored || q.transferred
+                                                        ? q.quality.irregular_interior_vertices + q.quality.irregular_boundary_vertices
                                                         : r.extraction.irregular_vertices)
         << ", \"flipped_triangles\": " << r.parametrization.flipped_triangles
         << ", \"degenerate_triangles\": " << r.parametrization.degenerate_triangles
@@ -1603,8 +1632,11 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"closed\": " << (loops == 0 ? "true" : "false") << ", \"boundary_loops\": " << loops
         << ", \"euler_characteristic\": " << (v - static_cast<long long>(m.number_of_edges()) + f)
         << ", \"quality\": " << quality_json(q.quality);
-      s << ", \"layout\": " << json_string(q.mirrored ? "mirror" : "independent");
-      if(!q.mirror_fallback.empty()) s << ", \"mirror_layout_not_kept\": " << json_string(q.mirror_fallback);
+      s << ", \"layout\": " << json_string(q.mirrored ? "mirror" : q.transferred ? "transfer" : "independent");
+      if(!q.mirror_fallback.empty()) s << ", \"consistent_layout_not_kept\": " << json_string(q.mirror_fallback);
+      if(q.transferred)
+        s << ", \"transfer\": {\"torn_vertices\": " << q.transfer.torn_vertices
+          << ", \"median_stretch\": " << json_number(q.transfer.median_stretch) << "}";
       if(q.mirrored)
         s << ", \"mirror\": {\"side\": " << q.mirror.side << ", \"half_vertices\": " << q.mirror.half_vertices
           << ", \"half_faces\": " << q.mirror.half_faces << ", \"cut_points\": " << q.mirror.cut_points

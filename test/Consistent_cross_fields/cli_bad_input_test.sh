@@ -539,6 +539,28 @@ if sys.argv[2] == "mirror":
     fail "--quad-layout $layout: the layout and its consistency in the stats" "$(cat "$W/py_err")"
   fi
 done
+# a pair: B's quads are A's carried by the map (here the identity of the icosphere)
+python3 -c 'import sys; print("\n".join(str(i) for i in range(int(sys.argv[1]))))' \
+  "$(sed -n 2p "$ICO" | cut -d" " -f1)" > "$IN/ico_identity.map"
+reset_outputs
+"$EXE" --mesh "$ICO" --mesh2 "$ICO" --map12 "$IN/ico_identity.map" --quads "$OUT/a.obj" --quads2 "$OUT/b.obj" \
+  --stats "$OUT/q.json" --quiet > "$W/stdout" 2> "$W/stderr"
+status=$?
+check_quads "good run: a pair with the transferred layout" $status "$OUT/b.obj" obj "$OUT/q.json" mesh2.quads
+if python3 -c '
+import json, sys
+q = json.load(open(sys.argv[1]))["mesh2"]["quads"]
+assert q["layout"] == "transfer", q["layout"]
+assert q["transfer"]["torn_vertices"] == 0 and abs(q["transfer"]["median_stretch"] - 1) < 1e-9, q["transfer"]
+c = q["consistency"]
+assert c["landed_share"] == 1 and c["matched_irregular_share"] == 1, c
+' "$OUT/q.json" 2> "$W/py_err"; then
+  pass "transferred layout: every quad vertex of A lands on one of B"
+else
+  fail "transferred layout: every quad vertex of A lands on one of B" "$(cat "$W/py_err")"
+fi
+run_bad "--quad-layout transfer without a second mesh" "--quad-layout transfer|--mesh2" --mesh "$ICO" --symmetry x \
+  --quads "$OUT/q.obj" --quad-layout transfer
 run_bad "--quad-layout with a bad value" "--quad-layout|sideways" --mesh "$ICO" --symmetry x --quads "$OUT/q.obj" --quad-layout sideways
 run_bad "--quad-layout mirror without --symmetry" "--quad-layout mirror|--symmetry" --mesh "$ICO" --alpha-c 0 \
   --quads "$OUT/q.obj" --quad-layout mirror
