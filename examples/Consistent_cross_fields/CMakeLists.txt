@@ -33,3 +33,11 @@ if(TARGET Ceres::ceres)
              COMMAND unit_length_cross_field ${CMAKE_BINARY_DIR}/test_data/mushroom.off)
   endif()
 endif()
+
+add_executable(mirror_quad_mesh mirror_quad_mesh.cpp)
+target_link_libraries(mirror_quad_mesh PRIVATE Consistent_cross_fields)
+if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_TESTS)
+  add_test(NAME example_mirror_quad_mesh
+           COMMAND mirror_quad_mesh ${CMAKE_BINARY_DIR}/test_data/mushroom.off
+                   ${CMAKE_BINARY_DIR}/examples/Consistent_cross_fields/mushroom_mirror_quads.obj)
+endif()
