@@ -18,25 +18,14 @@ vertices matched by valence).
         [--meshes cow homer ...] [--factors 1 0.7 1.5] [--fraction 0.02]
 
 Not a test: it takes minutes."""
-import argparse, json, os, subprocess, tarfile, tempfile, time
+import argparse, json, os, subprocess, sys, tarfile, tempfile, time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from quad_sweep import bbox_diagonal  # noqa: E402  (the same script directory)
 
 DEFAULT_MESHES = ["cow", "homer", "camel", "triceratops", "head", "eight", "rotor", "mushroom", "ellipsoid"]
 LAYOUTS = [("mirror", ["--quad-layout", "mirror"]), ("independent", ["--quad-layout", "independent"]),
            ("alpha_c = 0", ["--alpha-c", "0"])]
-
-
-def bbox_diagonal(path):
-    with open(path) as f:
-        words = f.read().split()
-    i = 1 if words[0].endswith("OFF") else 0
-    nv = int(words[i])
-    i += 3
-    lo, hi = [float("inf")] * 3, [-float("inf")] * 3
-    for v in range(nv):
-        for k in range(3):
-            x = float(words[i + 3 * v + k])
-            lo[k], hi[k] = min(lo[k], x), max(hi[k], x)
-    return sum((h - l) ** 2 for l, h in zip(lo, hi)) ** 0.5
 
 
 def run(program, mesh, h, layout_args, workdir):

@@ -1464,7 +1464,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         q.quality = q.mirror.quality;
         if(!(q.mirror.valid() && q.mesh.number_of_faces() > 0) && o.quad_layout.empty())
           fall_back(q.mirror.message(), q.mirror.largest_vertex_mirror_gap > q.mirror.max_mirror_gap ||
-                                            q.mirror.largest_mirror_gap > q.mirror.max_mirror_gap);
+                                            q.mirror.largest_mirror_gap > q.mirror.max_mirror_gap ||
+                                            q.mesh.number_of_faces() == 0);
       } else if(q.transferred) {
         // the quads of A carried to B by the map
         CCF::transfer_quad_mesh(quads[0].mesh, mesh, mesh2, map12, q.mesh, CCF::Quad_transfer_options(), q.transfer);
@@ -1606,7 +1607,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"cancelled_pairs\": " << r.repair_cancelled_pairs
         << ", \"merged_pairs\": " << r.repair_merged_pairs
         << ", \"spread_singularities\": " << r.repair_spread_singularities << "}"
-        << ", \"defect_vertices\": " << json_int_list(r.parametrization.defect_vertices)
+        // input vertices: a mirrored layout's defects are vertices of the half ("mirror")
+        << ", \"defect_vertices\": " << json_int_list(q.mirrored ? std::vector<int>() : r.parametrization.defect_vertices)
         << ", \"feature_lines\": {\"edges\": " << r.parametrization.feature_edges
         << ", \"released_edges\": " << r.released_feature_edges << "}"
         << ", \"curvature_sizing\": {\"factor\": " << json_number(r.parametrization.curvature_sizing)
@@ -1647,7 +1649,9 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
           << ", \"irregular_plane_vertices\": " << q.mirror.irregular_plane_vertices
           << ", \"largest_mirror_gap\": " << json_number(q.mirror.largest_mirror_gap)
           << ", \"largest_vertex_mirror_gap\": " << json_number(q.mirror.largest_vertex_mirror_gap)
-          << ", \"sides_tried\": " << q.mirror.sides_tried << "}";
+          << ", \"sides_tried\": " << q.mirror.sides_tried
+          << ", \"half_defect_vertices\": " << q.mirror.half.parametrization.defect_vertices.size()
+          << ", \"half_error\": " << json_string(q.mirror.half_error) << "}";
       if(q.consistency_measured)
         s << ", \"consistency\": {\"median_distance\": " << json_number(q.consistency.median_distance)
           << ", \"max_distance\": " << json_number(q.consistency.max_distance)

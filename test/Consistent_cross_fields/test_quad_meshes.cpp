@@ -437,6 +437,37 @@ static void test_quads_mirror()
              k.name + ": the mirror layout lands far more vertices than the independent one");
     }
   }
+  // two components, each the mirror image of the other: the plane cuts nothing, one side holds
+  // a whole closed component, and the glue adds its image
+  {
+    const Mesh e = load("ellipsoid.off");
+    const CGAL::Bbox_3 box = PMP::bbox(e);
+    const double gap = box.xmax() + 0.5 * (box.xmax() - box.xmin()); // a plane x = gap beyond the ellipsoid
+    Mesh twins = e;
+    std::vector<K::Point_3> points;
+    std::vector<std::vector<std::size_t> > faces_of;
+    for(auto v : vertices(e)) points.emplace_back(2. * gap - e.point(v).x(), e.point(v).y(), e.point(v).z());
+    for(auto f : faces(e)) {
+      std::vector<std::size_t> t;
+      for(auto v : vertices_around_face(halfedge(f, e), e)) t.insert(t.begin(), std::size_t(v.idx())); // reversed
+      faces_of.push_back(t);
+    }
+    Mesh image;
+    PMP::polygon_soup_to_polygon_mesh(points, faces_of, image);
+    CGAL::copy_face_graph(image, twins);
+    CCF::Reflection_plane between;
+    between.point = Eigen::Vector3d(gap, 0., 0.);
+    CCF::Mirror_quad_mesh_options o;
+    o.quads.edge_length = CCF::Quad_mesh_options::default_edge_length_fraction * diagonal(e);
+    CCF::Mirror_quad_mesh_report r;
+    Mesh quads;
+    CCF::mirror_symmetric_quad_mesh(twins, between, quads, o, r);
+    const CCF::Quad_mesh_consistency c =
+        CCF::quad_mesh_consistency(quads, quads, [&](const Eigen::Vector3d& x) { return between.reflect_point(x); });
+    VERIFY(r.valid() && r.plane_vertices == 0 && euler_characteristic(quads) == 4,
+           "twin ellipsoids: valid, nothing on the plane, two spheres (" + r.message() + ")");
+    VERIFY(c.landed_share == 1. && c.matched_irregular_share == 1., "twin ellipsoids: every vertex lands on its image");
+  }
   // a plane that is not a symmetry: the cow across x (its plane is z)
   const Mesh cow = load("cow.off");
   CCF::Mirror_quad_mesh_report r;

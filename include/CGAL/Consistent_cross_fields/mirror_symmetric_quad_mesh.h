@@ -19,6 +19,9 @@
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -94,6 +97,9 @@ struct Mirror_quad_mesh_report
   /// the singularities: the half's report has matched them)
   Quad_mesh_quality quality;
   int sides_tried = 0; ///< halves quadrangulated: 2 when the first one's quads were not valid
+  /// why a half could not be cut off or quadrangulated (the plane cuts the mesh into a half that
+  /// is not a manifold surface, or leaves nothing on that side); empty if both could
+  std::string half_error;
 
   /// the half's quad mesh is valid (`Quad_mesh_report::valid()`), the whole is valid
   /// (`Quad_mesh_quality::valid()`), the mesh is symmetric at the scale of the quads, no face
@@ -128,6 +134,10 @@ struct Mirror_quad_mesh_report
     }
     if(!half.valid()) {
       s << sep << "the half: " << half.message();
+      sep = "; ";
+    }
+    if(!half_error.empty()) {
+      s << sep << half_error;
       sep = "; ";
     }
     if(!quality.valid()) s << sep << quality.message();
@@ -165,10 +175,6 @@ inline int fuller_side(const std::vector<Eigen::Vector3d>& points, const Reflect
   return balance >= 0 ? 1 : -1;
 }
 
-} // namespace internal
-
-namespace internal {
-
 /// The triangles of a mesh as arrays, with its mean edge length and bounding box.
 struct Mirror_input
 {
@@ -203,6 +209,49 @@ struct Mirror_input
     mean_edge = edge_sum / (3. * triangles.size());
   }
   double diagonal() const { return (hi - lo).norm(); }
+};
+
+/// Closest points on the input faces that reach one side of the plane: the mirror image of a
+/// quad vertex goes onto its own side, not onto the other sheet of a thin part that the plane
+/// cuts lengthwise (a tail, a finger).
+class Side_surface
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+  typedef std::vector<K::Triangle_3> Triangles;
+  typedef CGAL::AABB_triangle_primitive<K, Triangles::const_iterator> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
+
+public:
+  /// the faces of `in` with a vertex on `side` of `plane` or closer to it than `tolerance`
+  Side_surface(const Mirror_input& in, const Reflection_plane& plane, int side, double tolerance)
+  {
+    auto point = [&](int v) {
+      const Eigen::Vector3d& p = in.points[std::size_t(v)];
+      return K::Point_3(p.x(), p.y(), p.z());
+    };
+    for(const std::array<int, 3>& t : in.triangles) {
+      bool reaches = false;
+      for(int v : t) reaches = reaches || side * (in.points[std::size_t(v)] - plane.point).dot(plane.normal) >= -tolerance;
+      if(reaches) m_triangles.emplace_back(point(t[0]), point(t[1]), point(t[2]));
+    }
+    if(!m_triangles.empty()) {
+      m_tree.insert(m_triangles.begin(), m_triangles.end());
+      m_tree.accelerate_distance_queries();
+    }
+  }
+  Side_surface(const Side_surface&) = delete;
+  Side_surface& operator=(const Side_surface&) = delete;
+
+  bool empty() const { return m_triangles.empty(); }
+  Eigen::Vector3d closest_point(const Eigen::Vector3d& p) const
+  {
+    const K::Point_3 q = m_tree.closest_point(K::Point_3(p.x(), p.y(), p.z()));
+    return Eigen::Vector3d(q.x(), q.y(), q.z());
+  }
+
+private:
+  Triangles m_triangles;
+  Tree m_tree;
 };
 
 /// Steps 1 to 3 of `mirror_symmetric_quad_mesh()` on `side`: the half, its field, its quads
@@ -247,7 +296,7 @@ void quads_of_half(const Mirror_input& in, const Reflection_plane& plane, int si
 /// it), into `quads`.
 template <class Mesh, class TriangleMesh, class PolygonMesh>
 void glue_half_quads(const Mesh& half_quads, const Reflection_plane& plane, const Quality_input_surface<TriangleMesh>& input,
-                     double edge_length, PolygonMesh& quads, Mirror_quad_mesh_report& report)
+                     const Mirror_input& in, double edge_length, PolygonMesh& quads, Mirror_quad_mesh_report& report)
 {
   CGAL::Real_timer timer;
   timer.start();
@@ -285,9 +334,14 @@ void glue_half_quads(const Mesh& half_quads, const Reflection_plane& plane, cons
     on_input_boundary[w] = b;
     if(!on_plane[w]) on_input_boundary[image++] = b;
   }
+  // each copy onto the faces that reach its side
+  const double tolerance = 0.05 * in.mean_edge;
+  const Side_surface kept_side(in, plane, report.side, tolerance), mirrored_side(in, plane, -report.side, tolerance);
   for(std::size_t v = 0; v < glued.points.size(); ++v) {
-    const Eigen::Vector3d x =
-        on_input_boundary[v] ? input.closest_boundary_point(glued.points[v]) : input.closest_point(glued.points[v]);
+    const Side_surface& side = mirrored[v] ? mirrored_side : kept_side;
+    const Eigen::Vector3d x = on_input_boundary[v] ? input.closest_boundary_point(glued.points[v])
+                              : side.empty()       ? input.closest_point(glued.points[v])
+                                                   : side.closest_point(glued.points[v]);
     if(mirrored[v]) report.largest_mirror_gap = (std::max)(report.largest_mirror_gap, (x - glued.points[v]).norm() / edge_length);
     glued.points[v] = x;
   }
@@ -347,8 +401,9 @@ inline bool better_mirror_result(const Mirror_quad_mesh_report& a, const Mirror_
 /// \param options the design and the quads of the half, the side and the snapping
 /// \param report receives what was done, the half's quad mesh report and the times
 /// \throws std::invalid_argument if `tm` is empty, or if `plane` has no unit normal
-/// \throws std::runtime_error if the half is empty or not a manifold surface (the plane
-///         misses the mesh or grazes it), or if a stage fails
+/// \throws std::runtime_error if a stage fails other than for the half (a half that is empty
+///         or not a manifold surface is reported in `Mirror_quad_mesh_report::half_error`,
+///         and the other half is tried)
 template <class TriangleMesh, class PolygonMesh>
 void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& plane, PolygonMesh& quads,
                                 const Mirror_quad_mesh_options& options, Mirror_quad_mesh_report& report)
@@ -387,12 +442,19 @@ void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& 
     r.stage_seconds = report.stage_seconds;
     Half half_quads;
     PolygonMesh glued;
-    internal::quads_of_half(in, plane, side, edge_length, options, half_quads, r);
-    internal::glue_half_quads(half_quads, plane, input, edge_length, glued, r);
+    try {
+      internal::quads_of_half(in, plane, side, edge_length, options, half_quads, r);
+    } catch(const std::runtime_error& e) {
+      // this side cannot be cut off as a surface: the other one may
+      report.half_error = "side " + std::to_string(side) + ": " + e.what();
+      report.sides_tried = r.sides_tried;
+      continue;
+    }
+    internal::glue_half_quads(half_quads, plane, input, in, edge_length, glued, r);
     timer.reset();
     if(num_faces(glued) > 0) r.quality = quad_mesh_quality(glued, tm);
     r.stage_seconds.emplace_back("mirror quality", timer.time());
-    if(side == first || internal::better_mirror_result(r, report)) {
+    if(side == first || report.sides_tried == 0 || num_faces(quads) == 0 || internal::better_mirror_result(r, report)) {
       report = std::move(r);
       quads = std::move(glued);
     } else {

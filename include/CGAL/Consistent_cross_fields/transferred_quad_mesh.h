@@ -93,6 +93,9 @@ public:
   /// the image of `p`, a point on (or near) the source surface, on the target surface
   Eigen::Vector3d operator()(const Eigen::Vector3d& p) const { return m_target.closest_point(blend(p)); }
 
+  /// the closest point of the target surface to `x`
+  Eigen::Vector3d onto_target(const Eigen::Vector3d& x) const { return m_target.closest_point(x); }
+
   /// the barycentric combination of the images of the vertices of the source face closest
   /// to `p`, before it is put onto the target; `stretch`, if given, receives how much longer
   /// the longest edge of the triangle of these images is than the longest edge of that face
@@ -116,13 +119,10 @@ public:
   /// the median over the source faces of `blend()`'s stretch: the scale of the map
   double median_stretch() const { return m_median_stretch; }
 
-  /// the target surface
-  const internal::Quality_input_surface<TargetMesh>& target() const { return m_target; }
-
 private:
   internal::Closest_surface_point<SourceMesh, Source_points> m_source;
   internal::Quality_input_surface<TargetMesh> m_target;
-  typename boost::property_map<SourceMesh, boost::vertex_index_t>::const_type m_source_vim;
+  decltype(CGAL::get_initialized_vertex_index_map(std::declval<const SourceMesh&>())) m_source_vim;
   std::vector<Eigen::Vector3d> m_images, m_source_points;
   double m_median_stretch = 1.;
 };
@@ -203,7 +203,7 @@ void transfer_quad_mesh(const QuadMesh& source_quads, const SourceMesh& source_m
   for(auto v : vertices(target_quads)) {
     const Eigen::Vector3d p = internal::quality_vector(get(CGAL::vertex_point, target_quads, v));
     double stretch = 0.;
-    const Eigen::Vector3d x = phi.target().closest_point(phi.blend(p, &stretch));
+    const Eigen::Vector3d x = phi.onto_target(phi.blend(p, &stretch));
     report.torn_vertices += stretch > options.max_stretch * report.median_stretch;
     put(CGAL::vertex_point, target_quads, v, Point(x.x(), x.y(), x.z()));
     ++report.vertices;
