@@ -151,6 +151,8 @@ if f["boundary_vertices"] == 0:
           "Poincare-Hopf: the indices sum to %g, the Euler characteristic is %d" % (f["index_sum"], f["euler_characteristic"]))
 check(quads is not None and quads["faces"] > 100, "the quad mesh item has %d faces" % (quads or {}).get("faces", 0))
 check(quads["non_quad_faces"] == 0, "the quad mesh item has only quads (%d other faces)" % quads["non_quad_faces"])
+check(quads.get("layout") in ("mirror", "independent"),
+      "the symmetric design's quads say their layout (%s)" % quads.get("layout"))
 if quads["valid"]:
     check(quads["euler_characteristic"] == f["euler_characteristic"],
           "the valid quad mesh has the Euler characteristic of the input (%d)" % quads["euler_characteristic"])

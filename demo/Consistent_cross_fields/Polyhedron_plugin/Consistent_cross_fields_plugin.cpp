@@ -639,7 +639,7 @@ void Consistent_cross_fields_plugin::finish(std::shared_ptr<Job> job)
     if(job->quad_result && job->item) {
       const CCFD::Quad_result& q = *job->quad_result;
       showQuads(job->item, q);
-      m_quad_html = tr("<b>Quad mesh</b>: %1 quads, %2 vertices, %3 irregular; edge length %4; %5 (%6 s)")
+      m_quad_html = tr("<b>Quad mesh</b> (%7 layout): %1 quads, %2 vertices, %3 irregular; edge length %4; %5 (%6 s)")
                     .arg(q.quads->number_of_faces())
                     .arg(q.quads->number_of_vertices())
                     .arg(q.irregular_vertices)
@@ -647,7 +647,8 @@ void Consistent_cross_fields_plugin::finish(std::shared_ptr<Job> job)
                     .arg(q.valid ? tr("valid")
                                           : tr("<span style=\"color:#c06000\">not valid: %1</span>")
                                                 .arg(QString::fromStdString(q.message).toHtmlEscaped()))
-                    .arg(q.seconds, 0, 'f', 2);
+                    .arg(q.seconds, 0, 'f', 2)
+                    .arg(QString::fromStdString(q.layout));
     }
     m_dock->resultLabel->setText(m_design_html + m_quad_html);
     m_dock->statusLabel->setText(tr("Done in %1 s.").arg(seconds, 0, 'f', 1));
@@ -725,7 +726,7 @@ void Consistent_cross_fields_plugin::showQuads(Scene_surface_mesh_item* item, co
   const CCFD::Mesh& m = *quad_item->face_graph();
   m_quad_json = QString("{\"mesh\": %1, \"faces\": %2, \"vertices\": %3, \"non_quad_faces\": %4, "
                         "\"euler_characteristic\": %5, \"irregular_vertices\": %6, \"edge_length\": %7, "
-                        "\"valid\": %8, \"message\": %9, \"seconds\": %10}")
+                        "\"valid\": %8, \"message\": %9, \"seconds\": %10, \"layout\": %11}")
                     .arg(json_string(quad_item->name()))
                     .arg(m.number_of_faces())
                     .arg(m.number_of_vertices())
@@ -735,7 +736,8 @@ void Consistent_cross_fields_plugin::showQuads(Scene_surface_mesh_item* item, co
                     .arg(quads.edge_length)
                     .arg(quads.valid ? "true" : "false")
                     .arg(json_string(QString::fromStdString(quads.message)))
-                    .arg(quads.seconds);
+                    .arg(quads.seconds)
+                    .arg(json_string(QString::fromStdString(quads.layout)));
 }
 
 // ---------------------------------------------------------------------------------------

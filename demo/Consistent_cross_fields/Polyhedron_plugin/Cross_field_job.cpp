@@ -12,6 +12,7 @@
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/inverse_pointwise_map.h>
+#include <CGAL/Consistent_cross_fields/mirror_symmetric_quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 #include <CGAL/Consistent_cross_fields/unit_length_refinement.h>
@@ -257,6 +258,7 @@ Design_result run_design(const Design_request& r, const Progress_callback& progr
   Design_result result;
   Design_report report;
   std::vector<Cross_field> fields;
+  std::shared_ptr<const Reflection_plane> mirror_plane; // of a symmetric design
   if(!pair) {
     Pointwise_map self_map;
     Functional_map functional;
@@ -273,6 +275,7 @@ Design_result run_design(const Design_request& r, const Progress_callback& progr
               ? best_reflection_plane(*r.mesh)
               : axis_reflection_plane(*r.mesh, r.map == Map_source::symmetry_x ? 0 : r.map == Map_source::symmetry_y ? 1 : 2);
       self_map = reflection_symmetry_map(*r.mesh, plane);
+      mirror_plane = std::make_shared<const Reflection_plane>(plane);
       std::ostringstream s;
       s.precision(3);
       s << "mirror plane normal to (" << plane.normal.x() << ", " << plane.normal.y() << ", " << plane.normal.z() << ")";
@@ -348,6 +351,7 @@ Design_result run_design(const Design_request& r, const Progress_callback& progr
     d->mesh = meshes[k];
     d->shape = shapes[k];
     d->field = std::make_shared<const Cross_field>(std::move(fields[k]));
+    if(k == 0) d->mirror_plane = mirror_plane;
     add_display_geometry(*d);
     result.fields.push_back(d);
   }
@@ -366,11 +370,34 @@ Quad_result run_quad_mesh(const Designed_field& field, double edge_length, const
   options.progress = progress;
   Quad_result result;
   result.quads = std::make_shared<Mesh>();
-  const Quad_mesh_report report = quad_mesh(*field.shape, *field.field, *result.quads, options);
+  if(field.mirror_plane) {
+    Mirror_quad_mesh_options mo;
+    mo.quads = options;
+    mo.design.progress = progress;
+    Mirror_quad_mesh_report mirror;
+    mirror_symmetric_quad_mesh(*field.mesh, *field.mirror_plane, *result.quads, mo, mirror);
+    result.edge_length = mirror.half.edge_length;
+    result.irregular_vertices = mirror.quality.irregular_interior_vertices + mirror.quality.irregular_boundary_vertices;
+    result.valid = mirror.valid();
+    result.message = mirror.message();
+    result.layout = "mirror";
+    if(result.valid) {
+      result.seconds = timer.time();
+      return result;
+    }
+  }
+  auto quads = std::make_shared<Mesh>();
+  const Quad_mesh_report report = quad_mesh(*field.shape, *field.field, *quads, options);
+  if(field.mirror_plane && !(report.valid() && num_faces(*quads) > 0) && num_faces(*result.quads) > 0) {
+    result.seconds = timer.time(); // the mirror layout, not valid, but neither is the independent one
+    return result;
+  }
+  result.quads = quads;
   result.edge_length = report.edge_length;
   result.irregular_vertices = report.extraction.irregular_vertices;
   result.valid = report.valid();
   result.message = report.message();
+  result.layout = "independent";
   result.seconds = timer.time();
   return result;
 }

@@ -30,6 +30,7 @@ namespace Consistent_cross_fields {
 
 class Cross_field_shape;
 struct Cross_field;
+struct Reflection_plane;
 
 namespace demo {
 
@@ -106,6 +107,9 @@ struct Designed_field
   int index_sum_quarters = 0; ///< 4 times the sum of the indices
   int euler_characteristic = 0;
   int boundary_vertices = 0;
+  /// the mirror plane of a symmetric design (with consistency), empty otherwise: its quads
+  /// are laid out by `mirror_symmetric_quad_mesh()`
+  std::shared_ptr<const Reflection_plane> mirror_plane;
 };
 
 /// The result of a design: one field per mesh, and a summary of `Design_report`.
@@ -126,6 +130,7 @@ struct Quad_result
   int irregular_vertices = 0;
   bool valid = false;
   std::string message;     ///< what is not valid (empty if valid)
+  std::string layout = "independent"; ///< "mirror" or "independent"
   double seconds = 0.;
 };
 
@@ -141,7 +146,9 @@ double default_edge_length(const Mesh& m);
 Design_result run_design(const Design_request& request, const Progress_callback& progress);
 
 /// The quad mesh of a designed field, with target edge length `edge_length` in mesh units
-/// (0: the default of `Quad_mesh_options`).
+/// (0: the default of `Quad_mesh_options`). A symmetric design gets the mirror layout
+/// (`mirror_symmetric_quad_mesh()`), unless it is not valid and the independent one is, as in
+/// the program.
 Quad_result run_quad_mesh(const Designed_field& field, double edge_length, const Progress_callback& progress);
 
 } // namespace demo
