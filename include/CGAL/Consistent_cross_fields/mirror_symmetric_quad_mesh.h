@@ -15,13 +15,11 @@
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/internal/Mirror_halves.h>
+#include <CGAL/Consistent_cross_fields/internal/Quad_mesh_relaxation.h>
 #include <CGAL/Consistent_cross_fields/quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -32,6 +30,7 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -211,48 +210,21 @@ struct Mirror_input
   double diagonal() const { return (hi - lo).norm(); }
 };
 
-/// Closest points on the input faces that reach one side of the plane: the mirror image of a
-/// quad vertex goes onto its own side, not onto the other sheet of a thin part that the plane
-/// cuts lengthwise (a tail, a finger).
-class Side_surface
+/// The input faces with a vertex on `side` of `plane` or closer to it than `tolerance`, in
+/// world coordinates: where the mirror image of a quad vertex goes, so that it lands on its
+/// own side and not on the other sheet of a thin part that the plane cuts lengthwise (a tail,
+/// a finger).
+inline std::vector<std::array<Eigen::Vector3d, 3> > faces_reaching_side(const Mirror_input& in, const Reflection_plane& plane,
+                                                                         int side, double tolerance)
 {
-  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-  typedef std::vector<K::Triangle_3> Triangles;
-  typedef CGAL::AABB_triangle_primitive<K, Triangles::const_iterator> Primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
-
-public:
-  /// the faces of `in` with a vertex on `side` of `plane` or closer to it than `tolerance`
-  Side_surface(const Mirror_input& in, const Reflection_plane& plane, int side, double tolerance)
-  {
-    auto point = [&](int v) {
-      const Eigen::Vector3d& p = in.points[std::size_t(v)];
-      return K::Point_3(p.x(), p.y(), p.z());
-    };
-    for(const std::array<int, 3>& t : in.triangles) {
-      bool reaches = false;
-      for(int v : t) reaches = reaches || side * (in.points[std::size_t(v)] - plane.point).dot(plane.normal) >= -tolerance;
-      if(reaches) m_triangles.emplace_back(point(t[0]), point(t[1]), point(t[2]));
-    }
-    if(!m_triangles.empty()) {
-      m_tree.insert(m_triangles.begin(), m_triangles.end());
-      m_tree.accelerate_distance_queries();
-    }
+  std::vector<std::array<Eigen::Vector3d, 3> > out;
+  for(const std::array<int, 3>& t : in.triangles) {
+    bool reaches = false;
+    for(int v : t) reaches = reaches || side * (in.points[std::size_t(v)] - plane.point).dot(plane.normal) >= -tolerance;
+    if(reaches) out.push_back({{in.points[std::size_t(t[0])], in.points[std::size_t(t[1])], in.points[std::size_t(t[2])]}});
   }
-  Side_surface(const Side_surface&) = delete;
-  Side_surface& operator=(const Side_surface&) = delete;
-
-  bool empty() const { return m_triangles.empty(); }
-  Eigen::Vector3d closest_point(const Eigen::Vector3d& p) const
-  {
-    const K::Point_3 q = m_tree.closest_point(K::Point_3(p.x(), p.y(), p.z()));
-    return Eigen::Vector3d(q.x(), q.y(), q.z());
-  }
-
-private:
-  Triangles m_triangles;
-  Tree m_tree;
-};
+  return out;
+}
 
 /// Steps 1 to 3 of `mirror_symmetric_quad_mesh()` on `side`: the half, its field, its quads
 /// (into `half_quads`); the counts and times go to `report`.
@@ -336,12 +308,16 @@ void glue_half_quads(const Mesh& half_quads, const Reflection_plane& plane, cons
   }
   // each copy onto the faces that reach its side
   const double tolerance = 0.05 * in.mean_edge;
-  const Side_surface kept_side(in, plane, report.side, tolerance), mirrored_side(in, plane, -report.side, tolerance);
+  const std::vector<std::array<Eigen::Vector3d, 3> > kept_faces = faces_reaching_side(in, plane, report.side, tolerance),
+                                                     mirrored_faces = faces_reaching_side(in, plane, -report.side, tolerance);
+  std::unique_ptr<Surface_projector> kept_side, mirrored_side;
+  if(!kept_faces.empty()) kept_side = std::make_unique<Surface_projector>(kept_faces);
+  if(!mirrored_faces.empty()) mirrored_side = std::make_unique<Surface_projector>(mirrored_faces);
   for(std::size_t v = 0; v < glued.points.size(); ++v) {
-    const Side_surface& side = mirrored[v] ? mirrored_side : kept_side;
+    const Surface_projector* side = mirrored[v] ? mirrored_side.get() : kept_side.get();
     const Eigen::Vector3d x = on_input_boundary[v] ? input.closest_boundary_point(glued.points[v])
-                              : side.empty()       ? input.closest_point(glued.points[v])
-                                                   : side.closest_point(glued.points[v]);
+                              : side == nullptr    ? input.closest_point(glued.points[v])
+                                                   : side->project(glued.points[v]).first;
     if(mirrored[v]) report.largest_mirror_gap = (std::max)(report.largest_mirror_gap, (x - glued.points[v]).norm() / edge_length);
     glued.points[v] = x;
   }

@@ -72,19 +72,14 @@ class Surface_projector
 public:
   explicit Surface_projector(const Triangle_mesh_arrays& m)
   {
-    m_triangles.reserve(m.faces.size());
-    m_normals.reserve(m.faces.size());
-    for(int f = 0; f < m.number_of_faces(); ++f) {
-      const Eigen::Vector3d a = m.to_world(m.corner(f, 0)), b = m.to_world(m.corner(f, 1)),
-                            c = m.to_world(m.corner(f, 2));
-      m_triangles.emplace_back(point(a), point(b), point(c));
-      const Eigen::Vector3d n = (b - a).cross(c - a);
-      const double l = n.norm();
-      m_normals.push_back(l > 0. ? Eigen::Vector3d(n / l) : Eigen::Vector3d::Zero());
-    }
-    m_tree.insert(m_triangles.begin(), m_triangles.end());
-    m_tree.accelerate_distance_queries();
+    std::vector<std::array<Eigen::Vector3d, 3> > triangles;
+    triangles.reserve(m.faces.size());
+    for(int f = 0; f < m.number_of_faces(); ++f)
+      triangles.push_back({{m.to_world(m.corner(f, 0)), m.to_world(m.corner(f, 1)), m.to_world(m.corner(f, 2))}});
+    build(triangles);
   }
+  /// the same on triangles given by their corners in world coordinates (not empty)
+  explicit Surface_projector(const std::vector<std::array<Eigen::Vector3d, 3> >& triangles) { build(triangles); }
   Surface_projector(const Surface_projector&) = delete;
   Surface_projector& operator=(const Surface_projector&) = delete;
 
@@ -104,6 +99,19 @@ public:
   }
 
 private:
+  void build(const std::vector<std::array<Eigen::Vector3d, 3> >& triangles)
+  {
+    m_triangles.reserve(triangles.size());
+    m_normals.reserve(triangles.size());
+    for(const std::array<Eigen::Vector3d, 3>& t : triangles) {
+      m_triangles.emplace_back(point(t[0]), point(t[1]), point(t[2]));
+      const Eigen::Vector3d n = (t[1] - t[0]).cross(t[2] - t[0]);
+      const double l = n.norm();
+      m_normals.push_back(l > 0. ? Eigen::Vector3d(n / l) : Eigen::Vector3d::Zero());
+    }
+    m_tree.insert(m_triangles.begin(), m_triangles.end());
+    m_tree.accelerate_distance_queries();
+  }
   static K::Point_3 point(const Eigen::Vector3d& p) { return K::Point_3(p.x(), p.y(), p.z()); }
   template <class Hit>
   std::pair<Eigen::Vector3d, Eigen::Vector3d> result(const Hit& hit, std::size_t* face) const
