@@ -1623,7 +1623,9 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"inverted_corners_before\": " << r.relaxation.inverted_corners_before
         << ", \"inverted_corners_after\": " << r.relaxation.inverted_corners_after
         << ", \"min_scaled_jacobian_before\": " << json_number(r.relaxation.min_scaled_jacobian_before)
-        << ", \"min_scaled_jacobian_after\": " << json_number(r.relaxation.min_scaled_jacobian_after) << "}"
+        << ", \"min_scaled_jacobian_after\": " << json_number(r.relaxation.min_scaled_jacobian_after)
+        << ", \"untangled_regions\": " << r.relaxation.untangled_regions
+        << ", \"untangled_regions_kept\": " << r.relaxation.untangled_regions_kept << "}"
         << ", \"failed_traces\": " << r.extraction.failed_traces
         << ", \"dropped_faces\": " << r.extraction.dropped_faces
         << ", \"singularities\": " << r.parametrization.singularities

@@ -1540,6 +1540,128 @@ static int case_relax()
   return failures;
 }
 
+// The normal under a point (internal/Normal_under_point.h), as the quality measure and the
+// relaxation judge a corner: the face's normal, and above a ridge, where the closest point
+// is on an edge, the mean of both sides whatever the order of the faces.
+static int case_normal_under_point()
+{
+  // a roof: two slopes of 45 degrees meeting at the ridge y = 0, z = 1
+  std::vector<std::array<Eigen::Vector3d, 3> > roof = {
+      {{Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(1, -1, 0), Eigen::Vector3d(1, 0, 1)}},
+      {{Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(1, 0, 1), Eigen::Vector3d(0, 0, 1)}},
+      {{Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 1), Eigen::Vector3d(1, 1, 0)}},
+      {{Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(0, 1, 0)}}};
+  const Eigen::Vector3d up(0, 0, 1), south = Eigen::Vector3d(0, -1, 1).normalized();
+  for(int order = 0; order < 2; ++order) {
+    if(order == 1) std::reverse(roof.begin(), roof.end());
+    const CCF::internal::Surface_projector surface(roof);
+    const auto ridge = surface.project(Eigen::Vector3d(0.5, 0., 1.5));
+    const auto slope = surface.project(Eigen::Vector3d(0.5, -0.5, 0.7));
+    const auto ridge_vertex = surface.project(Eigen::Vector3d(0., 0., 1.5)); // on the ridge's end
+    std::cout << "order " << order << ": above the ridge " << ridge.second.transpose() << ", above the slope "
+              << slope.second.transpose() << std::endl;
+    VERIFY((ridge.first - Eigen::Vector3d(0.5, 0., 1.)).norm() < 1e-12);
+    VERIFY((ridge.second - up).norm() < 1e-12);
+    VERIFY((ridge_vertex.second - up).norm() < 1e-12); // three faces, both sides
+    VERIFY((slope.second - south).norm() < 1e-12);
+  }
+  // the quality measure agrees: a corner astride the ridge is judged against the mean normal
+  Mesh tm;
+  std::vector<Mesh::Vertex_index> v;
+  for(const auto& p : {Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(1, -1, 0), Eigen::Vector3d(1, 0, 1),
+                       Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(0, 1, 0)})
+    v.push_back(tm.add_vertex(K::Point_3(p.x(), p.y(), p.z())));
+  tm.add_face(v[0], v[1], v[2]);
+  tm.add_face(v[0], v[2], v[3]);
+  tm.add_face(v[3], v[2], v[4]);
+  tm.add_face(v[3], v[4], v[5]);
+  const CCF::internal::Quality_input_surface<Mesh> quality(tm);
+  VERIFY((quality.normal_near(Eigen::Vector3d(0.5, 0., 1.5)) - up).norm() < 1e-12);
+  VERIFY((quality.normal_near(Eigen::Vector3d(0.5, -0.5, 0.7)) - south).norm() < 1e-12);
+  return failures;
+}
+
+// The untangling of the corners the relaxation leaves poor (internal/Quad_corner_untangling.h):
+// grids of the plane shaken by up to 2.5 edges, folded over themselves, which the relaxation
+// alone leaves with inverted corners. With the untangling, every one has fewer inverted
+// corners, most none at all; the vertices stay on the plane, the boundary where it was and
+// the connectivity as it was; on its own, a region it changes is better than before.
+static int case_corner_untangling()
+{
+  const int n = 10;
+  Grid_options tri;
+  tri.triangles = true;
+  const Mesh input = grid_mesh(3 * n, 3 * n, tri);
+  const CCF::internal::Triangle_mesh_arrays m = arrays_of(input);
+  const double h = 1. / n;
+  int fully_untangled = 0;
+  for(unsigned seed = 1; seed <= 6; ++seed) {
+    Mesh q = grid_mesh(n, n);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> d(-2.5 * h, 2.5 * h);
+    for(auto v : vertices(q))
+      if(!is_border(v, q)) q.point(v) = K::Point_3(q.point(v).x() + d(rng), q.point(v).y() + d(rng), 0.);
+    const auto faces_before = face_lists(q);
+    Mesh plain = q, untangled = q;
+    CCF::internal::relax_quad_mesh(plain, m, std::vector<char>(), 30, nullptr, 1., false);
+    const CCF::Quad_relaxation_report r = CCF::internal::relax_quad_mesh(untangled, m, std::vector<char>(), 30);
+    const CCF::Quad_mesh_quality a = CCF::quad_mesh_quality(plain, input), b = CCF::quad_mesh_quality(untangled, input);
+    auto below = [](const Mesh& mesh) {
+      int count = 0;
+      for(auto f : faces(mesh)) {
+        std::vector<Eigen::Vector3d> c;
+        for(auto v : vertices_around_face(halfedge(f, mesh), mesh))
+          c.emplace_back(mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z());
+        for(int k = 0; k < 4; ++k)
+          count += CCF::internal::scaled_jacobian(c[k], c[(k + 1) % 4], c[(k + 3) % 4], Eigen::Vector3d(0, 0, 1)) < 0.5;
+      }
+      return count;
+    };
+    const int below_a = below(plain), below_b = below(untangled);
+    std::cout << "seed " << seed << ": relaxation alone " << a.inverted_corners << " inverted, " << below_a
+              << " below 0.5; with the untangling " << b.inverted_corners << " inverted, " << below_b << " below 0.5 ("
+              << r.untangled_regions_kept << " of " << r.untangled_regions << " regions kept)" << std::endl;
+    VERIFY(a.inverted_corners > 0); // the relaxation alone cannot untangle it
+    VERIFY(b.inverted_corners < a.inverted_corners && below_b < below_a);
+    fully_untangled += b.inverted_corners == 0;
+    VERIFY(r.untangled_regions_kept <= r.untangled_regions);
+    VERIFY(face_lists(untangled) == faces_before);
+    for(auto v : vertices(untangled)) {
+      VERIFY(untangled.point(v).z() == 0.);
+      if(is_border(v, untangled)) VERIFY(untangled.point(v) == q.point(v));
+    }
+  }
+  VERIFY(fully_untangled >= 4);
+  {
+    // alone, on one shaken grid: the regions it keeps are better, the others unchanged
+    Mesh q = grid_mesh(n, n);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> d(-0.85 * h, 0.85 * h);
+    for(auto v : vertices(q))
+      if(!is_border(v, q)) q.point(v) = K::Point_3(q.point(v).x() + d(rng), q.point(v).y() + d(rng), 0.);
+    CCF::internal::Relaxed_quads rq =
+        CCF::internal::relaxed_quads_from_mesh(q, CGAL::get_initialized_vertex_index_map(q), std::vector<char>(), 1.);
+    const CCF::internal::Surface_projector surface(m);
+    CCF::internal::attach_to_surface(rq, surface);
+    const std::vector<CCF::internal::Tangled_region> regions = CCF::internal::tangled_regions(rq, 0.5, 2);
+    std::vector<CCF::internal::Corner_tally> before;
+    for(const auto& region : regions) before.push_back(CCF::internal::tally_corners(rq, region.quads, 0.5));
+    const std::vector<Eigen::Vector3d> x0 = rq.x;
+    std::vector<char> moved(rq.x.size(), 0);
+    const CCF::internal::Corner_untangling_result u = CCF::internal::untangle_quad_corners(rq, surface, moved);
+    std::cout << "alone: " << regions.size() << " regions, " << u.kept << " kept" << std::endl;
+    VERIFY(!regions.empty() && u.regions > 0 && u.kept > 0);
+    for(std::size_t i = 0; i < regions.size(); ++i) {
+      bool changed = false;
+      for(int v : regions[i].vertices) changed = changed || rq.x[v] != x0[v];
+      const CCF::internal::Corner_tally after = CCF::internal::tally_corners(rq, regions[i].quads, 0.5);
+      VERIFY(!changed || after.better_than(before[i]));
+      for(int v : regions[i].vertices) VERIFY(bool(moved[v]) == (rq.x[v] != x0[v]));
+    }
+  }
+  return failures;
+}
+
 // A quad that shares no edge with another is a fragment: dropped with its vertices, the
 // others renumbered in order; a vertex no quad used stays; a mesh of one quad is kept.
 static int case_fragments()
@@ -2498,7 +2620,8 @@ int main(int argc, char** argv)
     {"quad_aligned", case_aligned}, {"quad_cone", case_cone}, {"quad_fuzz", case_fuzz},
     {"quad_quality", case_quality}, {"quad_untangle", case_untangle},
     {"quad_degenerate", case_degenerate}, {"quad_holes", case_holes},
-    {"quad_relax", case_relax}, {"quad_doublets", case_doublets}, {"quad_fragments", case_fragments},
+    {"quad_relax", case_relax}, {"quad_normal_under_point", case_normal_under_point},
+    {"quad_corner_untangling", case_corner_untangling}, {"quad_doublets", case_doublets}, {"quad_fragments", case_fragments},
     {"igp_constraints", case_igp_constraints}, {"igp_rounding", case_igp_rounding},
     {"igp_degenerate", case_igp_degenerate}, {"igp_stiffening", case_igp_stiffening},
     {"igp_exact", case_igp_exact}, {"igp_sizing", case_igp_sizing}, {"igp_features", case_igp_features}};

@@ -46,7 +46,9 @@ struct Quad_mesh_options
   /// would give them, a move being kept only if it inverts no corner and the worst corner of
   /// the quads around the vertex does not get worse; the vertices that carry a singularity
   /// move at most one edge length, boundary vertices stay where the extraction put them,
-  /// and the connectivity does not change.
+  /// and the connectivity does not change. Where corners stay below 0.5, their regions are
+  /// then untangled as a whole on a barrier energy of the corners, and kept where their
+  /// corners get better (`Quad_relaxation_report::untangled_regions_kept`).
   int relaxation_sweeps = 20;
   /// rounds of repair of the layout: where the integer-grid map still folds or winds wrongly
   /// (`Parametrization_report::defect_vertices`), the singularities within an edge length of

@@ -8,6 +8,7 @@
 
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/internal/Border_cycles.h>
+#include <CGAL/Consistent_cross_fields/internal/Normal_under_point.h>
 #include <CGAL/Consistent_cross_fields/internal/Point_grid.h>
 #include <CGAL/Consistent_cross_fields/internal/Scaled_jacobian.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
@@ -420,19 +421,22 @@ public:
     return quality_vector(m_boundary.closest_point(point(p)));
   }
 
-  /// the unit normal of the input face closest to `p` (zero if that face is degenerate)
+  /// the unit normal of the input surface under `p`: of the face that holds the closest
+  /// point, or the mean of the faces through it where it lies on an edge or a vertex
+  /// (`internal::normal_under_point()`); zero on a degenerate face
   Eigen::Vector3d normal_near(const Eigen::Vector3d& p) const
   {
-    const auto f = m_faces.closest_point_and_primitive(point(p)).second;
-    Eigen::Vector3d c[3];
-    int i = 0;
-    for(auto v : vertices_around_face(halfedge(f, m_tm), m_tm)) {
-      c[i] = quality_vector(get(m_vpm, v));
-      if(++i == 3) break;
-    }
-    const Eigen::Vector3d n = (c[1] - c[0]).cross(c[2] - c[0]);
-    const double l = n.norm();
-    return l > 0. ? Eigen::Vector3d(n / l) : Eigen::Vector3d::Zero();
+    const auto hit = m_faces.closest_point_and_primitive(point(p));
+    auto corners = [this](typename boost::graph_traits<TriangleMesh>::face_descriptor f) {
+      std::array<Eigen::Vector3d, 3> c;
+      int i = 0;
+      for(auto v : vertices_around_face(halfedge(f, m_tm), m_tm)) {
+        c[i] = quality_vector(get(m_vpm, v));
+        if(++i == 3) break;
+      }
+      return c;
+    };
+    return normal_under_point(m_faces, quality_vector(hit.first), hit.second, corners);
   }
 
 private:
@@ -659,8 +663,11 @@ void check_quality_singularity_arguments(const QuadMesh& quads, const TriangleMe
 ///
 /// The scaled Jacobian of the corner p of a quad whose next and previous vertices are a and
 /// b is `n . ((a - p) x (b - p)) / (|a - p| |b - p|)`, where n is the unit normal of the
-/// input triangle closest to p (probed at a point 1% inside the corner, which picks the right
-/// side at a crease of the input); 1 for a right angle on the side of the normal, at most 0
+/// input under p, probed at a point 1% inside the corner (which picks the right side at a
+/// crease of the input): the normal of the input triangle that holds the closest point to the
+/// probe, or, where that point lies on an edge or a vertex of the input, the mean of the unit
+/// normals of the triangles through it (the same whatever the order of the triangles); 1 for
+/// a right angle on the side of the normal, at most 0
 /// for an inverted corner, 0 for a corner with an edge of length 0. Its 1st percentile is the
 /// value of rank floor(0.01 (c - 1)) among the c corners in increasing order.
 ///
