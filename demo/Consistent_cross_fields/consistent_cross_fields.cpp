@@ -1652,6 +1652,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
           << ", \"largest_mirror_gap\": " << json_number(q.mirror.largest_mirror_gap)
           << ", \"largest_vertex_mirror_gap\": " << json_number(q.mirror.largest_vertex_mirror_gap)
           << ", \"sides_tried\": " << q.mirror.sides_tried
+          << ", \"untangled_regions\": " << q.mirror.untangled_regions
+          << ", \"untangled_regions_kept\": " << q.mirror.untangled_regions_kept
           << ", \"half_defect_vertices\": " << q.mirror.half.parametrization.defect_vertices.size()
           << ", \"half_error\": " << json_string(q.mirror.half_error) << "}";
       if(q.consistency_measured)

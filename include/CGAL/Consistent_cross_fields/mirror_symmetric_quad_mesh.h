@@ -90,6 +90,13 @@ struct Mirror_quad_mesh_report
   /// quad vertices on the plane where the quads of the two halves do not close up (the half's
   /// mesh has a hole that reaches the plane): duplicated, so that the result is a manifold mesh
   int unglued_plane_vertices = 0;
+  /// regions of corners of the glued mesh below 0.5 (where the two halves meet, mostly)
+  /// untangled as in `quad_mesh()`'s relaxation
+  int untangled_regions = 0;
+  /// those of `untangled_regions` kept, because their corners got better and the quad mesh
+  /// became valid; only their vertices moved, so that elsewhere the mesh stays the exact
+  /// mirror image of itself
+  int untangled_regions_kept = 0;
   std::vector<std::pair<std::string, double> > stage_seconds; ///< in the order they ran
 
   /// the quality of the whole quad mesh against the input (`quad_mesh_quality()`, without
@@ -337,6 +344,41 @@ void glue_half_quads(const Mesh& half_quads, const Reflection_plane& plane, cons
   report.stage_seconds.emplace_back("mirror glue", timer.time());
 }
 
+/// Step 5 of `mirror_symmetric_quad_mesh()`, where the glued quads have corners below 0.5:
+/// their regions untangled on the whole input (`improve_quad_mesh()` without the sweeps
+/// everywhere), the irregular vertices within an edge of where they are. The result is kept
+/// only if it makes the quad mesh valid (the moved vertices are no longer exact mirror
+/// images: the symmetry is given up only for validity).
+template <class PolygonMesh, class TriangleMesh>
+void untangle_glued_quads(PolygonMesh& quads, const TriangleMesh& tm, const Mirror_input& in, int sweeps,
+                          Mirror_quad_mesh_report& report)
+{
+  if(report.quality.inverted_corners == 0 &&
+     report.quality.scaled_jacobian_percentile_1 >= Quad_mesh_quality::min_jacobian_percentile)
+    return;
+  CGAL::Real_timer timer;
+  timer.start();
+  std::vector<std::array<Eigen::Vector3d, 3> > triangles;
+  triangles.reserve(in.triangles.size());
+  for(const std::array<int, 3>& t : in.triangles) triangles.push_back({{in.points[t[0]], in.points[t[1]], in.points[t[2]]}});
+  const Surface_projector surface(triangles);
+  const auto vim = CGAL::get_initialized_vertex_index_map(quads);
+  std::vector<char> anchored(num_vertices(quads), 0);
+  for(auto v : vertices(quads)) anchored[get(vim, v)] = degree(v, quads) != 4;
+  PolygonMesh untangled = quads;
+  const Quad_relaxation_report r = improve_quad_mesh(untangled, surface, anchored, sweeps, false, true);
+  report.untangled_regions = r.untangled_regions;
+  if(r.untangled_regions_kept > 0) {
+    const Quad_mesh_quality quality = quad_mesh_quality(untangled, tm);
+    if(quality.valid()) {
+      report.untangled_regions_kept = r.untangled_regions_kept;
+      report.quality = quality;
+      quads = std::move(untangled);
+    }
+  }
+  report.stage_seconds.emplace_back("mirror untangling", timer.time());
+}
+
 /// whether the result `a` is better than `b`: valid, else the input's topology, else fewer
 /// inverted corners
 inline bool better_mirror_result(const Mirror_quad_mesh_report& a, const Mirror_quad_mesh_report& b)
@@ -356,7 +398,11 @@ inline bool better_mirror_result(const Mirror_quad_mesh_report& a, const Mirror_
 /// of the quads, and quadrangulated by `quad_mesh()` with the cut as a boundary of quad
 /// edges. The mirror images of these quads, reversed, are glued to them along the plane, and
 /// every quad vertex is put onto `tm` by closest point (onto its boundary where the half's
-/// quads have theirs). With `Mirror_quad_mesh_options::side` 0, the fuller half is
+/// quads have theirs). Where the glued mesh has corners below a scaled Jacobian of 0.5
+/// (where the halves meet, the quads of both sides judged together), their regions are
+/// untangled as in `quad_mesh()`'s relaxation, and the result kept if that makes the quad
+/// mesh valid (`Mirror_quad_mesh_report::untangled_regions_kept`); the other vertices stay
+/// exact mirror images. With `Mirror_quad_mesh_options::side` 0, the fuller half is
 /// quadrangulated first and, if the result is not `Mirror_quad_mesh_report::valid()`, the
 /// other one: the better of the two is kept.
 ///
@@ -430,6 +476,7 @@ void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& 
     timer.reset();
     if(num_faces(glued) > 0) r.quality = quad_mesh_quality(glued, tm);
     r.stage_seconds.emplace_back("mirror quality", timer.time());
+    if(num_faces(glued) > 0) internal::untangle_glued_quads(glued, tm, in, options.quads.relaxation_sweeps, r);
     if(side == first || report.sides_tried == 0 || num_faces(quads) == 0 || internal::better_mirror_result(r, report)) {
       report = std::move(r);
       quads = std::move(glued);

@@ -151,18 +151,50 @@ inline int relaxation_sweep(Relaxed_quads& r, const Surface_projector& surface, 
   return count;
 }
 
-/// Moves the regular interior vertices of `quads` along the input surface `m` (see the top
-/// of this file), at most `sweeps` times over all vertices, until no vertex moves by more than
-/// 0.1% of its shortest edge. `anchored[v]` (by vertex index) marks the vertices that carry a
-/// singularity: they move at most `anchor_radius` times their shortest edge. `moved`, if
-/// given, receives per vertex index whether the vertex was moved. With `untangle`, the
-/// regions of corners the sweeps leave below 0.5 are then untangled as a whole
-/// (`untangle_quad_corners()`) and the sweeps run again.
+/// At most `sweeps` sweeps of `relaxation_sweep()` over the vertices not `stuck` (and those
+/// whose quads change), until no vertex moves by more than 0.1% of its shortest edge.
+inline void relax_vertices(Relaxed_quads& r, const Surface_projector& surface, int sweeps, std::vector<char> stuck,
+                           std::vector<char>& moved, Quad_relaxation_report& report)
+{
+  for(int s = 0; s < sweeps; ++s) {
+    double largest = 0.;
+    ++report.sweeps;
+    if(relaxation_sweep(r, surface, moved, stuck, 0.8, 0.5, 0.5, largest) == 0 || largest < 1e-3) break;
+  }
+}
+
+/// The regions of corners below 0.5 untangled as a whole (`untangle_quad_corners()`), then
+/// the relaxation's sweeps around the vertices they moved, which `moved` marks.
+inline void untangle_and_polish(Relaxed_quads& r, const Surface_projector& surface, int sweeps,
+                                std::vector<char>& moved, Quad_relaxation_report& report)
+{
+  std::vector<char> untangled(r.x.size(), 0);
+  const Corner_untangling_result u = untangle_quad_corners(r, surface, untangled);
+  report.untangled_regions += u.regions;
+  report.untangled_regions_kept += u.kept;
+  if(u.kept == 0) return;
+  std::vector<char> stuck(r.x.size(), 1);
+  for(std::size_t v = 0; v < r.x.size(); ++v)
+    if(untangled[v]) {
+      moved[v] = 1;
+      for(const std::pair<int, int>& qk : r.around[v])
+        for(int w : r.quads[qk.first]) stuck[w] = 0;
+    }
+  relax_vertices(r, surface, sweeps, stuck, moved, report);
+}
+
+/// Moves the vertices of `quads` along `surface`: with `everywhere`, the relaxation's sweeps
+/// over all vertices (see the top of this file), then, with `untangle`,
+/// `untangle_and_polish()` where corners stay below 0.5; without `everywhere`, only the
+/// latter, so that the vertices away from the poor corners stay exactly where they are.
+/// `anchored[v]` (by vertex index) marks the vertices that carry a singularity: they move at
+/// most `anchor_radius` times their shortest edge. `moved`, if given, receives per vertex
+/// index whether the vertex was moved.
 template <class PolygonMesh>
-Quad_relaxation_report relax_quad_mesh(PolygonMesh& quads, const Triangle_mesh_arrays& m,
-                                       const std::vector<char>& anchored, int sweeps,
-                                       std::vector<char>* moved = nullptr, double anchor_radius = 1.,
-                                       bool untangle = true)
+Quad_relaxation_report improve_quad_mesh(PolygonMesh& quads, const Surface_projector& surface,
+                                         const std::vector<char>& anchored, int sweeps, bool everywhere,
+                                         bool untangle, std::vector<char>* moved = nullptr,
+                                         double anchor_radius = 1.)
 {
   typedef typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type VPM;
   typedef typename boost::property_traits<VPM>::value_type Point;
@@ -171,47 +203,37 @@ Quad_relaxation_report relax_quad_mesh(PolygonMesh& quads, const Triangle_mesh_a
   Relaxed_quads r = relaxed_quads_from_mesh(quads, vim, anchored, anchor_radius);
   std::vector<char> was_moved(r.x.size(), 0);
   if(sweeps > 0 && !r.quads.empty()) {
-    const Surface_projector surface(m);
     attach_to_surface(r, surface);
     r.corner_summary(report.inverted_corners_before, report.min_scaled_jacobian_before);
-    // the sweeps, over the vertices not `stuck` (and those whose quads change)
-    auto relax = [&](std::vector<char> stuck) {
-      for(int s = 0; s < sweeps; ++s) {
-        double largest = 0.;
-        ++report.sweeps;
-        if(relaxation_sweep(r, surface, was_moved, stuck, 0.8, 0.5, 0.5, largest) == 0 || largest < 1e-3) break;
-      }
-    };
-    relax(std::vector<char>(r.x.size(), 0));
-    if(untangle) {
-      // where the relaxation leaves poor corners, their regions move as a whole; the
-      // relaxation then polishes what they became, around the vertices they moved
-      std::vector<char> untangled(r.x.size(), 0);
-      const Corner_untangling_result u = untangle_quad_corners(r, surface, untangled);
-      report.untangled_regions = u.regions;
-      report.untangled_regions_kept = u.kept;
-      if(u.kept > 0) {
-        std::vector<char> stuck(r.x.size(), 1);
-        for(std::size_t v = 0; v < r.x.size(); ++v)
-          if(untangled[v]) {
-            was_moved[v] = 1;
-            for(const std::pair<int, int>& qk : r.around[v])
-              for(int w : r.quads[qk.first]) stuck[w] = 0;
-          }
-        relax(stuck);
-      }
-    }
+    if(everywhere) relax_vertices(r, surface, sweeps, std::vector<char>(r.x.size(), 0), was_moved, report);
+    if(untangle) untangle_and_polish(r, surface, sweeps, was_moved, report);
     r.corner_summary(report.inverted_corners_after, report.min_scaled_jacobian_after);
   }
   VPM vpm = get(CGAL::vertex_point, quads);
   for(auto v : vertices(quads)) {
     const std::size_t i = get(vim, v);
-    if(!r.movable[i] || sweeps <= 0) continue;
+    if(!r.movable[i] || sweeps <= 0 || (!everywhere && !was_moved[i])) continue;
     report.moved_vertices += was_moved[i];
     put(vpm, v, Point(r.x[i].x(), r.x[i].y(), r.x[i].z()));
   }
   if(moved) moved->swap(was_moved);
   return report;
+}
+
+/// Moves the regular interior vertices of `quads` along the input surface `m`:
+/// `improve_quad_mesh()` everywhere, the poor corners then untangled if `untangle`.
+template <class PolygonMesh>
+Quad_relaxation_report relax_quad_mesh(PolygonMesh& quads, const Triangle_mesh_arrays& m,
+                                       const std::vector<char>& anchored, int sweeps,
+                                       std::vector<char>* moved = nullptr, double anchor_radius = 1.,
+                                       bool untangle = true)
+{
+  if(sweeps <= 0 || num_faces(quads) == 0) {
+    if(moved) moved->assign(num_vertices(quads), 0);
+    return Quad_relaxation_report();
+  }
+  const Surface_projector surface(m);
+  return improve_quad_mesh(quads, surface, anchored, sweeps, true, untangle, moved, anchor_radius);
 }
 
 } // namespace internal
