@@ -1565,6 +1565,30 @@ static int case_normal_under_point()
     VERIFY((ridge_vertex.second - up).norm() < 1e-12); // three faces, both sides
     VERIFY((slope.second - south).norm() < 1e-12);
   }
+  {
+    // a part of a projector: the same closest points, normals and (whole-mesh) face indices
+    // for points whose closest point lies well inside its box; faster on large meshes
+    Grid_options tri;
+    tri.triangles = true;
+    const CCF::internal::Triangle_mesh_arrays grid = arrays_of(grid_mesh(20, 20, tri));
+    const CCF::internal::Surface_projector whole(grid);
+    const CCF::internal::Surface_projector part(whole, CGAL::Bbox_3(0.2, 0.2, -1., 0.6, 0.5, 1.));
+    VERIFY(!part.empty());
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0.3, 0.4), z(-0.05, 0.05);
+    for(int i = 0; i < 100; ++i) {
+      const Eigen::Vector3d p(u(rng), u(rng), z(rng));
+      std::size_t fw = 0, fp = 0, fh = 0;
+      const auto a = whole.project(p, &fw), b = part.project(p, &fp);
+      const auto c = part.project(p, a.first, fw, &fh); // a hint by whole-mesh index
+      VERIFY((a.first - b.first).norm() < 1e-15 && (a.second - b.second).norm() < 1e-15);
+      VERIFY((a.first - c.first).norm() < 1e-15);
+      VERIFY(grid.faces[fp] == grid.faces[fw] || (a.first - b.first).norm() == 0.);
+      VERIFY(fh < grid.faces.size());
+    }
+    const CCF::internal::Surface_projector none(whole, CGAL::Bbox_3(5., 5., 5., 6., 6., 6.));
+    VERIFY(none.empty());
+  }
   // the quality measure agrees: a corner astride the ridge is judged against the mean normal
   Mesh tm;
   std::vector<Mesh::Vertex_index> v;

@@ -263,30 +263,59 @@ inline std::vector<Tangled_region> tangled_regions(const Relaxed_quads& r, doubl
 }
 
 /// Minimizes the untangling energy of the movable vertices of `region` for decreasing eps
-/// (see the top of this file), at most `sweeps` sweeps for each eps; the probe normals of the
-/// region's quads are brought up to date. Returns the vertices moved.
+/// (see the top of this file), at most `sweeps` sweeps for each eps, on `surface` (the
+/// input, or its part around the region). Returns the vertices moved.
 inline std::vector<int> minimize_untangling_energy(Relaxed_quads& r, const Tangled_region& region,
                                                    const Surface_projector& surface, int sweeps,
                                                    const std::vector<double>& schedule, double threshold)
 {
   std::vector<char> moved(r.x.size(), 0);
-  for(double eps : schedule)
+  // a vertex is tried again in the next sweep only if it or a vertex of its quads moved by
+  // more than 0.1% of its shortest edge (the energy around it changed); every vertex is
+  // tried at the start of every eps
+  std::vector<char> active(r.x.size(), 0), next(r.x.size(), 0);
+  for(double eps : schedule) {
+    for(int v : region.vertices) active[v] = r.movable[v];
     for(int s = 0; s < sweeps; ++s) {
-      double largest = 0.; // the largest move of the sweep, relative to the vertex's shortest edge
+      bool any = false;
       for(int v : region.vertices) {
-        if(!r.movable[v]) continue;
+        if(!active[v]) continue;
         const double step = untangling_step(r, v, surface, eps, threshold);
         if(step > 0.) moved[v] = 1;
-        largest = (std::max)(largest, step);
+        if(step < 1e-3) continue;
+        any = true;
+        for(const std::pair<int, int>& qk : r.around[v])
+          for(int w : r.quads[qk.first]) next[w] = r.movable[w];
       }
-      if(largest < 1e-3) break;
+      if(!any) break;
+      for(int v : region.vertices) {
+        active[v] = next[v];
+        next[v] = 0;
+      }
     }
-  for(int q : region.quads)
-    for(int k = 0; k < 4; ++k) r.corner_normal[4 * q + k] = r.probe_normal(q, k, surface);
+    for(int v : region.vertices) next[v] = 0;
+  }
   std::vector<int> out;
   for(int v : region.vertices)
     if(moved[v]) out.push_back(v);
   return out;
+}
+
+/// The box around the vertices of the quads of `region`, grown on every side by three times
+/// their longest edge: the part of the input its vertices can reach.
+inline CGAL::Bbox_3 region_box(const Relaxed_quads& r, const Tangled_region& region)
+{
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  double longest = 0.;
+  for(int q : region.quads)
+    for(int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d& p = r.x[r.quads[q][k]];
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+      longest = (std::max)(longest, (r.x[r.quads[q][(k + 1) % 4]] - p).norm());
+    }
+  const double m = 3. * longest;
+  return CGAL::Bbox_3(lo.x() - m, lo.y() - m, lo.z() - m, hi.x() + m, hi.y() + m, hi.z() + m);
 }
 
 /// What `untangle_quad_corners()` did.
@@ -320,7 +349,13 @@ inline Corner_untangling_result untangle_quad_corners(Relaxed_quads& r, const Su
     }
     for(int q : region.quads)
       for(int k = 0; k < 4; ++k) corner_normal.push_back(r.corner_normal[4 * q + k]);
-    const std::vector<int> changed = minimize_untangling_energy(r, region, surface, sweeps, schedule, threshold);
+    // on the input around the region (faster on a large mesh), the corners then judged on
+    // the whole input
+    const Surface_projector local(surface, region_box(r, region));
+    if(local.empty()) continue;
+    const std::vector<int> changed = minimize_untangling_energy(r, region, local, sweeps, schedule, threshold);
+    for(int q : region.quads)
+      for(int k = 0; k < 4; ++k) r.corner_normal[4 * q + k] = r.probe_normal(q, k, surface);
     if(!changed.empty() && tally_corners(r, region.quads, poor_corner).better_than(before)) {
       ++result.kept;
       for(int v : changed) moved[v] = 1;

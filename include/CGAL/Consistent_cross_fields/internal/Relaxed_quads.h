@@ -25,6 +25,8 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <iterator>
+#include <unordered_map>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -55,8 +57,28 @@ public:
   }
   /// the same on triangles given by their corners in world coordinates (not empty)
   explicit Surface_projector(const std::vector<std::array<Eigen::Vector3d, 3> >& triangles) { build(triangles); }
+  /// The faces of `whole` that meet `box`, with the face indices of `whole` (in and out of
+  /// `project()`): the closest points of the points whose closest point on `whole` lies
+  /// well inside `box` are the same, and found faster on a large mesh. Empty if no face
+  /// meets the box.
+  Surface_projector(const Surface_projector& whole, const CGAL::Bbox_3& box)
+  {
+    std::vector<Triangles::const_iterator> hits;
+    whole.m_tree.all_intersected_primitives(box, std::back_inserter(hits));
+    std::sort(hits.begin(), hits.end()); // in the order of the whole mesh
+    std::vector<std::array<Eigen::Vector3d, 3> > triangles;
+    triangles.reserve(hits.size());
+    for(Triangles::const_iterator t : hits) {
+      m_local.emplace(whole.global_index(t), m_global.size());
+      m_global.push_back(whole.global_index(t));
+      triangles.push_back({{vector(t->vertex(0)), vector(t->vertex(1)), vector(t->vertex(2))}});
+    }
+    if(!triangles.empty()) build(triangles);
+  }
   Surface_projector(const Surface_projector&) = delete;
   Surface_projector& operator=(const Surface_projector&) = delete;
+
+  bool empty() const { return m_triangles.empty(); }
 
   /// the closest point of the surface to `p` and the unit normal there (zero on a degenerate
   /// face); `face`, if given, receives the index of a face that holds the point
@@ -69,7 +91,13 @@ public:
   std::pair<Eigen::Vector3d, Eigen::Vector3d> project(const Eigen::Vector3d& p, const Eigen::Vector3d& hint,
                                                       std::size_t hint_face, std::size_t* face = nullptr) const
   {
-    return result(m_tree.closest_point_and_primitive(point(p), std::make_pair(point(hint), m_triangles.cbegin() + hint_face)),
+    std::size_t local = hint_face;
+    if(!m_global.empty()) {
+      const auto it = m_local.find(hint_face);
+      if(it == m_local.end()) return project(p, face); // the hint lies outside the subset
+      local = it->second;
+    }
+    return result(m_tree.closest_point_and_primitive(point(p), std::make_pair(point(hint), m_triangles.cbegin() + local)),
                   face);
   }
 
@@ -82,11 +110,17 @@ private:
     m_tree.accelerate_distance_queries();
   }
   static K::Point_3 point(const Eigen::Vector3d& p) { return K::Point_3(p.x(), p.y(), p.z()); }
+  static Eigen::Vector3d vector(const K::Point_3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); }
+  /// the index of face `t` in the whole mesh
+  std::size_t global_index(Triangles::const_iterator t) const
+  {
+    const std::size_t f = static_cast<std::size_t>(t - m_triangles.begin());
+    return m_global.empty() ? f : m_global[f];
+  }
   template <class Hit>
   std::pair<Eigen::Vector3d, Eigen::Vector3d> result(const Hit& hit, std::size_t* face) const
   {
-    const std::size_t f = static_cast<std::size_t>(hit.second - m_triangles.begin());
-    if(face) *face = f;
+    if(face) *face = global_index(hit.second);
     const Eigen::Vector3d c(hit.first.x(), hit.first.y(), hit.first.z());
     auto corners = [](Triangles::const_iterator t) {
       std::array<Eigen::Vector3d, 3> out;
@@ -98,6 +132,9 @@ private:
 
   Triangles m_triangles;
   Tree m_tree;
+  // for a subset of another projector: the whole mesh's index of every face, and back
+  std::vector<std::size_t> m_global;
+  std::unordered_map<std::size_t, std::size_t> m_local;
 };
 
 /// The quad mesh as arrays: positions, the normal of the input surface under every vertex,
