@@ -1439,6 +1439,18 @@ static std::vector<std::vector<int> > face_lists(const Mesh& q)
   return out;
 }
 
+// an n x n grid of quads of the unit square, its interior vertices moved in the plane by
+// uniform random amounts in [-amplitude, amplitude] in x and y
+static Mesh shaken_grid(int n, double amplitude, unsigned seed)
+{
+  Mesh q = grid_mesh(n, n);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> d(-amplitude, amplitude);
+  for(auto v : vertices(q))
+    if(!is_border(v, q)) q.point(v) = K::Point_3(q.point(v).x() + d(rng), q.point(v).y() + d(rng), 0.);
+  return q;
+}
+
 static int case_relax()
 {
   const int n = 8;
@@ -1449,11 +1461,7 @@ static int case_relax()
   const double h = 1. / n;
   for(unsigned seed = 1; seed <= 5; ++seed) {
     // interior vertices moved at random by up to 0.45 h: sheared and inverted corners
-    Mesh q = grid_mesh(n, n);
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> d(-0.45 * h, 0.45 * h);
-    for(auto v : vertices(q))
-      if(!is_border(v, q)) q.point(v) = K::Point_3(q.point(v).x() + d(rng), q.point(v).y() + d(rng), 0.);
+    Mesh q = shaken_grid(n, 0.45 * h, seed);
     const Mesh start = q;
     const auto faces_before = face_lists(q);
     const CCF::Quad_mesh_quality before = CCF::quad_mesh_quality(q, input);
@@ -1620,11 +1628,7 @@ static int case_corner_untangling()
   const double h = 1. / n;
   int fully_untangled = 0;
   for(unsigned seed = 1; seed <= 6; ++seed) {
-    Mesh q = grid_mesh(n, n);
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> d(-2.5 * h, 2.5 * h);
-    for(auto v : vertices(q))
-      if(!is_border(v, q)) q.point(v) = K::Point_3(q.point(v).x() + d(rng), q.point(v).y() + d(rng), 0.);
+    const Mesh q = shaken_grid(n, 2.5 * h, seed);
     const auto faces_before = face_lists(q);
     Mesh plain = q, untangled = q;
     CCF::internal::relax_quad_mesh(plain, m, std::vector<char>(), 30, nullptr, 1., false);
@@ -1658,11 +1662,7 @@ static int case_corner_untangling()
   VERIFY(fully_untangled >= 4);
   {
     // alone, on one shaken grid: the regions it keeps are better, the others unchanged
-    Mesh q = grid_mesh(n, n);
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> d(-0.85 * h, 0.85 * h);
-    for(auto v : vertices(q))
-      if(!is_border(v, q)) q.point(v) = K::Point_3(q.point(v).x() + d(rng), q.point(v).y() + d(rng), 0.);
+    const Mesh q = shaken_grid(n, 0.85 * h, 11);
     CCF::internal::Relaxed_quads rq =
         CCF::internal::relaxed_quads_from_mesh(q, CGAL::get_initialized_vertex_index_map(q), std::vector<char>(), 1.);
     const CCF::internal::Surface_projector surface(m);
