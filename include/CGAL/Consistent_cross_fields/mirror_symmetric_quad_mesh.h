@@ -189,6 +189,12 @@ struct Mirror_input
   double mean_edge = 0.;
   Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
 
+  /// the corners of triangle `t`
+  std::array<Eigen::Vector3d, 3> corners(const std::array<int, 3>& t) const
+  {
+    return {{points[std::size_t(t[0])], points[std::size_t(t[1])], points[std::size_t(t[2])]}};
+  }
+
   template <class TriangleMesh>
   explicit Mirror_input(const TriangleMesh& tm)
       : points(vertex_positions(tm, CGAL::parameters::default_values()))
@@ -228,7 +234,7 @@ inline std::vector<std::array<Eigen::Vector3d, 3> > faces_reaching_side(const Mi
   for(const std::array<int, 3>& t : in.triangles) {
     bool reaches = false;
     for(int v : t) reaches = reaches || side * (in.points[std::size_t(v)] - plane.point).dot(plane.normal) >= -tolerance;
-    if(reaches) out.push_back({{in.points[std::size_t(t[0])], in.points[std::size_t(t[1])], in.points[std::size_t(t[2])]}});
+    if(reaches) out.push_back(in.corners(t));
   }
   return out;
 }
@@ -360,7 +366,7 @@ void untangle_glued_quads(PolygonMesh& quads, const TriangleMesh& tm, const Mirr
   timer.start();
   std::vector<std::array<Eigen::Vector3d, 3> > triangles;
   triangles.reserve(in.triangles.size());
-  for(const std::array<int, 3>& t : in.triangles) triangles.push_back({{in.points[t[0]], in.points[t[1]], in.points[t[2]]}});
+  for(const std::array<int, 3>& t : in.triangles) triangles.push_back(in.corners(t));
   const Surface_projector surface(triangles);
   const auto vim = CGAL::get_initialized_vertex_index_map(quads);
   std::vector<char> anchored(num_vertices(quads), 0);

@@ -42,18 +42,6 @@ namespace CGAL {
 namespace Consistent_cross_fields {
 namespace internal {
 
-/// The conformal quality of the corner `p` with next neighbour `a` and previous neighbour `b`
-/// against the unit normal `n`: 2 n.((a - p) x (b - p)) / (|a - p|^2 + |b - p|^2), in [-1, 1],
-/// 1 only for a square corner (a right angle between edges of the same length); 0 if both
-/// edges have length 0.
-inline double conformal_corner_quality(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                       const Eigen::Vector3d& n)
-{
-  const Eigen::Vector3d ea = a - p, eb = b - p;
-  const double s = ea.squaredNorm() + eb.squaredNorm();
-  return s > 0. ? 2. * n.dot(ea.cross(eb)) / s : 0.;
-}
-
 /// The untangling energy of a corner of conformal quality `q`: 2 / (q + sqrt(q^2 + eps^2)),
 /// written without cancellation for q < 0. At least about 1, decreasing in q.
 inline double untangling_corner_energy(double q, double eps)
@@ -82,41 +70,19 @@ inline double untangling_vertex_energy(const Relaxed_quads& r, int v, const Eige
 {
   auto position = [&](int w) -> const Eigen::Vector3d& { return w == v ? y : r.x[w]; };
   double e = 0.;
-  for(const std::pair<int, int>& qk : r.around[v]) {
-    const std::array<int, 4>& f = r.quads[qk.first];
-    for(int d : {0, 1, 3}) {
-      const int c = (qk.second + d) % 4;
+  for(std::size_t i = 0; i < r.around[v].size(); ++i)
+    for(int d = 0; d < 3; ++d) {
+      const int corner = dependent_corner(r, v, i, d);
+      const std::array<int, 4>& f = r.quads[corner / 4];
+      const int c = corner % 4;
       const Eigen::Vector3d& p = position(f[c]);
       const Eigen::Vector3d& a = position(f[(c + 1) % 4]);
       const Eigen::Vector3d& b = position(f[(c + 3) % 4]);
-      const Eigen::Vector3d& n = r.corner_normal[4 * qk.first + c];
+      const Eigen::Vector3d& n = r.corner_normal[corner];
       const double q = conformal_corner_quality(p, a, b, n);
       e += eps > 0. ? untangling_corner_energy(q, eps) : corner_penalty(scaled_jacobian(p, a, b, n), q, threshold);
     }
-  }
   return e;
-}
-
-/// Brings the probe normals of the corners that depend on vertex `v` up to date; `saved`, if
-/// given, receives the old ones (for `restore_dependent_normals()`).
-inline void update_dependent_normals(Relaxed_quads& r, int v, const Surface_projector& surface,
-                                     std::vector<Eigen::Vector3d>* saved = nullptr)
-{
-  if(saved) saved->clear();
-  for(const std::pair<int, int>& qk : r.around[v])
-    for(int d : {0, 1, 3}) {
-      const int c = (qk.second + d) % 4;
-      if(saved) saved->push_back(r.corner_normal[4 * qk.first + c]);
-      r.corner_normal[4 * qk.first + c] = r.probe_normal(qk.first, c, surface);
-    }
-}
-
-/// Puts back the probe normals `update_dependent_normals()` saved.
-inline void restore_dependent_normals(Relaxed_quads& r, int v, const std::vector<Eigen::Vector3d>& saved)
-{
-  std::size_t i = 0;
-  for(const std::pair<int, int>& qk : r.around[v])
-    for(int d : {0, 1, 3}) r.corner_normal[4 * qk.first + (qk.second + d) % 4] = saved[i++];
 }
 
 /// One damped Newton step of vertex `v` on `untangling_vertex_energy()`, in the tangent plane

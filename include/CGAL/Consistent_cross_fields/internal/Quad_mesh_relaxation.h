@@ -69,17 +69,11 @@ inline bool try_move(Relaxed_quads& r, int v, const Eigen::Vector3d& candidate, 
   const Eigen::Vector3d old_x = r.x[v], old_n = r.n[v];
   const std::size_t old_face = r.face[v];
   r.face[v] = new_face;
-  // the corners whose normal depends on v: its own and its two neighbours' in every quad
-  std::array<Eigen::Vector3d, 3 * 8> saved;
-  const std::size_t nq = (std::min)(r.around[v].size(), std::size_t(8));
   r.x[v] = proj.first;
   r.n[v] = proj.second;
-  for(std::size_t i = 0; i < nq; ++i)
-    for(int d = 0; d < 3; ++d) {
-      const int c = dependent_corner(r, v, i, d);
-      saved[3 * i + d] = r.corner_normal[c];
-      r.corner_normal[c] = r.probe_normal(c / 4, c % 4, surface);
-    }
+  // the corners whose normal depends on v: its own and its two neighbours' in every quad
+  std::vector<Eigen::Vector3d> saved;
+  update_dependent_normals(r, v, surface, &saved);
   Corners_around next;
   r.measure_around(v, next.worst, next.sum, next.inverted);
   const double floor = (std::min)(now.worst, good_corner);
@@ -91,8 +85,7 @@ inline bool try_move(Relaxed_quads& r, int v, const Eigen::Vector3d& candidate, 
   r.x[v] = old_x;
   r.n[v] = old_n;
   r.face[v] = old_face;
-  for(std::size_t i = 0; i < nq; ++i)
-    for(int d = 0; d < 3; ++d) r.corner_normal[dependent_corner(r, v, i, d)] = saved[3 * i + d];
+  restore_dependent_normals(r, v, saved);
   return false;
 }
 

@@ -332,6 +332,27 @@ inline int dependent_corner(const Relaxed_quads& r, int v, std::size_t i, int d)
   return 4 * qk.first + (qk.second + offset[d]) % 4;
 }
 
+/// Brings the probe normals of the corners that depend on vertex `v` (`dependent_corner()`)
+/// up to date; `saved`, if given, receives the old ones (for `restore_dependent_normals()`).
+inline void update_dependent_normals(Relaxed_quads& r, int v, const Surface_projector& surface,
+                                     std::vector<Eigen::Vector3d>* saved = nullptr)
+{
+  if(saved) saved->clear();
+  for(std::size_t i = 0; i < r.around[v].size(); ++i)
+    for(int d = 0; d < 3; ++d) {
+      const int c = dependent_corner(r, v, i, d);
+      if(saved) saved->push_back(r.corner_normal[c]);
+      r.corner_normal[c] = r.probe_normal(c / 4, c % 4, surface);
+    }
+}
+
+/// Puts back the probe normals `update_dependent_normals()` saved.
+inline void restore_dependent_normals(Relaxed_quads& r, int v, const std::vector<Eigen::Vector3d>& saved)
+{
+  for(std::size_t i = 0; i < r.around[v].size(); ++i)
+    for(int d = 0; d < 3; ++d) r.corner_normal[dependent_corner(r, v, i, d)] = saved[3 * i + d];
+}
+
 } // namespace internal
 } // namespace Consistent_cross_fields
 } // namespace CGAL

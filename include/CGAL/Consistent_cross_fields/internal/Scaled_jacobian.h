@@ -3,7 +3,8 @@
 //
 // The scaled Jacobian of a quad corner against the normal of the surface, as SPEC 5 measures
 // it: shared by quad_mesh_quality() and the relaxation of the quad vertices, which must judge
-// a corner the same way.
+// a corner the same way; and the conformal quality of a corner, which the untangling of the
+// corners minimizes a barrier of.
 
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_SCALED_JACOBIAN_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_SCALED_JACOBIAN_H
@@ -23,6 +24,18 @@ inline double scaled_jacobian(const Eigen::Vector3d& p, const Eigen::Vector3d& a
   const double la = (a - p).norm(), lb = (b - p).norm();
   if(!(la > 0.) || !(lb > 0.)) return 0.;
   return n.dot((a - p).cross(b - p)) / (la * lb);
+}
+
+/// The conformal quality of the corner `p` with next neighbour `a` and previous neighbour `b`
+/// against the unit normal `n`: 2 n.((a - p) x (b - p)) / (|a - p|^2 + |b - p|^2), in [-1, 1],
+/// 1 only for a square corner (a right angle between edges of the same length); 0 if both
+/// edges have length 0.
+inline double conformal_corner_quality(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                       const Eigen::Vector3d& n)
+{
+  const Eigen::Vector3d ea = a - p, eb = b - p;
+  const double s = ea.squaredNorm() + eb.squaredNorm();
+  return s > 0. ? 2. * n.dot(ea.cross(eb)) / s : 0.;
 }
 
 /// The point just inside the corner `p` (neighbours `a` and `b`) whose closest input face
