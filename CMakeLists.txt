@@ -18,9 +18,13 @@ find_package(Eigen3 3.3 REQUIRED)
 include(CGAL_Eigen3_support)
 find_package(spectra CONFIG REQUIRED PATHS /usr/share/spectra/cmake)
 
-# The header-only package as an interface target.
+# The header-only package as an interface target: `Consistent_cross_fields` in this tree,
+# `CGAL::Consistent_cross_fields` once installed (`cmake --install`, then
+# `find_package(Consistent_cross_fields)`; see cmake/Consistent_cross_fieldsConfig.cmake.in).
 add_library(Consistent_cross_fields INTERFACE)
-target_include_directories(Consistent_cross_fields INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(CGAL::Consistent_cross_fields ALIAS Consistent_cross_fields)
+target_include_directories(Consistent_cross_fields INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                             $<INSTALL_INTERFACE:include>)
 find_package(Threads REQUIRED)
 target_link_libraries(Consistent_cross_fields INTERFACE CGAL::CGAL CGAL::Eigen3_support Spectra::Spectra Threads::Threads)
 
@@ -64,6 +68,35 @@ if(CGAL_CONSISTENT_CROSS_FIELDS_WITH_CERES)
     message(STATUS "Ceres not found: the unit-length variant is not available")
   endif()
 endif()
+
+# ---- the installed package ---------------------------------------------------------------
+# `cmake --install build --prefix P` puts the headers in P/include and a CMake package in
+# P/lib/cmake/Consistent_cross_fields exporting the INTERFACE target
+# CGAL::Consistent_cross_fields, with the dependencies and defines found here (CGAL, Eigen,
+# Spectra, CHOLMOD and Ceres where found, AVX2 where chosen). A user's CMakeLists needs only
+#   find_package(Consistent_cross_fields REQUIRED)
+#   target_link_libraries(my_program PRIVATE CGAL::Consistent_cross_fields)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(CCF_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Consistent_cross_fields)
+set_target_properties(Consistent_cross_fields PROPERTIES EXPORT_NAME Consistent_cross_fields)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Consistent_cross_fields EXPORT Consistent_cross_fields_targets)
+install(EXPORT Consistent_cross_fields_targets NAMESPACE CGAL:: FILE Consistent_cross_fieldsTargets.cmake
+        DESTINATION ${CCF_INSTALL_CMAKEDIR})
+if(TARGET Ceres::ceres)
+  set(CCF_WITH_CERES ON)
+else()
+  set(CCF_WITH_CERES OFF)
+endif()
+configure_package_config_file(cmake/Consistent_cross_fieldsConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/Consistent_cross_fieldsConfig.cmake
+                              INSTALL_DESTINATION ${CCF_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Consistent_cross_fieldsConfigVersion.cmake
+                                 VERSION 1.0 COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Consistent_cross_fieldsConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/Consistent_cross_fieldsConfigVersion.cmake
+        DESTINATION ${CCF_INSTALL_CMAKEDIR})
 
 if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_TESTS)
   enable_testing()

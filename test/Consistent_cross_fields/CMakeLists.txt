@@ -50,6 +50,12 @@ add_test(NAME cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh
                  $<TARGET_FILE:consistent_cross_fields> ${CMAKE_CURRENT_BINARY_DIR}/cli_scratch)
 
+# the installed package: cmake --install into a fresh prefix, a user's project built against it
+add_test(NAME installed_package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_package_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                 ${CCF_TEST_DATA}/cow.off)
+set_tests_properties(installed_package PROPERTIES TIMEOUT 900)
+
 # the unit-length variant, where the package has it (Ceres)
 if(TARGET Ceres::ceres)
   add_executable(test_unit_length test_unit_length.cpp)
