@@ -1601,6 +1601,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"degenerate_triangles\": " << r.parametrization.degenerate_triangles
         << ", \"folded_before_untangling\": " << r.parametrization.flipped_before_untangling
         << ", \"winding_defects\": " << r.parametrization.winding_defects
+        << ", \"rerounded_cones\": " << r.parametrization.rerounded_cones
+        << ", \"rerounding_trials\": " << r.parametrization.rerounding_trials
         << ", \"layout_repair\": {\"rounds\": " << r.repair_rounds
         << ", \"defect_vertices_before\": " << r.defects_before_repair
         << ", \"defect_vertices_after\": " << r.parametrization.defect_vertices.size()

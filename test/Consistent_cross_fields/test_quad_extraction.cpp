@@ -41,6 +41,8 @@
 //   igp_stiffening  the local stiffening never returns more folds than it was given (and
 //               removes those of a shaken patch); the untangling never adds folds
 //   igp_exact   the exact values satisfy every seam transition exactly, on multiples of 2^-24
+//   igp_cone_moves the moves of the cones by one grid unit (internal/Cone_rerounding.h) keep
+//               every constraint exact and move the cone by exactly that unit, on the cube
 //   igp_features  feature lines (internal/Feature_lines.h): the edges of a box with the field
 //               along them, of a slab thinner than half a quad one of each close parallel
 //               pair, nothing below the angle or across the field; on a sheet folded at a
@@ -54,6 +56,7 @@
 
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/integer_grid_parametrization.h>
+#include <CGAL/Consistent_cross_fields/internal/Cone_rerounding.h>
 #include <CGAL/Consistent_cross_fields/quad_extraction.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/internal/Coincident_vertex_collapse.h>
@@ -2636,6 +2639,56 @@ static int case_igp_features()
   return failures;
 }
 
+// ------------------------------------------------------------------------------------------
+// the moves of the cones on the grid (internal/Cone_rerounding.h)
+
+// On the cube (8 cones of +1/4): every cone but a pinned one has a move; each move, by any
+// of the 8 unit steps, keeps the integers integral and every seam, boundary and pin
+// constraint exact, moves one copy of the cone by exactly that step and every copy by a step
+// of the same length (the transitions rotate by quarter turns).
+static int case_igp_cone_moves()
+{
+  Igp_problem P;
+  igp_cube(P, 3);
+  std::mt19937 rng(11);
+  const Eigen::VectorXd y = igp_random_unknowns(P.c, rng);
+  const Eigen::VectorXd x = P.c.parameters(y);
+  int cones = 0, movable = 0, checked = 0;
+  for(int s = 0; s < P.m.number_of_vertices(); ++s) {
+    if(P.cm.index[s] == 0) continue;
+    ++cones;
+    const std::vector<CI::Cone_move> moves = CI::cone_moves(P.u, P.c, s);
+    if(moves.empty()) continue;
+    ++movable;
+    VERIFY(moves.size() <= 2);
+    for(std::size_t k = 1; k < moves.size(); ++k) VERIFY(moves[k - 1].touched <= moves[k].touched);
+    for(const CI::Cone_move& move : moves)
+      for(int du = -1; du <= 1; ++du)
+        for(int dv = -1; dv <= 1; ++dv) {
+          if(du == 0 && dv == 0) continue;
+          Eigen::VectorXd z = y;
+          move.apply(z, du, dv);
+          for(int j = 0; j < z.size(); ++j)
+            if(P.c.is_integer[j]) VERIFY(z(j) == std::nearbyint(z(j)));
+          const Eigen::VectorXd xz = P.c.parameters(z);
+          int rotated = 0;
+          igp_check_constraints(P, xz, rotated);
+          bool exact = false;
+          for(int w = 0; w < P.u.number_of_wedges; ++w) {
+            if(P.u.wedge_vertex[w] != s) continue;
+            const double a = xz(2 * w) - x(2 * w), b = xz(2 * w + 1) - x(2 * w + 1);
+            VERIFY(a * a + b * b == double(du * du + dv * dv));
+            exact = exact || (a == du && b == dv);
+          }
+          VERIFY(exact);
+          ++checked;
+        }
+  }
+  std::cout << "cube: " << movable << " of " << cones << " cones movable, " << checked << " moves checked" << std::endl;
+  VERIFY(cones == 8 && movable >= 7 && checked >= 7 * 8);
+  return failures;
+}
+
 int main(int argc, char** argv)
 {
   const std::map<std::string, std::function<int()> > cases = {
@@ -2648,7 +2701,8 @@ int main(int argc, char** argv)
     {"quad_corner_untangling", case_corner_untangling}, {"quad_doublets", case_doublets}, {"quad_fragments", case_fragments},
     {"igp_constraints", case_igp_constraints}, {"igp_rounding", case_igp_rounding},
     {"igp_degenerate", case_igp_degenerate}, {"igp_stiffening", case_igp_stiffening},
-    {"igp_exact", case_igp_exact}, {"igp_sizing", case_igp_sizing}, {"igp_features", case_igp_features}};
+    {"igp_exact", case_igp_exact}, {"igp_sizing", case_igp_sizing}, {"igp_features", case_igp_features},
+    {"igp_cone_moves", case_igp_cone_moves}};
   if(argc < 2 || (cases.count(argv[1]) == 0 && std::string(argv[1]) != "all")) {
     std::cerr << "usage: " << argv[0] << " <case> [data directory]; cases: all";
     for(const auto& c : cases) std::cerr << " " << c.first;

@@ -23,6 +23,8 @@
 //   quads_transfer    a shape and a remeshed copy under a known deformation (a similarity, a
 //                     bend): the quad mesh carried by the map is valid and consistent with the
 //                     deformation (SPEC 6), far more than the quads of the consistent fields
+//   quads_rerounding  the cones moved at the winding defects of the elephant's map: fewer
+//                     defects, exact seams
 //   quads_features    the fandisk with feature lines: valid, its creases on quad edges (not
 //                     so without them), a better 1st percentile of the scaled Jacobian
 
@@ -803,6 +805,42 @@ static void test_quads_bad_input()
   std::cout << "coarse grid: " << num_faces(q) << " quads, " << (rc.valid() ? "valid" : rc.message()) << std::endl;
 }
 
+// The re-rounding of the cones at the winding defects (Parametrization_options::reround_cones,
+// internal/Cone_rerounding.h): on the elephant, designed without consistency at the scale of
+// quads of 2% of the diagonal and sized by curvature as the program does, the untangled map
+// keeps rings that wind wrongly (a -1/4 cone opened on one quadrant); moving cones to
+// neighboring grid points leaves fewer defects (folds and windings), with exact seams.
+static void test_quads_rerounding()
+{
+  const Mesh m = load("elephant.off");
+  const CCF::Cross_field_shape shape(m);
+  CCF::Design_options o;
+  o.alpha_consistency = 0.;
+  o.edge_length = 0.02 * diagonal(m);
+  CCF::Design_report dr;
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 2));
+  const CCF::Cross_field field = CCF::design_symmetric_cross_field(shape, phi, o, dr);
+  CCF::Parametrization_options po;
+  po.edge_length = o.edge_length;
+  po.curvature_sizing = 0.5;
+  po.feature_angle = 80.;
+  std::array<CCF::Parametrization_report, 2> r;
+  for(int k = 0; k < 2; ++k) {
+    po.reround_cones = k == 1;
+    CCF::integer_grid_parametrization(shape, field, po, r[std::size_t(k)]);
+    std::cout << "elephant, re-rounding " << (k ? "on" : "off") << ": " << r[k].flipped_triangles << " folds, "
+              << r[k].winding_defects << " winding defects, " << r[k].rerounded_cones << " cones moved of "
+              << r[k].rerounding_trials << " moves tried, " << r[k].seam_mismatches << " seam mismatches" << std::endl;
+    VERIFY(r[k].seam_mismatches == 0 && r[k].inconsistent_constraints == 0, "exact seams");
+  }
+  VERIFY(r[0].winding_defects > 0 && r[0].rerounded_cones == 0 && r[0].rerounding_trials == 0,
+         "without the re-rounding the map winds wrongly (the case exercises the stage)");
+  VERIFY(r[1].rerounded_cones > 0 && r[1].rerounding_trials >= 8 * r[1].rerounded_cones, "cones moved");
+  VERIFY(r[1].winding_defects + r[1].flipped_triangles < r[0].winding_defects + r[0].flipped_triangles,
+         "fewer defects with the re-rounding");
+  VERIFY(r[1].flipped_triangles <= r[0].flipped_triangles, "no more folds");
+}
+
 int main(int argc, char** argv)
 {
   return run_test_case(argc, argv,
@@ -817,5 +855,6 @@ int main(int argc, char** argv)
                         {"quads_noisy", test_quads_noisy},
                         {"quads_mirror_parts", test_quads_mirror_parts},
                         {"quads_mirror", test_quads_mirror},
-                        {"quads_transfer", test_quads_transfer}});
+                        {"quads_transfer", test_quads_transfer},
+                        {"quads_rerounding", test_quads_rerounding}});
 }

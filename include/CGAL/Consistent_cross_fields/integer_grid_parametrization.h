@@ -9,6 +9,7 @@
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
 #include <CGAL/Consistent_cross_fields/Sparse_solver_traits.h>
 #include <CGAL/Consistent_cross_fields/singularities.h>
+#include <CGAL/Consistent_cross_fields/internal/Cone_rerounding.h>
 #include <CGAL/Consistent_cross_fields/internal/Feature_lines.h>
 #include <CGAL/Consistent_cross_fields/internal/Grid_sizing.h>
 #include <CGAL/Consistent_cross_fields/internal/Integer_grid_stages.h>
@@ -78,6 +79,13 @@ struct Parametrization_options
   /// remove the fold-overs that the stiffening leaves with a barrier energy (the integers and
   /// the seams held exactly)
   bool untangle = true;
+  /// with `untangle`, move the cones next to the winding defects that the untangling leaves
+  /// to a neighboring grid point where that leaves fewer defects (stage 6 of
+  /// `integer_grid_parametrization()`)
+  bool reround_cones = true;
+  /// the moves of cones the re-rounding tries at most (8 neighboring grid points per move;
+  /// see `reround_cones`): a bound on its time where the map winds wrongly all over
+  int max_rerounding_trials = 96;
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
 };
@@ -107,6 +115,11 @@ struct Parametrization_report
   /// interior vertices whose one-ring winds around them a wrong number of times (a cone of
   /// another angle than the index gives, with or without a fold around it; 0 if valid)
   int winding_defects = 0;
+  /// cones moved to a neighboring grid point at the winding defects that the untangling
+  /// leaves (a branched cover that no motion of the map with positive faces repairs; see
+  /// `Parametrization_options::reround_cones`), of `rerounding_trials` moves tried
+  int rerounded_cones = 0;
+  int rerounding_trials = 0; ///< see `rerounded_cones`
   /// the vertices where the map fails, sorted: those of the flipped triangles and the
   /// winding defects (empty if valid). `quad_mesh()` cancels the singularities near them.
   std::vector<int> defect_vertices;
@@ -152,6 +165,13 @@ struct Parametrization_report
 ///    unfolded by L-BFGS on a regularized barrier energy (Garanzha et al. 2021) over the
 ///    continuous unknowns within 3, 6 and 12 rings of the folds, as long as a larger region
 ///    helps; the integers, seams and boundary lines stay exact.
+///    Where a ring still turns by a wrong multiple of a quarter (a winding defect: a -1/4
+///    cone opened on one quadrant, its missing turn on a regular vertex beside it, every
+///    face positive), no motion of the continuous unknowns can repair it: the cones near it
+///    are moved to each of their eight neighboring grid points in turn, the map around solved
+///    and untangled again, and the move that leaves the fewest folds and winding defects is
+///    kept if it leaves fewer than before (`Parametrization_options::reround_cones`,
+///    `Parametrization_report::rerounded_cones`).
 /// 7. The parameters are snapped to multiples of \f$ 2^{-24} \f$ and every copy rebuilt from
 ///    one per vertex through the exact transitions, so that the result satisfies the
 ///    exactness contract of `Seamless_parametrization`.
@@ -170,7 +190,8 @@ struct Parametrization_report
 /// \return the parametrization, one chart per face
 ///
 /// Throws `std::invalid_argument` on a non-positive edge length, a feature angle out of
-/// [0, 180), a feature alignment out of [0, 45] or a negative feature release radius,
+/// [0, 180), a feature alignment out of [0, 45], a negative feature release radius or a
+/// negative `max_rerounding_trials`,
 /// `std::runtime_error` if a factorization fails.
 template <class EigenSolver = Default_parametrization_solver>
 Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& shape,
@@ -194,6 +215,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
     throw std::invalid_argument("the feature alignment must be in [0, 45] degrees");
   if(!(options.feature_release_radius >= 0.) || !std::isfinite(options.feature_release_radius))
     throw std::invalid_argument("the feature release radius must be finite and at least 0");
+  if(options.max_rerounding_trials < 0) throw std::invalid_argument("the re-rounding trials must be non-negative");
   report = Parametrization_report();
   CGAL::Real_timer timer;
   timer.start();
@@ -284,6 +306,18 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
     progress("untangling fold-overs", 0.);
     internal::untangle_folds(energy, cm, constraints, regions, degenerate, h, y);
     lap("untangling");
+  }
+
+  // 6b. re-rounding: a cone next to a winding defect moved to a neighboring grid point
+  if(options.untangle && options.reround_cones &&
+     !internal::winding_defects(m, cm, constraints.parameters(y)).empty()) {
+    progress("re-rounding the cones at winding defects", 0.);
+    internal::Cone_rerounding_report rerounding;
+    internal::reround_cones<EigenSolver>(m, cm, unknowns, constraints, regions, degenerate, h, options.untangle,
+                                         energy, y, rerounding, options.max_rerounding_trials);
+    report.rerounded_cones = rerounding.moves_kept;
+    report.rerounding_trials = rerounding.trials;
+    lap("cone re-rounding");
   }
 
   // 7. exact values: one copy per vertex snapped, the others through the exact transitions

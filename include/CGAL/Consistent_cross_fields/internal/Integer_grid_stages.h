@@ -430,6 +430,23 @@ inline std::vector<int> winding_defects(const Triangle_mesh_arrays& m, const Cut
   return out;
 }
 
+/// The defects of the map x: its folded faces (`folded_faces()`) and its winding defects
+/// (`winding_defects()`). `marked` receives the folded faces and the faces around the winding
+/// defects; returns the number of folded faces plus the number of winding defects.
+inline int layout_defects(const Triangle_mesh_arrays& m, const Grid_energy& energy, const Cut_mesh& cm,
+                          const std::vector<char>& degenerate, const Eigen::VectorXd& x, std::vector<char>& marked)
+{
+  const int folds = folded_faces(energy, cm.wedge, degenerate, x, marked);
+  const std::vector<int> windings = winding_defects(m, cm, x);
+  if(windings.empty()) return folds;
+  std::vector<char> defect(m.number_of_vertices(), 0);
+  for(int v : windings) defect[v] = 1;
+  for(int f = 0; f < m.number_of_faces(); ++f)
+    for(int v : m.faces[f])
+      if(defect[v]) marked[f] = 1;
+  return folds + static_cast<int>(windings.size());
+}
+
 /// One run of `Parametrization_untangler` on the unknowns of region r (the faces of its
 /// support that carry energy), stopping after `patience` rounds without fewer folds.
 inline void untangle_region(const Grid_energy& energy, const Cut_mesh& cm, const Grid_constraints& c, Grid_region r,
@@ -460,11 +477,12 @@ inline void untangle_region(const Grid_energy& energy, const Cut_mesh& cm, const
 /// own, with its own schedule of \f$ \varepsilon \f$, so that a cluster that cannot be
 /// unfolded does not hold back the others; beyond `max_clusters` clusters (a map folded all
 /// over, whose folds no untangling removes) they are untangled together, with less patience
-/// (5 rounds without fewer folds instead of 20), which bounds the time. An untangling that leaves more folds than it was given is undone. Returns the folds
-/// left (`folded_faces()`), never more than before.
+/// (5 rounds without fewer folds instead of 20), which bounds the time. An untangling that leaves more folds than it was given is undone. With `within`, only
+/// the clusters of the folds among those faces are untangled (the others were tried
+/// before). Returns the folds left (`folded_faces()`), never more than before.
 inline int untangle_folds(const Grid_energy& energy, const Cut_mesh& cm, const Grid_constraints& c,
                           const Grid_regions& regions, const std::vector<char>& degenerate, double h, Eigen::VectorXd& y,
-                          std::size_t max_clusters = 32)
+                          std::size_t max_clusters = 32, const std::vector<char>* within = nullptr)
 {
   const int nf = energy.number_of_faces();
   Eigen::VectorXd x = c.parameters(y);
@@ -472,6 +490,8 @@ inline int untangle_folds(const Grid_energy& energy, const Cut_mesh& cm, const G
   int folds = folded_faces(energy, cm.wedge, degenerate, x, folded);
   for(int rings = 3, before = folds + 1; folds > 0 && folds < before && rings <= 12; rings *= 2) {
     before = folds;
+    if(within)
+      for(int f = 0; f < nf; ++f) folded[f] = folded[f] && (*within)[f];
     std::vector<std::vector<int> > clusters = regions.clusters(folded);
     const bool together = clusters.size() > max_clusters;
     if(together) {

@@ -1,0 +1,233 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Stage 6b of `integer_grid_parametrization()`: the local re-rounding of the cones at the
+// winding defects that the untangling leaves.
+//
+// A winding defect (`winding_defects()`) is a vertex whose one-ring, every face of it
+// positive, turns by a wrong multiple of a quarter: typically a -1/4 cone whose ring covers
+// one quadrant instead of five, and a regular vertex beside it whose ring covers eight. The
+// map is locally a branched cover. No continuous motion of the map that keeps the faces
+// positive changes a winding, so neither the stiffening nor the untangling can repair it.
+// The defect was made by the greedy rounding: the grid point a cone was rounded to, next to
+// the grid points of the cones of its cluster, leaves the map no unfolded way around them.
+// This stage moves such a cone to a neighboring grid point (one unit in u, v or both), solves
+// the continuous unknowns around it again, stiffens and untangles, and keeps the move if the
+// defects (folds and windings, `layout_defects()`) go down.
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_CONE_REROUNDING_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_CONE_REROUNDING_H
+
+#include <CGAL/Consistent_cross_fields/internal/Integer_grid_stages.h>
+#include <CGAL/Consistent_cross_fields/internal/Integer_grid_system.h>
+#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+namespace internal {
+
+/// A move of the cone at a vertex on the grid: two free integer unknowns \f$ y_{k_0}, y_{k_1}
+/// \f$ whose coefficients B in the two variables of a wedge of the cone form a unimodular
+/// 2x2 matrix, so that \f$ \Delta y = B^{-1} (\Delta u, \Delta v) \f$ is integral and moves
+/// the wedge by \f$ (\Delta u, \Delta v) \f$ (its other copies, and whatever else the
+/// constraints tie to these unknowns, with it).
+struct Cone_move
+{
+  std::array<int, 2> unknown{{-1, -1}};
+  std::array<std::array<double, 2>, 2> inverse{{{{0., 0.}}, {{0., 0.}}}}; ///< \f$ B^{-1} \f$
+  int touched = 0; ///< variables the two unknowns enter (the smaller, the more local the move)
+
+  /// adds \f$ B^{-1} (du, dv) \f$ to the two unknowns of y
+  void apply(Eigen::VectorXd& y, int du, int dv) const
+  {
+    for(int r = 0; r < 2; ++r) y(unknown[r]) += inverse[r][0] * du + inverse[r][1] * dv;
+  }
+};
+
+/// The moves of the cone at vertex s, the most local first (fewest variables touched), at
+/// most `max_moves`: empty if its wedges are pinned or tied to the integers by other than
+/// unimodular combinations.
+inline std::vector<Cone_move> cone_moves(const Grid_unknowns& u, const Grid_constraints& c, int s,
+                                         std::size_t max_moves = 2)
+{
+  typedef Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator Row;
+  auto coefficient = [&](int row, int k) {
+    for(Row it(c.Nr, row); it; ++it)
+      if(it.col() == k) return it.value();
+    return 0.;
+  };
+  std::vector<Cone_move> moves;
+  for(int w = 0; w < u.number_of_wedges; ++w) {
+    if(u.wedge_vertex[w] != s) continue;
+    std::vector<int> columns;
+    for(int a = 0; a < 2; ++a)
+      for(Row it(c.Nr, 2 * w + a); it; ++it)
+        if(c.is_integer[it.col()] && it.value() != 0.) columns.push_back(static_cast<int>(it.col()));
+    std::sort(columns.begin(), columns.end());
+    columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
+    for(std::size_t i = 0; i < columns.size(); ++i)
+      for(std::size_t j = i + 1; j < columns.size(); ++j) {
+        const int k0 = columns[i], k1 = columns[j];
+        const double b00 = coefficient(2 * w, k0), b01 = coefficient(2 * w, k1);
+        const double b10 = coefficient(2 * w + 1, k0), b11 = coefficient(2 * w + 1, k1);
+        const double det = b00 * b11 - b01 * b10;
+        if(std::abs(std::abs(det) - 1.) > 1e-12) continue;
+        Cone_move m;
+        m.unknown = {{k0, k1}};
+        m.inverse = {{{{b11 / det, -b01 / det}}, {{-b10 / det, b00 / det}}}};
+        m.touched = static_cast<int>(c.N.col(k0).nonZeros() + c.N.col(k1).nonZeros());
+        moves.push_back(m);
+      }
+  }
+  std::stable_sort(moves.begin(), moves.end(),
+                   [](const Cone_move& a, const Cone_move& b) { return a.touched < b.touched; });
+  if(moves.size() > max_moves) moves.resize(max_moves);
+  return moves;
+}
+
+/// The faces around every vertex a wedge of which the move changes (through the columns of N
+/// of its two unknowns).
+inline std::vector<char> faces_moved_by(const Triangle_mesh_arrays& m, const Grid_unknowns& u,
+                                        const Grid_constraints& c, const Cone_move& move)
+{
+  std::vector<char> vertex(m.number_of_vertices(), 0);
+  for(int k : move.unknown)
+    for(Sparse_matrix::InnerIterator it(c.N, k); it; ++it)
+      if(it.row() < 2 * u.number_of_wedges) vertex[u.wedge_vertex[it.row() / 2]] = 1;
+  std::vector<char> faces(m.number_of_faces(), 0);
+  for(int f = 0; f < m.number_of_faces(); ++f)
+    for(int v : m.faces[f])
+      if(vertex[v]) faces[f] = 1;
+  return faces;
+}
+
+/// The interior singular vertices within `rings` rings (through edges) of the vertices in
+/// `defects`, the defects themselves included, in increasing order.
+inline std::vector<int> cones_near(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const std::vector<int>& defects,
+                                   int rings)
+{
+  const int nv = m.number_of_vertices();
+  std::vector<char> in(nv, 0);
+  for(int v : defects) in[v] = 1;
+  for(int r = 0; r < rings; ++r) {
+    std::vector<char> grown(in);
+    for(int f = 0; f < m.number_of_faces(); ++f) {
+      const auto& t = m.faces[f];
+      if(in[t[0]] || in[t[1]] || in[t[2]]) grown[t[0]] = grown[t[1]] = grown[t[2]] = 1;
+    }
+    in.swap(grown);
+  }
+  std::vector<int> out;
+  for(int v = 0; v < nv; ++v)
+    if(in[v] && cm.index[v] != 0 && !m.vertex_on_boundary[v]) out.push_back(v);
+  return out;
+}
+
+/// What the re-rounding did.
+struct Cone_rerounding_report
+{
+  int cones_tried = 0; ///< cones near the winding defects that could be moved
+  int trials = 0;      ///< moves tried (a cone to one of its 8 neighboring grid points)
+  int moves_kept = 0;  ///< moves kept
+  int defects_before = 0, defects_after = 0; ///< `layout_defects()` before and after
+};
+
+/// Re-rounds the cones near the winding defects of y (see the top of this file), on the
+/// energy of the map (`energy`, with the weights of its stiffening). For each movable cone
+/// within `rings` rings of a winding defect, in turn, the eight neighboring grid points are
+/// tried for each of its most local moves (`cone_moves()`): the integer unknowns moved and
+/// the continuous unknowns within `solve_rings` rings of what they move solved again
+/// (`solve_local()`). The `untangled_per_cone` moves with the fewest defects then have the
+/// folds among the faces that changed untangled (`untangle_folds()`, the cost of the stage),
+/// and the best of them is kept if it leaves fewer defects
+/// (`layout_defects()`) than there are; the stage stops when no winding defect is left or
+/// no cone can be moved for the better, or after `max_trials` moves tried (a map wound
+/// wrongly all over, which this stage does not repair, then costs a bounded time). The
+/// integers stay exactly integral. Returns the defects left.
+template <class EigenSolver>
+int reround_cones(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_unknowns& u,
+                  const Grid_constraints& c, const Grid_regions& regions, const std::vector<char>& degenerate,
+                  double h, bool untangle, const Grid_energy& energy, Eigen::VectorXd& y,
+                  Cone_rerounding_report& report, int max_trials, std::size_t untangled_per_cone = 2, int rings = 2,
+                  int solve_rings = 8)
+{
+  std::vector<char> marked;
+  int defects = layout_defects(m, energy, cm, degenerate, c.parameters(y), marked);
+  report.defects_before = defects;
+  std::vector<char> tried(m.number_of_vertices(), 0);
+  for(;;) {
+    const std::vector<int> windings = winding_defects(m, cm, c.parameters(y));
+    if(windings.empty()) break;
+    bool moved = false;
+    for(int s : cones_near(m, cm, windings, rings)) {
+      if(report.trials >= max_trials) break;
+      if(tried[s]) continue;
+      tried[s] = 1;
+      const std::vector<Cone_move> moves = cone_moves(u, c, s);
+      if(moves.empty()) continue;
+      ++report.cones_tried;
+      // every move solved, ranked by its defects before any untangling; the best few untangled
+      std::vector<std::pair<int, Eigen::VectorXd> > solved;
+      for(const Cone_move& move : moves) {
+        const Grid_region region = regions.region(faces_moved_by(m, u, c, move), solve_rings);
+        for(int du = -1; du <= 1; ++du)
+          for(int dv = -1; dv <= 1; ++dv) {
+            if(du == 0 && dv == 0) continue;
+            ++report.trials;
+            Eigen::VectorXd z = y;
+            move.apply(z, du, dv);
+            solve_local<EigenSolver>(energy, c, region, z);
+            std::vector<char> now;
+            solved.emplace_back(layout_defects(m, energy, cm, degenerate, c.parameters(z), now), std::move(z));
+          }
+      }
+      std::stable_sort(solved.begin(), solved.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+      int best = defects;
+      Eigen::VectorXd best_y;
+      for(std::size_t k = 0; k < solved.size() && k < untangled_per_cone; ++k) {
+        Eigen::VectorXd& z = solved[k].second;
+        if(untangle) {
+          std::vector<char> changed(m.number_of_faces(), 0);
+          const Eigen::VectorXd x0 = c.parameters(y), x1 = c.parameters(z);
+          for(int f = 0; f < m.number_of_faces(); ++f)
+            for(int i = 0; i < 3; ++i) {
+              const int w = cm.wedge[3 * f + i];
+              if(x0(2 * w) != x1(2 * w) || x0(2 * w + 1) != x1(2 * w + 1)) changed[f] = 1;
+            }
+          untangle_folds(energy, cm, c, regions, degenerate, h, z, 32, &changed);
+        }
+        std::vector<char> now;
+        const int left = layout_defects(m, energy, cm, degenerate, c.parameters(z), now);
+        if(left < best) {
+          best = left;
+          best_y = z;
+        }
+      }
+      if(best < defects) {
+        y = best_y;
+        defects = best;
+        ++report.moves_kept;
+        moved = true;
+        break; // the windings changed: look again
+      }
+    }
+    if(!moved) break;
+  }
+  report.defects_after = defects;
+  return defects;
+}
+
+} // namespace internal
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif // CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_CONE_REROUNDING_H
