@@ -2661,7 +2661,10 @@ static int case_igp_cone_moves()
     if(moves.empty()) continue;
     ++movable;
     VERIFY(moves.size() <= 2);
-    for(std::size_t k = 1; k < moves.size(); ++k) VERIFY(moves[k - 1].touched <= moves[k].touched);
+    for(std::size_t k = 1; k < moves.size(); ++k) {
+      VERIFY(moves[k - 1].touched <= moves[k].touched);
+      VERIFY(moves[k - 1].unknown != moves[k].unknown); // each pair of unknowns once
+    }
     for(const CI::Cone_move& move : moves)
       for(int du = -1; du <= 1; ++du)
         for(int dv = -1; dv <= 1; ++dv) {

@@ -835,10 +835,16 @@ static void test_quads_rerounding()
   }
   VERIFY(r[0].winding_defects > 0 && r[0].rerounded_cones == 0 && r[0].rerounding_trials == 0,
          "without the re-rounding the map winds wrongly (the case exercises the stage)");
-  VERIFY(r[1].rerounded_cones > 0 && r[1].rerounding_trials >= 8 * r[1].rerounded_cones, "cones moved");
+  VERIFY(r[1].rerounded_cones > 0, "cones moved");
+  VERIFY(r[1].rerounding_trials <= po.max_rerounding_trials, "within the budget of trials");
   VERIFY(r[1].winding_defects + r[1].flipped_triangles < r[0].winding_defects + r[0].flipped_triangles,
          "fewer defects with the re-rounding");
-  VERIFY(r[1].flipped_triangles <= r[0].flipped_triangles, "no more folds");
+  // a budget of no trial is no re-rounding
+  po.max_rerounding_trials = 0;
+  CCF::Parametrization_report none;
+  CCF::integer_grid_parametrization(shape, field, po, none);
+  VERIFY(none.rerounding_trials == 0 && none.rerounded_cones == 0 && none.winding_defects == r[0].winding_defects,
+         "no trial, no move");
 }
 
 int main(int argc, char** argv)

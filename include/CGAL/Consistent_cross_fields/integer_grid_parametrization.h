@@ -80,7 +80,7 @@ struct Parametrization_options
   /// the seams held exactly)
   bool untangle = true;
   /// with `untangle`, move the cones next to the winding defects that the untangling leaves
-  /// to a neighboring grid point where that leaves fewer defects (stage 6 of
+  /// to a neighboring grid point where that leaves fewer defects (the end of stage 6 of
   /// `integer_grid_parametrization()`)
   bool reround_cones = true;
   /// the moves of cones the re-rounding tries at most (8 neighboring grid points per move;
@@ -293,7 +293,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
 
   // 5. local stiffening, the degenerate faces aside
   const internal::Grid_regions regions(m, cm, unknowns, constraints);
-  const std::vector<char> degenerate =
+  std::vector<char> degenerate =
       internal::degenerate_faces(cm.wedge, unknowns.number_of_wedges, constraints, constraints.parameters(y));
   report.flipped_before_untangling = internal::stiffen_folds<EigenSolver>(
       m, cm, constraints, regions, degenerate, h, options.stiffening_iterations, energy, y, report.stiffening_steps,
@@ -313,8 +313,8 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
      !internal::winding_defects(m, cm, constraints.parameters(y)).empty()) {
     progress("re-rounding the cones at winding defects", 0.);
     internal::Cone_rerounding_report rerounding;
-    internal::reround_cones<EigenSolver>(m, cm, unknowns, constraints, regions, degenerate, h, options.untangle,
-                                         energy, y, rerounding, options.max_rerounding_trials);
+    internal::reround_cones<EigenSolver>(m, cm, unknowns, constraints, regions, degenerate, h, energy, y, rerounding,
+                                         options.max_rerounding_trials);
     report.rerounded_cones = rerounding.moves_kept;
     report.rerounding_trials = rerounding.trials;
     lap("cone re-rounding");

@@ -12,8 +12,8 @@
 // The defect was made by the greedy rounding: the grid point a cone was rounded to, next to
 // the grid points of the cones of its cluster, leaves the map no unfolded way around them.
 // This stage moves such a cone to a neighboring grid point (one unit in u, v or both), solves
-// the continuous unknowns around it again, stiffens and untangles, and keeps the move if the
-// defects (folds and windings, `layout_defects()`) go down.
+// the continuous unknowns around it again and untangles, and keeps the move if the defects
+// (folds and windings, `layout_defects()`) go down.
 
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_CONE_REROUNDING_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_CONE_REROUNDING_H
@@ -53,12 +53,23 @@ struct Cone_move
 };
 
 /// The moves of the cone at vertex s, the most local first (fewest variables touched), at
-/// most `max_moves`: empty if its wedges are pinned or tied to the integers by other than
-/// unimodular combinations.
+/// most `max_moves`, each pair of unknowns once (the copies of the cone across its seams
+/// give the same pair, rotated): empty if its wedges are pinned or tied to the integers by
+/// other than unimodular combinations. A pair is a move only if B is integral and the two
+/// unknowns enter every integer variable with integral coefficients, so that every integer
+/// stays integral (not so where the eliminator left fractional coefficients,
+/// `Grid_constraints::non_unimodular_constraints`).
 inline std::vector<Cone_move> cone_moves(const Grid_unknowns& u, const Grid_constraints& c, int s,
                                          std::size_t max_moves = 2)
 {
   typedef Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator Row;
+  auto integral = [](double a) { return std::abs(a - std::nearbyint(a)) < 1e-12; };
+  // the unknown enters every integer variable with an integral coefficient
+  auto keeps_integers = [&](int k) {
+    for(Sparse_matrix::InnerIterator it(c.N, k); it; ++it)
+      if(u.is_integer[it.row()] && !integral(it.value())) return false;
+    return true;
+  };
   auto coefficient = [&](int row, int k) {
     for(Row it(c.Nr, row); it; ++it)
       if(it.col() == k) return it.value();
@@ -80,6 +91,11 @@ inline std::vector<Cone_move> cone_moves(const Grid_unknowns& u, const Grid_cons
         const double b10 = coefficient(2 * w + 1, k0), b11 = coefficient(2 * w + 1, k1);
         const double det = b00 * b11 - b01 * b10;
         if(std::abs(std::abs(det) - 1.) > 1e-12) continue;
+        if(!integral(b00) || !integral(b01) || !integral(b10) || !integral(b11)) continue;
+        if(!keeps_integers(k0) || !keeps_integers(k1)) continue;
+        bool seen = false;
+        for(const Cone_move& other : moves) seen = seen || (other.unknown[0] == k0 && other.unknown[1] == k1);
+        if(seen) continue;
         Cone_move m;
         m.unknown = {{k0, k1}};
         m.inverse = {{{{b11 / det, -b01 / det}}, {{-b10 / det, b00 / det}}}};
@@ -140,90 +156,114 @@ struct Cone_rerounding_report
   int defects_before = 0, defects_after = 0; ///< `layout_defects()` before and after
 };
 
+/// A map of the re-rounding: its free unknowns, its degenerate faces (`degenerate_faces()`,
+/// which a move of the integers changes) and its defects (`layout_defects()`).
+struct Rerounded_map
+{
+  Eigen::VectorXd y;
+  std::vector<char> degenerate;
+  int defects = 0;
+};
+
+/// the map y with its degenerate faces and defects
+inline Rerounded_map rerounded_map(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_unknowns& u,
+                                   const Grid_constraints& c, const Grid_energy& energy, Eigen::VectorXd y)
+{
+  Rerounded_map r;
+  r.y = std::move(y);
+  const Eigen::VectorXd x = c.parameters(r.y);
+  r.degenerate = degenerate_faces(cm.wedge, u.number_of_wedges, c, x);
+  std::vector<char> marked;
+  r.defects = layout_defects(m, energy, cm, r.degenerate, x, marked);
+  return r;
+}
+
 /// Re-rounds the cones near the winding defects of y (see the top of this file), on the
-/// energy of the map (`energy`, with the weights of its stiffening). For each movable cone
-/// within `rings` rings of a winding defect, in turn, the eight neighboring grid points are
-/// tried for each of its most local moves (`cone_moves()`): the integer unknowns moved and
-/// the continuous unknowns within `solve_rings` rings of what they move solved again
-/// (`solve_local()`). The `untangled_per_cone` moves with the fewest defects then have the
-/// folds among the faces that changed untangled (`untangle_folds()`, the cost of the stage),
-/// and the best of them is kept if it leaves fewer defects
-/// (`layout_defects()`) than there are; the stage stops when no winding defect is left or
-/// no cone can be moved for the better, or after `max_trials` moves tried (a map wound
-/// wrongly all over, which this stage does not repair, then costs a bounded time). The
-/// integers stay exactly integral. Returns the defects left.
+/// energy of the map (`energy`, with the weights of its stiffening). Each movable cone
+/// within `rings` rings of a winding defect is tried once, in turn: the eight neighboring
+/// grid points for each of its most local moves (`cone_moves()`), the integer unknowns moved
+/// and the continuous unknowns within `solve_rings` rings of what they move solved again (one
+/// factorization per move, `Local_solver`). The `untangled_per_cone` steps with the fewest
+/// defects then have the folds among the faces that changed untangled (`untangle_folds()`,
+/// the cost of the stage), and the best of them is kept if it leaves fewer defects
+/// (`layout_defects()`, with the degenerate faces of each map) than there are. The stage stops
+/// when no winding defect is left, when every cone near the defects has been tried, or before
+/// a cone whose steps would take the trials beyond `max_trials` (a map wound wrongly all
+/// over, which this stage does not repair, then costs a bounded time). The integers stay
+/// exactly integral. Returns the defects left; `degenerate` becomes the degenerate faces of
+/// the map returned.
 template <class EigenSolver>
 int reround_cones(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_unknowns& u,
-                  const Grid_constraints& c, const Grid_regions& regions, const std::vector<char>& degenerate,
-                  double h, bool untangle, const Grid_energy& energy, Eigen::VectorXd& y,
-                  Cone_rerounding_report& report, int max_trials, std::size_t untangled_per_cone = 2, int rings = 2,
-                  int solve_rings = 8)
+                  const Grid_constraints& c, const Grid_regions& regions, std::vector<char>& degenerate, double h,
+                  const Grid_energy& energy, Eigen::VectorXd& y, Cone_rerounding_report& report, int max_trials,
+                  std::size_t untangled_per_cone = 2, int rings = 2, int solve_rings = 8)
 {
-  std::vector<char> marked;
-  int defects = layout_defects(m, energy, cm, degenerate, c.parameters(y), marked);
-  report.defects_before = defects;
+  const int nf = m.number_of_faces();
+  Rerounded_map current = rerounded_map(m, cm, u, c, energy, y);
+  report.defects_before = current.defects;
   std::vector<char> tried(m.number_of_vertices(), 0);
-  for(;;) {
-    const std::vector<int> windings = winding_defects(m, cm, c.parameters(y));
+  bool budget_left = true;
+  for(bool moved = true; moved && budget_left;) {
+    moved = false;
+    const std::vector<int> windings = winding_defects(m, cm, c.parameters(current.y));
     if(windings.empty()) break;
-    bool moved = false;
     for(int s : cones_near(m, cm, windings, rings)) {
-      if(report.trials >= max_trials) break;
       if(tried[s]) continue;
       tried[s] = 1;
       const std::vector<Cone_move> moves = cone_moves(u, c, s);
       if(moves.empty()) continue;
+      if(report.trials + 8 * static_cast<int>(moves.size()) > max_trials) {
+        budget_left = false;
+        break;
+      }
       ++report.cones_tried;
-      // every move solved, ranked by its defects before any untangling; the best few untangled
-      std::vector<std::pair<int, Eigen::VectorXd> > solved;
+      // every step solved and ranked by its defects before any untangling; the best few kept
+      std::vector<Rerounded_map> best;
       for(const Cone_move& move : moves) {
         const Grid_region region = regions.region(faces_moved_by(m, u, c, move), solve_rings);
+        Local_solver<EigenSolver> local(energy, c, region);
         for(int du = -1; du <= 1; ++du)
           for(int dv = -1; dv <= 1; ++dv) {
             if(du == 0 && dv == 0) continue;
             ++report.trials;
-            Eigen::VectorXd z = y;
+            Eigen::VectorXd z = current.y;
             move.apply(z, du, dv);
-            solve_local<EigenSolver>(energy, c, region, z);
-            std::vector<char> now;
-            solved.emplace_back(layout_defects(m, energy, cm, degenerate, c.parameters(z), now), std::move(z));
+            local.solve(z);
+            Rerounded_map r = rerounded_map(m, cm, u, c, energy, std::move(z));
+            auto at = std::upper_bound(best.begin(), best.end(), r.defects,
+                                       [](int d, const Rerounded_map& b) { return d < b.defects; });
+            if(std::size_t(at - best.begin()) < untangled_per_cone) best.insert(at, std::move(r));
+            if(best.size() > untangled_per_cone) best.pop_back();
           }
       }
-      std::stable_sort(solved.begin(), solved.end(),
-                       [](const auto& a, const auto& b) { return a.first < b.first; });
-      int best = defects;
-      Eigen::VectorXd best_y;
-      for(std::size_t k = 0; k < solved.size() && k < untangled_per_cone; ++k) {
-        Eigen::VectorXd& z = solved[k].second;
-        if(untangle) {
-          std::vector<char> changed(m.number_of_faces(), 0);
-          const Eigen::VectorXd x0 = c.parameters(y), x1 = c.parameters(z);
-          for(int f = 0; f < m.number_of_faces(); ++f)
-            for(int i = 0; i < 3; ++i) {
-              const int w = cm.wedge[3 * f + i];
-              if(x0(2 * w) != x1(2 * w) || x0(2 * w + 1) != x1(2 * w + 1)) changed[f] = 1;
-            }
-          untangle_folds(energy, cm, c, regions, degenerate, h, z, 32, &changed);
-        }
-        std::vector<char> now;
-        const int left = layout_defects(m, energy, cm, degenerate, c.parameters(z), now);
-        if(left < best) {
-          best = left;
-          best_y = z;
-        }
+      const Eigen::VectorXd x0 = c.parameters(current.y);
+      Rerounded_map kept;
+      kept.defects = current.defects;
+      for(Rerounded_map& r : best) {
+        // the folds among the faces whose parameters the step changed
+        const Eigen::VectorXd x1 = c.parameters(r.y);
+        std::vector<char> changed(nf, 0);
+        for(int f = 0; f < nf; ++f)
+          for(int i = 0; i < 3; ++i) {
+            const int w = cm.wedge[3 * f + i];
+            if(x0(2 * w) != x1(2 * w) || x0(2 * w + 1) != x1(2 * w + 1)) changed[f] = 1;
+          }
+        untangle_folds(energy, cm, c, regions, r.degenerate, h, r.y, 32, &changed);
+        Rerounded_map untangled = rerounded_map(m, cm, u, c, energy, std::move(r.y));
+        if(untangled.defects < kept.defects) kept = std::move(untangled);
       }
-      if(best < defects) {
-        y = best_y;
-        defects = best;
+      if(kept.defects < current.defects) {
+        current = std::move(kept);
         ++report.moves_kept;
         moved = true;
         break; // the windings changed: look again
       }
     }
-    if(!moved) break;
   }
-  report.defects_after = defects;
-  return defects;
+  y = current.y;
+  degenerate = current.degenerate;
+  report.defects_after = current.defects;
+  return current.defects;
 }
 
 } // namespace internal

@@ -273,36 +273,64 @@ private:
   std::vector<std::vector<int> > m_vertex_faces;
 };
 
+/// The local re-solve of region r for the (weighted) energy, every other unknown of y held:
+/// an exact block Gauss-Seidel step, the rows of the region assembled from its whole
+/// support. The region's block is factorized once; `solve()` then re-solves any y whose other
+/// unknowns changed (the integers moved, say). Throws `std::runtime_error` if the
+/// factorization fails.
+template <class EigenSolver>
+class Local_solver
+{
+public:
+  Local_solver(const Grid_energy& energy, const Grid_constraints& c, const Grid_region& r) : m_region(r)
+  {
+    const std::vector<int>& local = r.unknowns;
+    const std::vector<int>& map = r.local_index;
+    if(local.empty()) return;
+    energy.reduced_system(c.N, c.d, m_K, m_rhs, &r.support);
+    std::vector<Eigen::Triplet<double> > t;
+    for(int j : local)
+      for(Sparse_matrix::InnerIterator it(m_K, j); it; ++it)
+        if(map[it.row()] >= 0) t.emplace_back(map[it.row()], map[j], it.value());
+    const int nl = static_cast<int>(local.size());
+    Sparse_matrix Kl(nl, nl);
+    Kl.setFromTriplets(t.begin(), t.end());
+    m_solver.compute(Kl);
+    if(m_solver.info() != Eigen::Success)
+      throw std::runtime_error("the factorization of the stiffened parametrization system failed");
+  }
+  Local_solver(const Local_solver&) = delete;
+  Local_solver& operator=(const Local_solver&) = delete;
+
+  /// the unknowns of the region in y re-solved, the others held
+  void solve(Eigen::VectorXd& y)
+  {
+    const std::vector<int>& local = m_region.unknowns;
+    if(local.empty()) return;
+    Eigen::VectorXd y_rest = y;
+    for(int j : local) y_rest(j) = 0.;
+    const Eigen::VectorXd K_rest = m_K * y_rest;
+    const int nl = static_cast<int>(local.size());
+    Eigen::VectorXd bl(nl);
+    for(int a = 0; a < nl; ++a) bl(a) = m_rhs(local[a]) - K_rest(local[a]);
+    const Eigen::VectorXd yl = m_solver.solve(bl);
+    for(int a = 0; a < nl; ++a) y(local[a]) = yl(a);
+  }
+
+private:
+  const Grid_region& m_region;
+  Sparse_matrix m_K;
+  Eigen::VectorXd m_rhs;
+  EigenSolver m_solver;
+};
+
 /// Re-solves the unknowns of region r for the (weighted) energy, every other unknown of y
-/// held: an exact block Gauss-Seidel step, the rows of the region assembled from its whole
-/// support. Throws `std::runtime_error` if the factorization fails.
+/// held (`Local_solver`, used once). Throws `std::runtime_error` if the factorization fails.
 template <class EigenSolver>
 void solve_local(const Grid_energy& energy, const Grid_constraints& c, const Grid_region& r, Eigen::VectorXd& y)
 {
-  const std::vector<int>& local = r.unknowns;
-  const std::vector<int>& map = r.local_index;
-  if(local.empty()) return;
-  Sparse_matrix K;
-  Eigen::VectorXd rhs;
-  energy.reduced_system(c.N, c.d, K, rhs, &r.support);
-  Eigen::VectorXd y_rest = y;
-  for(int j : local) y_rest(j) = 0.;
-  const Eigen::VectorXd K_rest = K * y_rest;
-  std::vector<Eigen::Triplet<double> > t;
-  for(int j : local)
-    for(Sparse_matrix::InnerIterator it(K, j); it; ++it)
-      if(map[it.row()] >= 0) t.emplace_back(map[it.row()], map[j], it.value());
-  const int nl = static_cast<int>(local.size());
-  Sparse_matrix Kl(nl, nl);
-  Kl.setFromTriplets(t.begin(), t.end());
-  Eigen::VectorXd bl(nl);
-  for(int a = 0; a < nl; ++a) bl(a) = rhs(local[a]) - K_rest(local[a]);
-  EigenSolver solver;
-  solver.compute(Kl);
-  if(solver.info() != Eigen::Success)
-    throw std::runtime_error("the factorization of the stiffened parametrization system failed");
-  const Eigen::VectorXd yl = solver.solve(bl);
-  for(int a = 0; a < nl; ++a) y(local[a]) = yl(a);
+  Local_solver<EigenSolver> local(energy, c, r);
+  local.solve(y);
 }
 
 /// Counts the folded faces of x (non-positive Jacobian or parameter area), degenerate ones
