@@ -21,6 +21,8 @@
 #include <CGAL/Consistent_cross_fields/transferred_quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
+#include <CGAL/Consistent_cross_fields/IO/field_files.h>
+#include <CGAL/Consistent_cross_fields/IO/map_files.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -108,53 +110,12 @@ std::string at(const std::string& file, long line = 0)
 }
 
 // ---------------------------------------------------------------------------------------
-// number parsing (whole token, no leading or trailing garbage)
+// number parsing (whole token, no leading or trailing garbage) and fields: those of the
+// library's readers, so that the mesh and the map files read numbers alike
 
-bool parse_double(const std::string& s, double& x)
-{
-  if(s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
-  errno = 0;
-  char* end = nullptr;
-  x = std::strtod(s.c_str(), &end);
-  if(end != s.c_str() + s.size()) return false;
-  // overflow gives +-HUGE_VAL: keep it as an infinite value, which the checks reject
-  return true;
-}
-
-bool parse_integer(const std::string& s, long long& x)
-{
-  if(s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
-  errno = 0;
-  char* end = nullptr;
-  x = std::strtoll(s.c_str(), &end, 10);
-  return end == s.c_str() + s.size() && errno == 0;
-}
-
-/// the whitespace-separated fields of `line`, into `out` (cleared first; reusing it avoids
-/// allocations when reading large files line by line)
-void split_fields(const std::string& line, std::vector<std::string>& out)
-{
-  std::size_t n = 0;
-  const char* c = line.data();
-  const char* const end = c + line.size();
-  while(c < end) {
-    while(c < end && std::isspace(static_cast<unsigned char>(*c))) ++c;
-    const char* start = c;
-    while(c < end && !std::isspace(static_cast<unsigned char>(*c))) ++c;
-    if(c == start) break;
-    if(n < out.size()) out[n].assign(start, c);
-    else out.emplace_back(start, c);
-    ++n;
-  }
-  out.resize(n);
-}
-
-std::vector<std::string> split_fields(const std::string& line)
-{
-  std::vector<std::string> out;
-  split_fields(line, out);
-  return out;
-}
+using CCF::IO::internal::parse_double;
+using CCF::IO::internal::parse_integer;
+using CCF::IO::internal::split_fields;
 
 std::string format_double(double x, const char* fmt = "%.10g")
 {
@@ -962,9 +923,7 @@ bool is_functional_map_file(const std::string& path)
 {
   check_readable(path, "map file");
   std::ifstream in(path);
-  std::string word;
-  in >> word;
-  return word == "functional_map";
+  return CCF::IO::is_functional_map_file(in);
 }
 
 /// A functional map file: the pull-back C of the map it names, from `source` (the mesh the
@@ -974,67 +933,29 @@ CCF::Functional_map read_functional_map_file(const std::string& path, const std:
                                              const CCF::Cross_field_shape& target)
 {
   std::ifstream in(path);
-  CCF::Functional_map fm;
-  std::string error;
-  if(!CCF::read_functional_map(in, source.vertex_mass(), target.vertex_mass(), fm, error))
-    fail(path + ": " + error + " (functional map from " + quote(source_path) + " to " + quote(target_path) + ")");
-  return fm;
+  try {
+    return CCF::IO::read_functional_map(in, path, source.vertex_mass(), target.vertex_mass());
+  } catch(const CCF::IO::Read_error& e) {
+    fail(path + ": line " + std::to_string(e.line_number()) + ": " + e.reason() + " (functional map from " +
+         quote(source_path) + " to " + quote(target_path) + ")");
+  }
 }
 
-/// A pointwise map file: one line per vertex of the source mesh (`source_vertices` of
-/// them, from `source_path`), images in the target mesh (`soup`, from `mesh_path`).
+/// A pointwise map file (CCF::IO::read_pointwise_map()): one line per vertex of the source
+/// mesh (`source_vertices` of them, from `source_path`), images in the target mesh (`soup`,
+/// from `mesh_path`).
 CCF::Pointwise_map read_map(const std::string& path, const std::string& mesh_path, const Soup& soup,
                             std::size_t source_vertices, const std::string& source_path)
 {
-  std::vector<std::string> lines = read_lines(path, "map file");
-  while(!lines.empty() && split_fields(lines.back()).empty()) lines.pop_back();
-  const std::size_t nv = soup.points.size(), nf = soup.faces.size();
-  if(lines.size() != source_vertices)
-    fail(at(path) + "expected " + std::to_string(source_vertices) + " lines (one per vertex of " + quote(source_path) +
-         "), found " + std::to_string(lines.size()));
-  CCF::Pointwise_map phi;
-  phi.number_of_target_vertices = static_cast<int>(nv);
-  phi.images.resize(source_vertices);
-  for(std::size_t i = 0; i < source_vertices; ++i) {
-    const std::string where = at(path, long(i) + 1);
-    const std::vector<std::string> t = split_fields(lines[i]);
-    if(t.size() != 1 && t.size() != 4)
-      fail(where + std::to_string(t.size()) + " fields, expected 1 ('t': a vertex) or 4 "
-           "('t b0 b1 b2': a face and barycentric weights)");
-    long long id = 0;
-    double x = 0.;
-    if(!parse_integer(t[0], id)) {
-      if(parse_double(t[0], x)) fail(where + "the index " + quote(t[0]) + " is not an integer");
-      fail(where + "the index " + quote(t[0]) + " is not a number");
-    }
-    if(t.size() == 1) {
-      if(id < 0 || id >= static_cast<long long>(nv))
-        fail(where + "vertex index " + t[0] + " is out of range (the mesh " + quote(mesh_path) + " has " +
-             std::to_string(nv) + " vertices, 0.." + std::to_string(nv - 1) + ")");
-      phi.images[i] = CCF::Surface_point::at_vertex(static_cast<int>(id));
-      continue;
-    }
-    if(id < 0 || id >= static_cast<long long>(nf))
-      fail(where + "face index " + t[0] + " is out of range (the mesh " + quote(mesh_path) + " has " +
-           std::to_string(nf) + " faces, 0.." + std::to_string(nf - 1) + ")");
-    CCF::Surface_point p;
-    double sum = 0.;
-    for(int k = 0; k < 3; ++k) {
-      double b = 0.;
-      if(!parse_double(t[k + 1], b))
-        fail(where + "weight b" + std::to_string(k) + " = " + quote(t[k + 1]) + " is not a number");
-      if(std::isnan(b)) fail(where + "weight b" + std::to_string(k) + " is NaN");
-      if(!std::isfinite(b)) fail(where + "weight b" + std::to_string(k) + " is not finite");
-      if(b < -1e-6) fail(where + "weight b" + std::to_string(k) + " = " + t[k + 1] + " is negative");
-      p.vertices[k] = static_cast<int>(soup.faces[std::size_t(id)][k]);
-      p.weights[k] = b;
-      sum += b;
-    }
-    if(!(std::abs(sum - 1.) <= 1e-6))
-      fail(where + "the weights sum to " + format_double(sum, "%.9g") + ", not 1 (tolerance 1e-6)");
-    phi.images[i] = p;
+  check_readable(path, "map file");
+  std::ifstream in(path, std::ios::binary);
+  try {
+    return CCF::IO::read_pointwise_map(in, path, source_vertices, soup.points.size(), soup.faces, source_path,
+                                       mesh_path);
+  } catch(const CCF::IO::Read_error& e) {
+    if(in.bad()) fail("cannot read map file " + quote(path) + ": " + std::strerror(errno));
+    fail(at(e.file_name(), long(e.line_number())) + e.reason());
   }
-  return phi;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1524,26 +1445,14 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
   // the outputs: all to temporary files first
   progress.say("writing");
   auto field_text = [&](const CCF::Cross_field_shape& sh, const CCF::Cross_field& field) {
-    std::string s;
-    s.reserve(std::size_t(sh.number_of_faces()) * 40);
-    for(int f = 0; f < sh.number_of_faces(); ++f) {
-      Eigen::Vector3d d = sh.frames().to_vector(f, field.crosses[f]);
-      if(d.norm() > 0.) d.normalize();
-      char buf[128];
-      std::snprintf(buf, sizeof(buf), "%.9g %.9g %.9g\n", d.x(), d.y(), d.z());
-      s += buf;
-    }
-    return s;
+    std::ostringstream s;
+    CCF::IO::write_field(s, sh, field);
+    return s.str();
   };
   auto singularity_text = [&](const CCF::Cross_field& field) {
-    std::string s;
-    for(std::size_t v = 0; v < field.indices.size(); ++v)
-      if(field.indices[v] != 0) {
-        char buf[64];
-        std::snprintf(buf, sizeof(buf), "%zu %g\n", v, field.indices[v] / 4.);
-        s += buf;
-      }
-    return s;
+    std::ostringstream s;
+    CCF::IO::write_singularities(s, field.indices);
+    return s.str();
   };
   for(Output& out : outputs) {
     if(out.option == "--field") write_temporary(out, field_text(shape, fields[0]));

@@ -13,6 +13,7 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 
+#include <CGAL/Consistent_cross_fields/IO/map_files.h>
 #include <CGAL/Consistent_cross_fields/Functional_map.h>
 #include "test_support.h"
 
@@ -317,16 +318,33 @@ static void test_functional_maps()
   const CCF::Functional_map fm = CCF::reduced_functional_map(CCF::pull_back_matrix(id), B, B);
   VERIFY((fm.C - Eigen::MatrixXd::Identity(k, k)).cwiseAbs().maxCoeff() < 1e-8, "the identity reduces to the identity");
   std::stringstream io;
-  CCF::write_functional_map(io, fm);
+  CCF::IO::write_functional_map(io, fm);
   CCF::Functional_map back;
   std::string error;
-  VERIFY(CCF::read_functional_map(io, s.vertex_mass(), s.vertex_mass(), back, error), "the file reads back: " + error);
-  VERIFY((back.C - fm.C).norm() < 1e-12 && (back.source_basis->eigenfunctions() - B->eigenfunctions()).norm() < 1e-10,
-        "the file keeps the map and the basis");
-  std::stringstream broken(io.str().substr(0, io.str().size() / 2));
-  VERIFY(!CCF::read_functional_map(broken, s.vertex_mass(), s.vertex_mass(), back, error) &&
-            error.find("line") != std::string::npos,
-        "a truncated file is refused with its line: " + error);
+  try {
+    back = CCF::IO::read_functional_map(io, "identity.fmap", s.vertex_mass(), s.vertex_mass());
+  } catch(const CCF::IO::Read_error& e) {
+    error = e.what();
+  }
+  VERIFY(error.empty() && back.source_basis && back.target_basis, "the file reads back: " + error);
+  VERIFY(error.empty() && (back.C - fm.C).norm() < 1e-12 &&
+             (back.source_basis->eigenfunctions() - B->eigenfunctions()).norm() < 1e-10,
+         "the file keeps the map and the basis");
+  // cut after 5 characters of line `cut` (1 header line, k rows of C, then the source basis)
+  const std::string text = io.str();
+  const std::size_t cut = std::size_t(k) + 11;
+  std::size_t cut_at = 0;
+  for(std::size_t l = 1; l < cut; ++l) cut_at = text.find('\n', cut_at) + 1;
+  std::stringstream broken(text.substr(0, cut_at + 5) + "\n");
+  std::size_t line = 0;
+  try {
+    CCF::IO::read_functional_map(broken, "broken.fmap", s.vertex_mass(), s.vertex_mass());
+  } catch(const CCF::IO::Read_error& e) {
+    line = e.line_number();
+    error = e.what();
+  }
+  VERIFY(line == cut && error.find("broken.fmap:" + std::to_string(cut) + ": ") == 0,
+         "a truncated file is refused with its line: " + error);
   const CCF::Pointwise_map nn = CCF::pointwise_map_from_functional_map(fm);
   int same = 0;
   for(int v = 0; v < n; ++v) same += (nn.images[v].vertices[0] == v);

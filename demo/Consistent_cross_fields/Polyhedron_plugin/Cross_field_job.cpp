@@ -16,6 +16,7 @@
 #include <CGAL/Consistent_cross_fields/quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 #include <CGAL/Consistent_cross_fields/unit_length_refinement.h>
+#include <CGAL/Consistent_cross_fields/IO/map_files.h>
 
 #include <CGAL/Real_timer.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -32,115 +33,51 @@ namespace {
 
 std::string in_quotes(const std::string& s) { return "'" + s + "'"; }
 
-/// "'file', line N: "
-std::string at(const std::string& file, std::size_t line)
+/// the message of a map file that cannot be used: "'file', line N: reason" ("'file': reason"
+/// when the fault is the whole file), the style of the program's messages
+std::string message_of(const IO::Read_error& e)
 {
-  return in_quotes(file) + ", line " + std::to_string(line) + ": ";
+  return in_quotes(e.file_name()) + (e.line_number() > 0 ? ", line " + std::to_string(e.line_number()) : std::string()) +
+         ": " + e.reason();
 }
 
-/// The lines of a text file, without the trailing blank ones.
-std::vector<std::string> read_lines(const std::string& path)
+std::ifstream open_map_file(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   if(!in) throw std::invalid_argument("cannot open the map file " + in_quotes(path));
-  std::vector<std::string> lines;
-  std::string line;
-  while(std::getline(in, line)) {
-    if(!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
-  }
-  if(in.bad()) throw std::invalid_argument("cannot read the map file " + in_quotes(path));
-  while(!lines.empty() && lines.back().find_first_not_of(" \t") == std::string::npos) lines.pop_back();
-  return lines;
+  return in;
 }
 
 /// whether a map file holds a functional map (its first word is 'functional_map')
 bool is_functional_map_file(const std::string& path)
 {
-  std::ifstream in(path);
-  if(!in) throw std::invalid_argument("cannot open the map file " + in_quotes(path));
-  std::string word;
-  in >> word;
-  return word == "functional_map";
+  std::ifstream in = open_map_file(path);
+  return IO::is_functional_map_file(in);
 }
 
-/// A pointwise map file (SPEC 8): one line per vertex of the source mesh, 't' (target
-/// vertex t) or 't b0 b1 b2' (target face t, barycentric weights of its vertices in the
-/// order the face lists them).
-Pointwise_map read_pointwise_map_file(const std::string& path, std::size_t source_vertices, const Mesh& target,
+/// A pointwise map file (SPEC 8, IO::read_pointwise_map()) from `source` into `target`.
+Pointwise_map read_pointwise_map_file(const std::string& path, const Mesh& source, const Mesh& target,
                                       const std::string& source_name, const std::string& target_name)
 {
-  const std::vector<std::string> lines = read_lines(path);
-  if(lines.size() != source_vertices)
-    throw std::invalid_argument(in_quotes(path) + ": expected " + std::to_string(source_vertices) +
-                                " lines (one per vertex of " + in_quotes(source_name) + "), found " +
-                                std::to_string(lines.size()));
-  const long long nv = static_cast<long long>(num_vertices(target));
-  const long long nf = static_cast<long long>(num_faces(target));
-  Pointwise_map phi;
-  phi.number_of_target_vertices = static_cast<int>(nv);
-  phi.images.resize(source_vertices);
-  for(std::size_t i = 0; i < lines.size(); ++i) {
-    std::istringstream in(lines[i]);
-    std::vector<std::string> t;
-    for(std::string w; in >> w;) t.push_back(w);
-    if(t.size() != 1 && t.size() != 4)
-      throw std::invalid_argument(at(path, i + 1) + std::to_string(t.size()) +
-                                  " fields, expected 1 ('t': a vertex) or 4 ('t b0 b1 b2': a face and weights)");
-    std::size_t used = 0;
-    long long id = -1;
-    try {
-      id = std::stoll(t[0], &used);
-    } catch(const std::exception&) {
-      used = 0;
-    }
-    if(used != t[0].size()) throw std::invalid_argument(at(path, i + 1) + "the index " + in_quotes(t[0]) + " is not an integer");
-    if(t.size() == 1) {
-      if(id < 0 || id >= nv)
-        throw std::invalid_argument(at(path, i + 1) + "vertex index " + t[0] + " is out of range (" +
-                                    in_quotes(target_name) + " has " + std::to_string(nv) + " vertices)");
-      phi.images[i] = Surface_point::at_vertex(static_cast<int>(id));
-      continue;
-    }
-    if(id < 0 || id >= nf)
-      throw std::invalid_argument(at(path, i + 1) + "face index " + t[0] + " is out of range (" + in_quotes(target_name) +
-                                  " has " + std::to_string(nf) + " faces)");
-    Surface_point p;
-    double sum = 0.;
-    int k = 0;
-    for(Mesh::Vertex_index v : vertices_around_face(halfedge(Mesh::Face_index(Mesh::size_type(id)), target), target)) {
-      double b = 0.;
-      try {
-        b = std::stod(t[k + 1], &used);
-      } catch(const std::exception&) {
-        used = 0;
-      }
-      if(used != t[k + 1].size() || !std::isfinite(b) || b < -1e-6)
-        throw std::invalid_argument(at(path, i + 1) + "weight b" + std::to_string(k) + " = " + in_quotes(t[k + 1]) +
-                                    " is not a non-negative number");
-      p.vertices[k] = static_cast<int>(v);
-      p.weights[k] = b;
-      sum += b;
-      ++k;
-    }
-    if(!(std::abs(sum - 1.) <= 1e-6))
-      throw std::invalid_argument(at(path, i + 1) + "the weights sum to " + std::to_string(sum) + ", not 1");
-    phi.images[i] = p;
+  std::ifstream in = open_map_file(path);
+  try {
+    return IO::read_pointwise_map(in, path, source, target, source_name, target_name);
+  } catch(const IO::Read_error& e) {
+    throw std::invalid_argument(message_of(e));
   }
-  return phi;
 }
 
-/// A functional map file (the format of `write_functional_map()`): the pull-back from
+/// A functional map file (the format of `IO::write_functional_map()`): the pull-back from
 /// `source` to `target`.
 Functional_map read_functional_map_file(const std::string& path, const Cross_field_shape& source,
                                         const Cross_field_shape& target)
 {
-  std::ifstream in(path);
-  Functional_map fm;
-  std::string error;
-  if(!read_functional_map(in, source.vertex_mass(), target.vertex_mass(), fm, error))
-    throw std::invalid_argument(in_quotes(path) + ": " + error);
-  return fm;
+  std::ifstream in = open_map_file(path);
+  try {
+    return IO::read_functional_map(in, path, source.vertex_mass(), target.vertex_mass());
+  } catch(const IO::Read_error& e) {
+    throw std::invalid_argument(message_of(e));
+  }
 }
 
 int euler_characteristic(const Mesh& m)
@@ -288,7 +225,7 @@ Design_result run_design(const Design_request& r, const Progress_callback& progr
       progress("reading the self-map " + in_quotes(r.self_map_file), 0.);
       is_functional = is_functional_map_file(r.self_map_file);
       if(is_functional) functional = read_functional_map_file(r.self_map_file, *shape, *shape);
-      else self_map = read_pointwise_map_file(r.self_map_file, num_vertices(*r.mesh), *r.mesh, r.name, r.name);
+      else self_map = read_pointwise_map_file(r.self_map_file, *r.mesh, *r.mesh, r.name, r.name);
       result.map_description = std::string(is_functional ? "functional" : "pointwise") + " self-map " +
                                in_quotes(r.self_map_file);
       break;
@@ -314,12 +251,12 @@ Design_result run_design(const Design_request& r, const Progress_callback& progr
       if(!r.map12_file.empty()) {
         progress("reading the map " + in_quotes(r.map12_file), 0.);
         if(f12) c21 = read_functional_map_file(r.map12_file, *shape2, *shape); // pull-back of 1 -> 2
-        else map12 = read_pointwise_map_file(r.map12_file, num_vertices(*r.mesh), *r.mesh2, r.name, r.name2);
+        else map12 = read_pointwise_map_file(r.map12_file, *r.mesh, *r.mesh2, r.name, r.name2);
       }
       if(!r.map21_file.empty()) {
         progress("reading the map " + in_quotes(r.map21_file), 0.);
         if(f21) c12 = read_functional_map_file(r.map21_file, *shape, *shape2);
-        else map21 = read_pointwise_map_file(r.map21_file, num_vertices(*r.mesh2), *r.mesh, r.name2, r.name);
+        else map21 = read_pointwise_map_file(r.map21_file, *r.mesh2, *r.mesh, r.name2, r.name);
       }
       std::string derived;
       if(r.map12_file.empty()) {

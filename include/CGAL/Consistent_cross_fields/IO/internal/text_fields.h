@@ -1,0 +1,126 @@
+// Copyright (c) 2026 The Consistent_cross_fields authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+// What the readers of the text formats share: lines, whitespace-separated fields, and
+// numbers that must fill their whole field.
+
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_IO_INTERNAL_TEXT_FIELDS_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_IO_INTERNAL_TEXT_FIELDS_H
+
+#include <CGAL/Consistent_cross_fields/IO/Read_error.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <istream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Consistent_cross_fields {
+namespace IO {
+namespace internal {
+
+inline std::string quote(const std::string& s) { return "'" + s + "'"; }
+
+inline std::string format_double(double x, const char* fmt = "%.10g")
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), fmt, x);
+  return buf;
+}
+
+/// a double filling the whole of `s` (no blank, no trailing garbage); an overflow gives
+/// +-HUGE_VAL, an infinite value that the callers reject
+inline bool parse_double(const std::string& s, double& x)
+{
+  if(s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
+  errno = 0;
+  char* end = nullptr;
+  x = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+/// a decimal integer filling the whole of `s`, in the range of long long
+inline bool parse_integer(const std::string& s, long long& x)
+{
+  if(s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
+  errno = 0;
+  char* end = nullptr;
+  x = std::strtoll(s.c_str(), &end, 10);
+  return end == s.c_str() + s.size() && errno == 0;
+}
+
+/// the whitespace-separated fields of `line`, into `out` (cleared first; reusing it avoids
+/// allocations when reading large files line by line)
+inline void split_fields(const std::string& line, std::vector<std::string>& out)
+{
+  std::size_t n = 0;
+  const char* c = line.data();
+  const char* const end = c + line.size();
+  while(c < end) {
+    while(c < end && std::isspace(static_cast<unsigned char>(*c))) ++c;
+    const char* start = c;
+    while(c < end && !std::isspace(static_cast<unsigned char>(*c))) ++c;
+    if(c == start) break;
+    if(n < out.size()) out[n].assign(start, c);
+    else out.emplace_back(start, c);
+    ++n;
+  }
+  out.resize(n);
+}
+
+inline std::vector<std::string> split_fields(const std::string& line)
+{
+  std::vector<std::string> out;
+  split_fields(line, out);
+  return out;
+}
+
+inline bool is_blank(const std::string& line)
+{
+  for(char c : line)
+    if(!std::isspace(static_cast<unsigned char>(c))) return false;
+  return true;
+}
+
+/// the lines of `in` (a trailing '\r' removed from each), without the trailing blank lines
+inline std::vector<std::string> read_lines(std::istream& in, const std::string& file_name)
+{
+  std::vector<std::string> lines;
+  std::string line;
+  while(std::getline(in, line)) {
+    if(!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  if(in.bad()) throw Read_error(file_name, 0, "cannot read the stream");
+  while(!lines.empty() && is_blank(lines.back())) lines.pop_back();
+  return lines;
+}
+
+/// the index in field `s` of line `line`, in [0, n): a vertex or a face (`what`) of the mesh
+/// `mesh_name`
+inline std::size_t index_field(const std::string& s, std::size_t n, const std::string& file_name, std::size_t line,
+                               const std::string& what, const std::string& mesh_name)
+{
+  long long id = 0;
+  double x = 0.;
+  if(!parse_integer(s, id)) {
+    if(parse_double(s, x)) throw Read_error(file_name, line, "the index " + quote(s) + " is not an integer");
+    throw Read_error(file_name, line, "the index " + quote(s) + " is not a number");
+  }
+  if(id < 0 || id >= static_cast<long long>(n))
+    throw Read_error(file_name, line,
+                     what + " index " + s + " is out of range (the mesh " + quote(mesh_name) + " has " +
+                         std::to_string(n) + (what == "vertex" ? " vertices" : " " + what + "s") +
+                         (n > 0 ? ", 0.." + std::to_string(n - 1) : std::string()) + ")");
+  return static_cast<std::size_t>(id);
+}
+
+} // namespace internal
+} // namespace IO
+} // namespace Consistent_cross_fields
+} // namespace CGAL
+
+#endif
