@@ -23,6 +23,8 @@
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
+#include <CGAL/Consistent_cross_fields/IO/field_files.h>
+#include <CGAL/Consistent_cross_fields/IO/map_files.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,6 +32,7 @@
 #include <iostream>
 #include <map>
 #include <random>
+#include <sstream>
 #include <string>
 
 namespace CCF = CGAL::Consistent_cross_fields;
@@ -728,6 +731,154 @@ static void test_simplification_noisy()
              " degrees)");
 }
 
+/// What `read` throws: the Read_error's line and what(), or line -1 and an empty message when
+/// it does not throw.
+template <typename Read>
+static std::pair<long, std::string> read_error_of(const Read& read)
+{
+  try {
+    read();
+  } catch(const CCF::IO::Read_error& e) {
+    return std::make_pair(long(e.line_number()), std::string(e.what()));
+  }
+  return std::make_pair(-1L, std::string());
+}
+
+/// The files of the IO headers: a designed field and its singularities through the writers
+/// and the readers, the field in Directional's .rawfield form, a pointwise map with vertex
+/// and barycentric lines through its reader and writer, and every kind of bad line refused
+/// with its line number.
+static void test_io_files()
+{
+  const Mesh m = load("sphere966.off");
+  const CCF::Cross_field_shape shape(m);
+  CCF::Design_report r;
+  const CCF::Cross_field field = design(m, CCF::Pointwise_map(), 0., 0.01, r);
+  const int nf = shape.number_of_faces(), nv = shape.number_of_vertices();
+
+  // the field: one unit world vector per face, back to the same crosses (9 digits)
+  std::stringstream field_text;
+  CCF::IO::write_field(field_text, shape, field);
+  const std::vector<Eigen::Vector3d> back = CCF::IO::read_field(field_text, "sphere.field", std::size_t(nf));
+  double worst = 0., worst_normal = 0.;
+  for(int f = 0; f < nf; ++f) {
+    worst = std::max(worst, std::abs(shape.frames().to_complex(f, back[f]) - field.crosses[f]));
+    worst_normal = std::max(worst_normal, std::abs(back[f].dot(shape.frames().normal(f))));
+  }
+  VERIFY(back.size() == std::size_t(nf) && worst < 1e-7 && worst_normal < 1e-7,
+         "the field reads back to the same tangent crosses (largest difference " + std::to_string(worst) + ")");
+
+  // the singularities: the same indices, one line per singular vertex, summing to chi
+  std::stringstream sing_text;
+  CCF::IO::write_singularities(sing_text, field.indices);
+  int singular = 0, sum = 0;
+  for(int i : field.indices) {
+    singular += (i != 0);
+    sum += i;
+  }
+  const std::string sing_string = sing_text.str();
+  VERIFY(singular > 0 && std::count(sing_string.begin(), sing_string.end(), '\n') == singular,
+         "one line per singular vertex (" + std::to_string(singular) + ")");
+  const std::vector<int> indices = CCF::IO::read_singularities(sing_text, "sphere.sing", std::size_t(nv), "sphere");
+  VERIFY(indices == field.indices && sum == 8, "the singularities read back to the same indices (sum 2)");
+
+  // Directional's .rawfield: "4 F", then 4 unit vectors per face, each the previous one
+  // turned by 90 degrees about the normal
+  std::stringstream raw;
+  CCF::IO::write_raw_field(raw, shape, field);
+  int n = 0, faces = 0;
+  raw >> n >> faces;
+  bool rotations = (n == 4 && faces == nf);
+  for(int f = 0; f < nf && rotations; ++f) {
+    std::array<Eigen::Vector3d, 4> d;
+    for(int k = 0; k < 4; ++k) raw >> d[k].x() >> d[k].y() >> d[k].z();
+    rotations = bool(raw) && (d[0] - back[f]).norm() < 1e-7;
+    for(int k = 0; k < 4 && rotations; ++k)
+      rotations = (d[(k + 1) % 4] - shape.frames().normal(f).cross(d[k])).norm() < 1e-6;
+  }
+  std::string rest;
+  VERIFY(rotations && !(raw >> rest), ".rawfield: '4 F' and the four turns of every cross, nothing more");
+
+  // a pointwise map on a tetrahedron: vertex and barycentric lines, blank lines at the end
+  Mesh tet;
+  CGAL::make_tetrahedron(K::Point_3(0, 0, 0), K::Point_3(1, 0, 0), K::Point_3(0, 1, 0), K::Point_3(0, 0, 1), tet);
+  std::vector<std::array<std::size_t, 3> > tet_faces;
+  for(Mesh::Face_index f : tet.faces()) {
+    std::array<std::size_t, 3> t;
+    int k = 0;
+    for(Mesh::Vertex_index v : vertices_around_face(tet.halfedge(f), tet)) t[k++] = std::size_t(v);
+    tet_faces.push_back(t);
+  }
+  const std::string good = "3\n2 0.25 0.25 0.5\n1\r\n0 0.5 0.5 0\n\n  \n";
+  std::istringstream good_in(good);
+  const CCF::Pointwise_map phi = CCF::IO::read_pointwise_map(good_in, "good.map", tet, tet, "tet", "tet");
+  const CCF::Surface_point& p = phi.images[1];
+  VERIFY(phi.images.size() == 4 && phi.number_of_target_vertices == 4 && phi.images[0].vertices[0] == 3 &&
+             phi.images[0].weights[0] == 1. && phi.images[2].vertices[0] == 1,
+         "map: vertex lines (with a '\\r') read as vertices");
+  VERIFY(p.vertices[0] == int(tet_faces[2][0]) && p.vertices[1] == int(tet_faces[2][1]) &&
+             p.vertices[2] == int(tet_faces[2][2]) && p.weights[0] == 0.25 && p.weights[1] == 0.25 &&
+             p.weights[2] == 0.5,
+         "map: a face line reads as the face's vertices, in its order, with its weights");
+  std::stringstream map_text;
+  CCF::IO::write_pointwise_map(map_text, phi, tet_faces);
+  const CCF::Pointwise_map again =
+      CCF::IO::read_pointwise_map(map_text, "again.map", 4, 4, tet_faces, "tet", "tet");
+  bool same = again.images.size() == phi.images.size();
+  for(std::size_t i = 0; same && i < phi.images.size(); ++i)
+    same = again.images[i].vertices == phi.images[i].vertices && again.images[i].weights == phi.images[i].weights;
+  VERIFY(same, "map: written and read back, the same images (" + map_text.str() + ")");
+
+  // each kind of bad line: the line, "file:line: " and the reason
+  struct Bad { std::string text; long line; std::string reason; };
+  const std::vector<Bad> bad_maps = {
+      {"0\n1\n2\n", 0, "expected 4 lines (one per vertex of 'tet'), found 3"},
+      {"0\n1\n2\n3\n0\n", 0, "expected 4 lines"},
+      {"0\n1 2\n2\n3\n", 2, "2 fields, expected 1"},
+      {"0\n1\n2.5\n3\n", 3, "the index '2.5' is not an integer"},
+      {"0\n1\n2\nthree\n", 4, "the index 'three' is not a number"},
+      {"4\n1\n2\n3\n", 1, "vertex index 4 is out of range (the mesh 'tet' has 4 vertices, 0..3)"},
+      {"0\n-1\n2\n3\n", 2, "vertex index -1 is out of range"},
+      {"0\n1\n4 0.2 0.3 0.5\n3\n", 3, "face index 4 is out of range (the mesh 'tet' has 4 faces, 0..3)"},
+      {"0\n1\n2\n0 0.2 x 0.5\n", 4, "weight b1 = 'x' is not a number"},
+      {"0\n1 nan 0.5 0.5\n2\n3\n", 2, "weight b0 is NaN"},
+      {"0\n1\n2 inf 0 0\n3\n", 3, "weight b0 is not finite"},
+      {"0 1.5 -0.5 0\n1\n2\n3\n", 1, "weight b1 = -0.5 is negative"},
+      {"0\n1\n2\n0 0.2 0.2 0.2\n", 4, "the weights sum to 0.6, not 1 (tolerance 1e-6)"}};
+  for(const Bad& b : bad_maps) {
+    std::istringstream in(b.text);
+    const auto e = read_error_of([&] { CCF::IO::read_pointwise_map(in, "bad.map", tet, tet, "tet", "tet"); });
+    const std::string head = b.line > 0 ? "bad.map:" + std::to_string(b.line) + ": " : "bad.map: ";
+    VERIFY(e.first == b.line && e.second.compare(0, head.size(), head) == 0 && e.second.find(b.reason) != std::string::npos,
+           "map refused at line " + std::to_string(b.line) + ": '" + e.second + "'");
+  }
+  const std::vector<Bad> bad_fields = {
+      {"1 0 0\n", 0, "expected 4 lines (one per face), found 1"},
+      {"1 0 0\n0 1\n1 0 0\n1 0 0\n", 2, "2 fields, expected 3"},
+      {"1 0 0\n0 1 0\n1 zero 0\n1 0 0\n", 3, "y = 'zero' is not a number"},
+      {"1 0 0\n0 1 0\n1 0 0\n0 0 nan\n", 4, "z = nan is not finite"},
+      {"1 0 0\n0 2 0\n1 0 0\n1 0 0\n", 2, "the vector has length 2, not 1"}};
+  for(const Bad& b : bad_fields) {
+    std::istringstream in(b.text);
+    const auto e = read_error_of([&] { CCF::IO::read_field(in, "bad.field", 4); });
+    VERIFY(e.first == b.line && e.second.find(b.reason) != std::string::npos,
+           "field refused at line " + std::to_string(b.line) + ": '" + e.second + "'");
+  }
+  const std::vector<Bad> bad_singularities = {
+      {"0 0.25\n1\n", 2, "1 fields, expected 2"},
+      {"0 0.25\n\n4 -0.25\n", 3, "vertex index 4 is out of range"},
+      {"0 0.25\n1 0.3\n", 2, "the index 0.3 is not a multiple of 1/4"},
+      {"0 0.25\n1 0\n", 2, "the index is 0"},
+      {"0 0.25\n2 0.5\n0 0.25\n", 3, "vertex 0 is listed twice (first on line 1)"},
+      {"0 a\n", 1, "the index 'a' is not a number"}};
+  for(const Bad& b : bad_singularities) {
+    std::istringstream in(b.text);
+    const auto e = read_error_of([&] { CCF::IO::read_singularities(in, "bad.sing", 4, "tet"); });
+    VERIFY(e.first == b.line && e.second.find(b.reason) != std::string::npos,
+           "singularities refused at line " + std::to_string(b.line) + ": '" + e.second + "'");
+  }
+}
+
 int main(int argc, char** argv)
 {
   const std::map<std::string, std::function<void()> > cases = {
@@ -741,6 +892,7 @@ int main(int argc, char** argv)
       {"simplification_no_op", test_simplification_no_op},
       {"simplification_symmetric_cow", test_simplification_symmetric_cow},
       {"simplification_frame_invariance", test_simplification_frame_invariance},
-      {"simplification_noisy", test_simplification_noisy}};
+      {"simplification_noisy", test_simplification_noisy},
+      {"io_files", test_io_files}};
   return run_test_case(argc, argv, cases);
 }
