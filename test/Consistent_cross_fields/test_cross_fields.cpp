@@ -820,6 +820,16 @@ static void test_io_files()
              p.vertices[2] == int(tet_faces[2][2]) && p.weights[0] == 0.25 && p.weights[1] == 0.25 &&
              p.weights[2] == 0.5,
          "map: a face line reads as the face's vertices, in its order, with its weights");
+  // the same file read against a Polyhedron_3 (its index maps initialized by the reader)
+  typedef CGAL::Polyhedron_3<K> Polyhedron;
+  Polyhedron ptet;
+  CGAL::make_tetrahedron(K::Point_3(0, 0, 0), K::Point_3(1, 0, 0), K::Point_3(0, 1, 0), K::Point_3(0, 0, 1), ptet);
+  std::istringstream good_again(good);
+  const CCF::Pointwise_map pphi = CCF::IO::read_pointwise_map(good_again, "good.map", ptet, ptet, "tet", "tet");
+  bool same_model = pphi.images.size() == phi.images.size();
+  for(std::size_t i = 0; same_model && i < phi.images.size(); ++i)
+    same_model = pphi.images[i].vertices == phi.images[i].vertices && pphi.images[i].weights == phi.images[i].weights;
+  VERIFY(same_model, "map: Polyhedron_3 and Surface_mesh read the same images");
   std::stringstream map_text;
   CCF::IO::write_pointwise_map(map_text, phi, tet_faces);
   const CCF::Pointwise_map again =

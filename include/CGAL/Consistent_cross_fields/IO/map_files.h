@@ -9,6 +9,7 @@
 #include <CGAL/Consistent_cross_fields/IO/Read_error.h>
 #include <CGAL/Consistent_cross_fields/IO/internal/text_fields.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
