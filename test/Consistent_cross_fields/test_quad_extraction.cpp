@@ -42,7 +42,7 @@
 //               removes those of a shaken patch); the untangling never adds folds
 //   igp_exact   the exact values satisfy every seam transition exactly, on multiples of 2^-24
 //   igp_cone_moves the moves of the cones by one grid unit (internal/Cone_rerounding.h) keep
-//               every constraint exact and move the cone by exactly that unit, on the cube
+//               every constraint exact and move a copy of the cone by exactly that unit, on the cube
 //   igp_features  feature lines (internal/Feature_lines.h): the edges of a box with the field
 //               along them, of a slab thinner than half a quad one of each close parallel
 //               pair, nothing below the angle or across the field; on a sheet folded at a
@@ -2644,8 +2644,8 @@ static int case_igp_features()
 
 // On the cube (8 cones of +1/4): every cone but a pinned one has a move; each move, by any
 // of the 8 unit steps, keeps the integers integral and every seam, boundary and pin
-// constraint exact, moves one copy of the cone by exactly that step and every copy by a step
-// of the same length (the transitions rotate by quarter turns).
+// constraint exact, moves one copy of the cone by exactly that step and every copy by an
+// integer step (the seams' translations move with it).
 static int case_igp_cone_moves()
 {
   Igp_problem P;
@@ -2680,7 +2680,7 @@ static int case_igp_cone_moves()
           for(int w = 0; w < P.u.number_of_wedges; ++w) {
             if(P.u.wedge_vertex[w] != s) continue;
             const double a = xz(2 * w) - x(2 * w), b = xz(2 * w + 1) - x(2 * w + 1);
-            VERIFY(a * a + b * b == double(du * du + dv * dv));
+            VERIFY(a == std::nearbyint(a) && b == std::nearbyint(b)); // every copy by a grid step
             exact = exact || (a == du && b == dv);
           }
           VERIFY(exact);

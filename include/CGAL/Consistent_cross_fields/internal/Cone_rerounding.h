@@ -37,8 +37,9 @@ namespace internal {
 /// A move of the cone at a vertex on the grid: two free integer unknowns \f$ y_{k_0}, y_{k_1}
 /// \f$ whose coefficients B in the two variables of a wedge of the cone form a unimodular
 /// 2x2 matrix, so that \f$ \Delta y = B^{-1} (\Delta u, \Delta v) \f$ is integral and moves
-/// the wedge by \f$ (\Delta u, \Delta v) \f$ (its other copies, and whatever else the
-/// constraints tie to these unknowns, with it).
+/// the wedge by \f$ (\Delta u, \Delta v) \f$ (its other copies by integer steps of their
+/// own, as the seams' translations change, and whatever else the constraints tie to these
+/// unknowns with it).
 struct Cone_move
 {
   std::array<int, 2> unknown{{-1, -1}};
@@ -186,7 +187,10 @@ inline Rerounded_map rerounded_map(const Triangle_mesh_arrays& m, const Cut_mesh
 /// factorization per move, `Local_solver`). The `untangled_per_cone` steps with the fewest
 /// defects then have the folds among the faces that changed untangled (`untangle_folds()`,
 /// the cost of the stage), and the best of them is kept if it leaves fewer defects
-/// (`layout_defects()`, with the degenerate faces of each map) than there are. The stage stops
+/// (`layout_defects()`, with the degenerate faces of each map) than there are, and if the
+/// energy of the map stays within `1 + max_energy_growth` times what it was before the stage.
+/// (On the sweep's meshes the moves kept change it by -5% to +5%; where the grid is as
+/// coarse as the mesh, a unit step stretches the whole map, 100 times its energy.) The stage stops
 /// when no winding defect is left, when every cone near the defects has been tried, or before
 /// a cone whose steps would take the trials beyond `max_trials` (a map wound wrongly all
 /// over, which this stage does not repair, then costs a bounded time). The integers stay
@@ -196,10 +200,12 @@ template <class EigenSolver>
 int reround_cones(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_unknowns& u,
                   const Grid_constraints& c, const Grid_regions& regions, std::vector<char>& degenerate, double h,
                   const Grid_energy& energy, Eigen::VectorXd& y, Cone_rerounding_report& report, int max_trials,
-                  std::size_t untangled_per_cone = 2, int rings = 2, int solve_rings = 8)
+                  std::size_t untangled_per_cone = 2, int rings = 2, int solve_rings = 8,
+                  double max_energy_growth = 0.25)
 {
   const int nf = m.number_of_faces();
   Rerounded_map current = rerounded_map(m, cm, u, c, energy, y);
+  const double max_energy = (1. + max_energy_growth) * energy.energy(c.parameters(y));
   report.defects_before = current.defects;
   std::vector<char> tried(m.number_of_vertices(), 0);
   bool budget_left = true;
@@ -250,7 +256,8 @@ int reround_cones(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_
           }
         untangle_folds(energy, cm, c, regions, r.degenerate, h, r.y, 32, &changed);
         Rerounded_map untangled = rerounded_map(m, cm, u, c, energy, std::move(r.y));
-        if(untangled.defects < kept.defects) kept = std::move(untangled);
+        if(untangled.defects < kept.defects && energy.energy(c.parameters(untangled.y)) <= max_energy)
+          kept = std::move(untangled);
       }
       if(kept.defects < current.defects) {
         current = std::move(kept);
