@@ -644,6 +644,17 @@ static void test_simplification_symmetric_cow()
   const int highest1 = *std::max_element(f1.indices.begin(), f1.indices.end());
   VERIFY(highest0 >= 3 && highest1 <= 2, "largest index " + std::to_string(highest0) + "/4 -> " +
                                              std::to_string(highest1) + "/4");
+  // also where the split distance is shorter than the mesh's edges at the tips (edge length
+  // 1% of the diagonal): the quarters go to the nearest free vertices farther away
+  {
+    CCF::Design_options fine = o;
+    fine.edge_length = 0.01 * bounding_box_diagonal(m);
+    CCF::Design_report rf;
+    const CCF::Cross_field ff = CCF::design_symmetric_cross_field(s, phi, fine, rf);
+    const int highest = *std::max_element(ff.indices.begin(), ff.indices.end());
+    VERIFY(highest <= 2 && index_sum(ff.indices) == 8,
+           "at 1%: largest index " + std::to_string(highest) + "/4, Poincare-Hopf");
+  }
   const CCF::Angle_error_summary e0 = CCF::symmetry_angle_error(s, f0.crosses, plane);
   const CCF::Angle_error_summary e1 = CCF::symmetry_angle_error(s, f1.crosses, plane);
   VERIFY(e1.median <= 1.1 * e0.median, "median symmetry error " + std::to_string(e0.median) + " -> " +

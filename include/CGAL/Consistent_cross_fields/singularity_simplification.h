@@ -568,29 +568,38 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
       }
   }
 
+  std::vector<int> left(quarters);
   // splits: a quarter at a time moves to the interior regular vertex nearest to
-  // `split_distance` away; with a symmetry, a singularity and its mirror image split in
-  // mirror directions, and one on the plane splits into a mirror couple
-  auto split_target = [&](int s, bool symmetric) {
-    int best = -1;
-    double best_gap = std::numeric_limits<double>::infinity();
-    for(int v : search.run(s, 2. * split_distance, interior)) {
-      if(v == s || !interior(v) || quarters[v] != 0 || used[v]) continue;
-      if(symmetric && !symmetry.empty() && mirror[s] == s && (symmetry[v] == v || used[symmetry[v]] || quarters[symmetry[v]] != 0 ||
-                                                 !interior(symmetry[v])))
-        continue;
-      const double gap = std::abs(search.distance(v) - split_distance);
-      if(gap < best_gap) {
-        best_gap = gap;
-        best = v;
+  // `split_distance` away (`aim`); an index of +3/4 or more, which no quad vertex can carry,
+  // goes to one nearest to twice, four or eight times that distance where the mesh has no
+  // free vertex that close (a coarse mesh at the tip of a thin feature). With a symmetry, a
+  // singularity and its mirror image split in mirror directions, and one on the plane
+  // splits into a mirror couple
+  auto split_target = [&](int s, bool symmetric, double& aim) {
+    if(!(split_distance > 0.)) return -1;
+    const double farthest = (left[s] >= 3 ? 8. : 1.) * split_distance;
+    for(aim = split_distance; aim <= farthest; aim *= 2.) {
+      int best = -1;
+      double best_gap = std::numeric_limits<double>::infinity();
+      for(int v : search.run(s, 2. * aim, interior)) {
+        if(v == s || !interior(v) || quarters[v] != 0 || used[v]) continue;
+        if(symmetric && !symmetry.empty() && mirror[s] == s &&
+           (symmetry[v] == v || used[symmetry[v]] || quarters[symmetry[v]] != 0 || !interior(symmetry[v])))
+          continue;
+        const double gap = std::abs(search.distance(v) - aim);
+        if(gap < best_gap) {
+          best_gap = gap;
+          best = v;
+        }
       }
+      if(best >= 0) return best;
     }
-    return best;
+    return -1;
   };
-  auto split_one = [&](int s, int target, int& q) {
+  auto split_one = [&](int s, int target, int& q, double aim) {
     const int delta = q > 0 ? -1 : 1;
     if(target < 0 || used[target] || !admissible(s, q + delta) || !admissible(target, -delta) ||
-       !move(s, target, delta, 3. * split_distance))
+       !move(s, target, delta, 3. * aim))
       return false;
     moves.back().required = q >= 3;
     q += delta;
@@ -598,42 +607,42 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
     ++report.split_singularities;
     return true;
   };
-  auto can_split = [&](int s, int target, int q) {
+  auto can_split = [&](int s, int target, int q, double aim) {
     const int delta = q > 0 ? -1 : 1;
     if(target < 0 || used[target] || !admissible(s, q + delta) || !admissible(target, -delta)) return false;
-    search.run(s, 3. * split_distance, interior);
+    search.run(s, 3. * aim, interior);
     return std::isfinite(search.distance(target));
   };
-  std::vector<int> left(quarters);
   // +3/4 and more (valence 1 or 0) is split even where an earlier attempt froze it
   auto must_split = [&](int v) { return left[v] >= 3 && !cancelled[v]; };
   for(int s : singular) {
     if((used[s] && !must_split(s)) || std::abs(left[s]) < 2 || !interior(s)) continue;
     const int ms = symmetry.empty() ? -1 : mirror[s];
+    double aim = split_distance;
     while(std::abs(left[s]) >= 2) {
-      const int t = split_target(s, true);
-      if(!can_split(s, t, left[s])) break;
+      const int t = split_target(s, true, aim);
+      if(!can_split(s, t, left[s], aim)) break;
       if(ms == s) {
         // on the plane: both quarters at once, to t and to its mirror image
         const int q = left[s];
         const int delta = q > 0 ? -1 : 1;
-        if(std::abs(q) < 2 || !can_split(s, symmetry[t], q + delta) || symmetry[t] == t) break;
-        split_one(s, t, left[s]);
-        split_one(s, symmetry[t], left[s]);
+        if(std::abs(q) < 2 || !can_split(s, symmetry[t], q + delta, aim) || symmetry[t] == t) break;
+        split_one(s, t, left[s], aim);
+        split_one(s, symmetry[t], left[s], aim);
       } else if(ms >= 0) {
         // with its mirror image, in the mirror direction
         const bool ms_free = !used[ms] || must_split(ms);
-        if(!ms_free || left[ms] != left[s] || !can_split(ms, symmetry[t], left[ms])) break;
-        split_one(s, t, left[s]);
-        split_one(ms, symmetry[t], left[ms]);
+        if(!ms_free || left[ms] != left[s] || !can_split(ms, symmetry[t], left[ms], aim)) break;
+        split_one(s, t, left[s], aim);
+        split_one(ms, symmetry[t], left[ms], aim);
       } else {
-        split_one(s, t, left[s]);
+        split_one(s, t, left[s], aim);
       }
     }
     // +3/4 or more is a quad vertex of valence 1 or 0: split without the mirror image
     while(ms >= 0 && left[s] >= 3) {
-      const int t = split_target(s, false);
-      if(!can_split(s, t, left[s]) || !split_one(s, t, left[s])) break;
+      const int t = split_target(s, false, aim);
+      if(!can_split(s, t, left[s], aim) || !split_one(s, t, left[s], aim)) break;
       ++report.asymmetric_splits;
     }
     used[s] = 1;
