@@ -151,6 +151,7 @@ struct Options
   double curvature_sizing = -1.; // -1: default_curvature_sizing
   double feature_angle = -1.;    // -1: default_feature_angle
   int repair_rounds = CCF::Quad_mesh_options().repair_rounds;
+  int refinement_rounds = CCF::Quad_mesh_options().refinement_rounds;
   double cancellation_distance = CCF::Design_options().cancellation_distance; // in edge lengths
   std::string quad_layout;    // "", "mirror", "independent"; "": mirror with --symmetry and alpha_c > 0
   bool quiet = false;
@@ -258,6 +259,11 @@ void print_help(std::ostream& out)
       << CCF::Quad_mesh_options().repair_rounds << ";\n"
       << "                      0: no repair; 3 leaves a third fewer folds for about 1.4 times the\n"
       << "                      time of the quad stage)\n"
+      << "  --refinement-rounds N where corners stay inverted or more than 1% of them have a\n"
+      << "                      scaled Jacobian below 0.5, halve the size of the quads within an\n"
+      << "                      edge length of them and compute the quads again, at most N times,\n"
+      << "                      keeping the better quads (default "
+      << CCF::Quad_mesh_options().refinement_rounds << "; 0: no refinement)\n"
       << "\n"
       << "Other:\n"
       << "  --keep-invalid      if a quad mesh is not valid, write every output anyway (the\n"
@@ -296,7 +302,8 @@ Options parse_options(int argc, char** argv)
                                             "--mesh2", "--map12", "--map21", "--field2",
                                             "--singularities2", "--quads", "--quads2",
                                             "--edge-length", "--cancellation-distance", "--curvature-sizing",
-                                            "--repair-rounds", "--feature-angle", "--quad-layout",
+                                            "--repair-rounds", "--refinement-rounds", "--feature-angle",
+                                            "--quad-layout",
                                             "--unit-length-solver",
                                             "--unit-length-iterations"};
   const std::set<std::string> flags = {"--quiet", "--unit-length", "--keep-invalid"};
@@ -372,6 +379,11 @@ Options parse_options(int argc, char** argv)
       if(!parse_integer(value, n) || n < 0 || n > 100)
         usage_error("--repair-rounds: " + quote(value) + " must be an integer from 0 to 100");
       o.repair_rounds = static_cast<int>(n);
+    } else if(name == "--refinement-rounds") {
+      long long n = 0;
+      if(!parse_integer(value, n) || n < 0 || n > 10)
+        usage_error("--refinement-rounds: " + quote(value) + " must be an integer from 0 to 10");
+      o.refinement_rounds = static_cast<int>(n);
     }
     else if(name == "--unit-length-solver") {
       if(value == "lbfgs") o.unit_length_solver = CCF::Unit_length_solver::lbfgs;
@@ -436,6 +448,8 @@ Options parse_options(int argc, char** argv)
     usage_error("--feature-angle makes feature lines of the quad meshes: give --quads (or --quads2) too");
   if(seen.count("--repair-rounds") && o.quads.empty() && o.quads2.empty())
     usage_error("--repair-rounds repairs the quad meshes: give --quads (or --quads2) too");
+  if(seen.count("--refinement-rounds") && o.quads.empty() && o.quads2.empty())
+    usage_error("--refinement-rounds refines the quad meshes: give --quads (or --quads2) too");
   if(!o.quad_layout.empty() && o.quads.empty())
     usage_error("--quad-layout chooses how the quad meshes are laid out: give --quads too");
   if(o.quad_layout == "mirror" && o.symmetry.empty())
@@ -1332,6 +1346,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     qo.curvature_sizing = o.curvature_sizing >= 0. ? o.curvature_sizing : default_curvature_sizing;
     qo.feature_angle = o.feature_angle >= 0. ? o.feature_angle : default_feature_angle;
     qo.repair_rounds = o.repair_rounds;
+    qo.refinement_rounds = o.refinement_rounds;
     // a symmetric design is repaired in mirror couples and sized symmetrically
     if(k == 0 && !pair && o.alpha_c > 0. && !self_map.images.empty())
       qo.vertex_symmetry = CCF::symmetry_vertex_map(self_map);
@@ -1536,7 +1551,10 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"min_scaled_jacobian_before\": " << json_number(r.relaxation.min_scaled_jacobian_before)
         << ", \"min_scaled_jacobian_after\": " << json_number(r.relaxation.min_scaled_jacobian_after)
         << ", \"untangled_regions\": " << r.relaxation.untangled_regions
-        << ", \"untangled_regions_kept\": " << r.relaxation.untangled_regions_kept << "}"
+        << ", \"untangled_regions_kept\": " << r.relaxation.untangled_regions_kept
+        << ", \"poor_corners\": " << r.relaxation.poor_corners << "}"
+        << ", \"refinement\": {\"rounds\": " << r.refinement_rounds
+        << ", \"kept\": " << r.refinement_rounds_kept << "}"
         << ", \"failed_traces\": " << r.extraction.failed_traces
         << ", \"dropped_faces\": " << r.extraction.dropped_faces
         << ", \"singularities\": " << r.parametrization.singularities

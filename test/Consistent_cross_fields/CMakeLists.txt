@@ -2,7 +2,7 @@
 set(CCF_DATA_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz)
 set(CCF_TEST_DATA ${CMAKE_BINARY_DIR}/test_data)
 set(CCF_TEST_MESHES cow.off sphere966.off knot1.off eight.off femur.off mesh_with_border.off camel.off elephant.off
-                    ellipsoid.off mushroom.off cylinder.off fandisk.off joint.off cube-meshed.off)
+                    ellipsoid.off mushroom.off cylinder.off fandisk.off joint.off cube-meshed.off rotor.off)
 if(NOT EXISTS ${CCF_DATA_ARCHIVE})
   message(FATAL_ERROR "${CCF_DATA_ARCHIVE} is missing: install the Debian package libcgal-demo")
 endif()
@@ -43,7 +43,7 @@ endforeach()
 
 add_executable(test_quad_meshes test_quad_meshes.cpp)
 target_link_libraries(test_quad_meshes PRIVATE Consistent_cross_fields)
-foreach(case quads_closed quads_organic quads_boundary quads_symmetric quads_pair quads_invariance quads_bad_input quads_features quads_noisy quads_mirror_parts quads_mirror quads_transfer quads_rerounding)
+foreach(case quads_closed quads_organic quads_boundary quads_symmetric quads_pair quads_invariance quads_bad_input quads_features quads_noisy quads_mirror_parts quads_mirror quads_transfer quads_rerounding quads_refinement)
   add_test(NAME quads_${case} COMMAND test_quad_meshes ${case} ${CCF_TEST_DATA})
 endforeach()
 

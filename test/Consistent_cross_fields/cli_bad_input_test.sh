@@ -314,6 +314,10 @@ for v in -1 180 200 nan abc inf 1e999 2x; do
 done
 run_bad "--feature-angle without --quads" "--feature-angle|--quads" --mesh "$OCT" --symmetry x --feature-angle 60
 run_bad "--repair-rounds without --quads" "--repair-rounds|--quads" --mesh "$OCT" --symmetry x --repair-rounds 2
+for v in -1 1.5 x 11; do
+  run_bad "--refinement-rounds $v" "--refinement-rounds|$v" --mesh "$OCT" --symmetry x --quads "$OUT/new.obj" --refinement-rounds "$v"
+done
+run_bad "--refinement-rounds without --quads" "--refinement-rounds|--quads" --mesh "$OCT" --symmetry x --refinement-rounds 2
 run_bad "--curvature-sizing without --quads" "--curvature-sizing|--quads" --mesh "$OCT" --symmetry x --curvature-sizing 1
 run_bad "--edge-length so small the quad mesh would be huge" "--edge-length|oct.off|quads" --mesh "$OCT" --symmetry x --quads "$OUT/pre_quads.obj" --edge-length 1e-5
 run_bad "--quads2 without --mesh2" "--quads2|--mesh2" --mesh "$OCT" --symmetry x --quads2 "$OUT/new2.obj"

@@ -25,6 +25,8 @@
 //                     deformation (SPEC 6), far more than the quads of the consistent fields
 //   quads_rerounding  the cones moved at the winding defects of the elephant's map: fewer
 //                     defects, exact seams
+//   quads_refinement  smaller quads where the corners stay poor: the sizes alone, then the
+//                     rotor at 4%, valid only with the refinement
 //   quads_features    the fandisk with feature lines: valid, its creases on quad edges (not
 //                     so without them), a better 1st percentile of the scaled Jacobian
 
@@ -94,7 +96,7 @@ struct Quad_result
 /// (`Design_options::edge_length`)
 static Quad_result quads_of(const Mesh& m, double alpha_c, double edge_length = 0., int axis = 0,
                             bool at_quad_scale = false, int repair_rounds = -1, double feature_angle = 0.,
-                            double curvature_sizing = 0.)
+                            double curvature_sizing = 0., int refinement_rounds = -1)
 {
   const CCF::Cross_field_shape shape(m);
   CCF::Design_options o;
@@ -110,6 +112,7 @@ static Quad_result quads_of(const Mesh& m, double alpha_c, double edge_length = 
   if(repair_rounds >= 0) qo.repair_rounds = repair_rounds;
   qo.feature_angle = feature_angle;
   qo.curvature_sizing = curvature_sizing;
+  if(refinement_rounds >= 0) qo.refinement_rounds = refinement_rounds;
   q.report = CCF::quad_mesh(shape, q.field, q.quads, qo, &q.source);
   return q;
 }
@@ -185,7 +188,9 @@ static void test_quads_closed()
 static void test_quads_organic()
 {
   const Mesh m = load("cow.off");
-  const Quad_result q = quads_of(m, 0., 0., 0, true);
+  // without the refinement, which computes the quads again from a parametrization of its own
+  // (quads_refinement): what is checked here is what the repair makes of the first one
+  const Quad_result q = quads_of(m, 0., 0., 0, true, -1, 0., 0., 0);
   const CCF::Quad_mesh_report& r = q.report;
   std::cout << "cow.off: " << q.quads.number_of_faces() << " quads; " << r.parametrization.flipped_triangles
             << " flipped and " << r.parametrization.degenerate_triangles << " degenerate triangles, "
@@ -212,7 +217,7 @@ static void test_quads_organic()
              std::to_string(r.parametrization.winding_defects) + ")");
   // the repair keeps the parametrization with the fewest defects, starting from the one
   // computed without it
-  const Quad_result q0 = quads_of(m, 0., 0., 0, true, 0);
+  const Quad_result q0 = quads_of(m, 0., 0., 0, true, 0, 0., 0., 0);
   VERIFY(q0.report.repair_rounds == 0 &&
              int(q0.report.parametrization.defect_vertices.size()) == r.defects_before_repair &&
              int(defects.size()) <= r.defects_before_repair && (r.defects_before_repair == 0 || r.repair_rounds > 0),
@@ -847,6 +852,67 @@ static void test_quads_rerounding()
          "no trial, no move");
 }
 
+// The refinement where the quads stay poor (Quad_mesh_options::refinement_rounds,
+// internal/Quad_refinement.h). Alone: the sizes it asks for are halved at the poor faces,
+// untouched far from them, within (0, 1], and the parametrization refuses sizes out of that
+// range. On the rotor at 4% of the diagonal, whose flanges are thinner than the quads: without
+// the refinement corners stay inverted; with it the round is kept and the quad mesh is valid
+// with no inverted corner and a 1st percentile of the scaled Jacobian of at least 0.5.
+static void test_quads_refinement()
+{
+  const Mesh m = load("rotor.off");
+  const CCF::Cross_field_shape shape(m);
+  const CCF::internal::Triangle_mesh_arrays& a = shape.mesh();
+  const double h = 0.04 * diagonal(m) * a.scale;
+  std::vector<double> sizes;
+  CCF::internal::refine_face_sizes(a, shape.frames(), {0}, h, 0.5, {}, sizes);
+  const Eigen::Vector3d c0 = (a.corner(0, 0) + a.corner(0, 1) + a.corner(0, 2)) / 3.;
+  int far = 0, far_changed = 0;
+  for(int f = 0; f < a.number_of_faces(); ++f) {
+    VERIFY(sizes[f] > 0. && sizes[f] <= 1., "sizes within (0, 1]");
+    const Eigen::Vector3d c = (a.corner(f, 0) + a.corner(f, 1) + a.corner(f, 2)) / 3.;
+    if((c - c0).norm() > 3. * h) {
+      ++far;
+      far_changed += sizes[f] < 0.999;
+    }
+  }
+  VERIFY(sizes[0] < 0.75 && far > 0 && far_changed == 0,
+         "smaller at the poor face (" + std::to_string(sizes[0]) + "), unchanged 3 h away");
+  const double edge = 0.04 * diagonal(m);
+  const Quad_result plain = quads_of(m, 0., edge, 0, true, -1, 80., 0.5, 0);
+  for(double bad : {0., 1.5, std::nan("")}) {
+    CCF::Parametrization_options po;
+    po.edge_length = 0.04 * diagonal(m);
+    po.face_sizes.assign(std::size_t(a.number_of_faces()), 1.);
+    po.face_sizes[0] = bad;
+    CCF::Parametrization_report pr;
+    bool refused = false;
+    try {
+      CCF::integer_grid_parametrization(shape, plain.field, po, pr);
+    } catch(const std::invalid_argument&) {
+      refused = true;
+    }
+    VERIFY(refused, "a face size of " + std::to_string(bad) + " is refused");
+  }
+  const Quad_result refined = quads_of(m, 0., edge, 0, true, -1, 80., 0.5, 1);
+  const CCF::Quad_mesh_quality qp = CCF::quad_mesh_quality(plain.quads, m);
+  const CCF::Quad_mesh_quality qr = CCF::quad_mesh_quality(refined.quads, m);
+  std::cout << "rotor at 4%: " << num_faces(plain.quads) << " -> " << num_faces(refined.quads) << " quads, "
+            << qp.inverted_corners << " -> " << qr.inverted_corners << " inverted corners, 1st percentile "
+            << qp.scaled_jacobian_percentile_1 << " -> " << qr.scaled_jacobian_percentile_1 << ", rounds "
+            << refined.report.refinement_rounds << " (kept " << refined.report.refinement_rounds_kept << ")"
+            << std::endl;
+  VERIFY(plain.report.refinement_rounds == 0 && qp.inverted_corners > 0,
+         "without the refinement corners stay inverted (the case exercises the stage)");
+  VERIFY(refined.report.refinement_rounds == 1 && refined.report.refinement_rounds_kept == 1, "the round is kept");
+  VERIFY(refined.report.parametrization.smallest_size < plain.report.parametrization.smallest_size ||
+             refined.report.parametrization.resized_area > plain.report.parametrization.resized_area,
+         "the refined map has smaller quads");
+  check_quad_mesh(m, refined, "rotor.off refined");
+  VERIFY(qr.inverted_corners == 0 && qr.scaled_jacobian_percentile_1 >= 0.5 && qr.valid(),
+         "refined: valid by SPEC 5 (" + qr.message() + ")");
+}
+
 int main(int argc, char** argv)
 {
   return run_test_case(argc, argv,
@@ -862,5 +928,6 @@ int main(int argc, char** argv)
                         {"quads_mirror_parts", test_quads_mirror_parts},
                         {"quads_mirror", test_quads_mirror},
                         {"quads_transfer", test_quads_transfer},
-                        {"quads_rerounding", test_quads_rerounding}});
+                        {"quads_rerounding", test_quads_rerounding},
+                        {"quads_refinement", test_quads_refinement}});
 }

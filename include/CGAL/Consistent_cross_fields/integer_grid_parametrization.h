@@ -58,6 +58,11 @@ struct Parametrization_options
   double curvature_sizing = 0.;
   /// the smallest edge length the curvature sizing asks for, as a fraction of `edge_length`
   double min_size_ratio = 0.25;
+  /// empty, or one factor in (0, 1] per face of the mesh: the quads over face f get at most
+  /// that fraction of the edge length (times the curvature sizing's, if any). `quad_mesh()`
+  /// gives it where the quads of a first extraction stay poor (see
+  /// `Quad_mesh_options::refinement_rounds`)
+  std::vector<double> face_sizes;
   /// empty, or a map of the vertices onto themselves (a mirror symmetry,
   /// `symmetry_vertex_map()`): the sizes of the curvature sizing are then made symmetric
   /// under it, so that a symmetric design is sized the same on both sides
@@ -215,6 +220,11 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
     throw std::invalid_argument("the feature angle must be in [0, 180) degrees");
   if(!(options.feature_alignment >= 0. && options.feature_alignment <= 45.))
     throw std::invalid_argument("the feature alignment must be in [0, 45] degrees");
+  if(!options.face_sizes.empty()) {
+    if(int(options.face_sizes.size()) != nf) throw std::invalid_argument("the face sizes must have one entry per face");
+    for(double factor : options.face_sizes)
+      if(!(factor > 0. && factor <= 1.)) throw std::invalid_argument("the face sizes must lie in (0, 1]");
+  }
   if(!(options.feature_release_radius >= 0.) || !std::isfinite(options.feature_release_radius))
     throw std::invalid_argument("the feature release radius must be finite and at least 0");
   if(options.max_rerounding_trials < 0) throw std::invalid_argument("the re-rounding trials must be non-negative");
@@ -251,6 +261,12 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
         throw std::invalid_argument("the vertex symmetry must have one entry per vertex");
       internal::symmetrize_face_sizes(m, frames, options.vertex_symmetry, size);
     }
+  }
+  if(!options.face_sizes.empty()) {
+    if(size.empty()) size.assign(nf, 1.);
+    for(int f = 0; f < nf; ++f) size[f] *= options.face_sizes[f];
+  }
+  if(!size.empty()) {
     double area = 0., resized = 0.;
     for(int f = 0; f < nf; ++f) {
       report.smallest_size = std::min(report.smallest_size, size[f]);

@@ -9,6 +9,7 @@
 #include <CGAL/Consistent_cross_fields/internal/Coincident_vertex_collapse.h>
 #include <CGAL/Consistent_cross_fields/internal/Quad_doublets.h>
 #include <CGAL/Consistent_cross_fields/internal/Quad_mesh_relaxation.h>
+#include <CGAL/Consistent_cross_fields/internal/Quad_refinement.h>
 #include <CGAL/Consistent_cross_fields/quad_extraction.h>
 
 #include <CGAL/Real_timer.h>
@@ -61,6 +62,13 @@ struct Quad_mesh_options
   int repair_rounds = 1;
   /// see `repair_rounds`
   double repair_distance = 6.;
+  /// rounds of refinement where the quads stay poor: if, after the relaxation, a corner is
+  /// inverted or more than 1% of the corners have a scaled Jacobian below 0.5, the size is
+  /// halved within one edge length of the input faces under those corners
+  /// (`Parametrization_options::face_sizes`) and the quads are computed again from the
+  /// parametrization on. A round is kept if its quads are better: valid before not, then
+  /// fewer inverted corners, then a smaller share of corners below 0.5. 0: no refinement
+  int refinement_rounds = 1;
   /// empty, or the map of the vertices onto themselves that the field respects (a mirror
   /// symmetry, `symmetry_vertex_map()`): the repairs are then made in mirror couples, and
   /// the sizes of the curvature sizing are made symmetric
@@ -93,6 +101,10 @@ struct Quad_mesh_report
   /// both carry it
   int removed_doublets = 0;
   int repair_rounds = 0;           ///< rounds of repair that ran (see `Quad_mesh_options::repair_rounds`)
+  /// rounds of refinement that ran (see `Quad_mesh_options::refinement_rounds`), and of
+  /// those the ones whose quads were kept
+  int refinement_rounds = 0;
+  int refinement_rounds_kept = 0; ///< see `refinement_rounds`
   int repair_cancelled_pairs = 0;  ///< opposite singularities the kept round of repair cancelled
   int repair_merged_pairs = 0;     ///< singularities of the same sign it merged into one
   int repair_spread_singularities = 0; ///< singularities it moved away from one of the same sign
@@ -247,14 +259,105 @@ Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape
   return best;
 }
 
+/// The quads of `field` with the parametrization options `po` (`repaired_parametrization()`),
+/// written to `quads`: the coincident vertices of the map merged, the integer iso-lines
+/// extracted, the doublets removed, the vertices relaxed along the input surface, and the
+/// irregular vertices compared with the singularities. `source` receives the input vertex
+/// under every quad vertex, or -1.
+template <class EigenSolver, class PolygonMesh>
+void quads_of_parametrization(const Cross_field_shape& shape, const Cross_field& field,
+                              const Parametrization_options& po, const Quad_mesh_options& options,
+                              PolygonMesh& quads, Quad_mesh_report& report, std::vector<int>& source)
+{
+  const Triangle_mesh_arrays& m = shape.mesh();
+  CGAL::Real_timer timer;
+  timer.start();
+  const Seamless_parametrization p = repaired_parametrization<EigenSolver>(shape, field, po, options, report);
+  timer.reset();
+
+  // degenerate regions: singular vertices rounded onto one grid point become one vertex
+  Coincident_vertex_collapse collapse;
+  const bool collapsed = collapse_coincident_vertices(m, p, collapse);
+  const Triangle_mesh_arrays& mx = collapsed ? collapse.mesh : m;
+  const Seamless_parametrization& px = collapsed ? collapse.parametrization : p;
+  if(collapsed) {
+    report.merged_vertices = collapse.merged_vertices;
+    report.removed_faces = collapse.removed_faces;
+    report.rejected_groups = collapse.rejected_groups;
+  }
+  report.stage_seconds.emplace_back("degenerate regions", timer.time());
+  timer.reset();
+
+  if(options.progress) options.progress("extracting the quads", 0.);
+  source.clear();
+  report.extraction = extract_quad_mesh(mx, px, quads, &source);
+  report.singular_vertices = px.vertex_is_singular;
+  report.removed_doublets = remove_quad_mesh_doublets(quads, source, px.vertex_is_singular);
+  if(report.removed_doublets > 0) report.extraction.irregular_vertices = count_irregular_vertices(quads);
+  report.stage_seconds.emplace_back("extraction", timer.time());
+
+  // the shape of the quads: the vertices move along the surface, those that carry a
+  // singularity (irregular, or on a singular vertex) within an edge of where they are
+  timer.reset();
+  if(options.relaxation_sweeps > 0) {
+    if(options.progress) options.progress("relaxing the quads", 0.);
+    const auto qvim = CGAL::get_initialized_vertex_index_map(quads);
+    std::vector<char> anchored(source.size(), 0);
+    for(auto v : vertices(quads)) {
+      const std::size_t i = get(qvim, v);
+      anchored[i] = degree(v, quads) != 4 || (source[i] >= 0 && px.vertex_is_singular[source[i]]);
+    }
+    std::vector<char> moved;
+    // projected onto the whole input surface, with the faces the merges removed
+    report.relaxation = relax_quad_mesh(quads, m, anchored, options.relaxation_sweeps, &moved);
+    for(std::size_t v = 0; v < moved.size(); ++v)
+      if(moved[v] && !anchored[v]) source[v] = -1; // no longer on that input vertex
+  }
+  report.stage_seconds.emplace_back("relaxation", timer.time());
+
+  // irregular vertices against singularities
+  std::vector<char> singular_seen(m.number_of_vertices(), 0);
+  std::size_t i = 0;
+  for(auto v : vertices(quads)) {
+    const int s = source[i++];
+    if(is_border(v, quads)) continue;
+    const bool irregular = degree(v, quads) != 4;
+    const bool singular = s >= 0 && px.vertex_is_singular[s];
+    if(irregular && !singular) ++report.irregular_vertices_off_singularities;
+    if(irregular && singular) singular_seen[s] = 1;
+  }
+  for(int v = 0; v < m.number_of_vertices(); ++v)
+    if(px.vertex_is_singular[v] && !singular_seen[v]) ++report.singularities_without_irregular_vertex;
+}
+
+/// whether the relaxed quads of `r` have an inverted corner or more than 1% of their corners
+/// below 0.5 (`Quad_mesh_options::refinement_rounds`)
+inline bool quads_are_poor(const Quad_mesh_report& r)
+{
+  return r.relaxation.inverted_corners_after > 0 || 100 * r.relaxation.poor_corners > 4 * r.extraction.quads;
+}
+
+/// whether the quads of `a` are better than those of `b` (`Quad_mesh_options::refinement_rounds`)
+inline bool better_quads(const Quad_mesh_report& a, const Quad_mesh_report& b)
+{
+  if(a.valid() != b.valid()) return a.valid();
+  if(a.relaxation.inverted_corners_after != b.relaxation.inverted_corners_after)
+    return a.relaxation.inverted_corners_after < b.relaxation.inverted_corners_after;
+  // shares of poor corners, compared without division
+  return double(a.relaxation.poor_corners) * double(std::max(1, b.extraction.quads)) <
+         double(b.relaxation.poor_corners) * double(std::max(1, a.extraction.quads));
+}
+
 } // namespace internal
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The quad mesh of a cross field (SPEC 5): the seamless integer-grid parametrization of
 /// `integer_grid_parametrization()` (computed again with the singularities near its defects
 /// cancelled or merged, see `Quad_mesh_options::repair_rounds`), then the extraction of its
-/// integer iso-lines by `extract_quad_mesh()`. The quads are written to `quads` (cleared first) in the
-/// coordinates of the input mesh; `source_vertex`, if given, receives for every quad
+/// integer iso-lines by `extract_quad_mesh()` and the relaxation of the quad vertices along
+/// the surface; where corners stay inverted or poor, all of it again with smaller quads there
+/// (`Quad_mesh_options::refinement_rounds`). The quads are written to `quads` (cleared
+/// first) in the coordinates of the input mesh; `source_vertex`, if given, receives for every quad
 /// vertex the input vertex it sits on, or -1.
 ///
 /// Nothing fails silently: flipped triangles, inexact seams, traces that do not close and
@@ -304,62 +407,30 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
   po.vertex_symmetry = options.vertex_symmetry;
   po.feature_angle = options.feature_angle;
   po.progress = options.progress;
-  const Seamless_parametrization p = internal::repaired_parametrization<EigenSolver>(shape, field, po, options, report);
-  timer.reset();
-
-  // degenerate regions: singular vertices rounded onto one grid point become one vertex
-  internal::Coincident_vertex_collapse collapse;
-  const bool collapsed = internal::collapse_coincident_vertices(m, p, collapse);
-  const internal::Triangle_mesh_arrays& mx = collapsed ? collapse.mesh : m;
-  const Seamless_parametrization& px = collapsed ? collapse.parametrization : p;
-  if(collapsed) {
-    report.merged_vertices = collapse.merged_vertices;
-    report.removed_faces = collapse.removed_faces;
-    report.rejected_groups = collapse.rejected_groups;
-  }
-  report.stage_seconds.emplace_back("degenerate regions", timer.time());
-  timer.reset();
-
-  if(options.progress) options.progress("extracting the quads", 0.);
   std::vector<int> source;
-  report.extraction = extract_quad_mesh(mx, px, quads, &source);
-  report.singular_vertices = px.vertex_is_singular;
-  report.removed_doublets = internal::remove_quad_mesh_doublets(quads, source, px.vertex_is_singular);
-  if(report.removed_doublets > 0) report.extraction.irregular_vertices = internal::count_irregular_vertices(quads);
-  report.stage_seconds.emplace_back("extraction", timer.time());
-
-  // the shape of the quads: the vertices move along the surface, those that carry a
-  // singularity (irregular, or on a singular vertex) within an edge of where they are
-  timer.reset();
-  if(options.relaxation_sweeps > 0) {
-    if(options.progress) options.progress("relaxing the quads", 0.);
-    const auto qvim = CGAL::get_initialized_vertex_index_map(quads);
-    std::vector<char> anchored(source.size(), 0);
-    for(auto v : vertices(quads)) {
-      const std::size_t i = get(qvim, v);
-      anchored[i] = degree(v, quads) != 4 || (source[i] >= 0 && px.vertex_is_singular[source[i]]);
+  internal::quads_of_parametrization<EigenSolver>(shape, field, po, options, quads, report, source);
+  for(int round = 0; round < options.refinement_rounds && internal::quads_are_poor(report); ++round) {
+    if(options.progress) options.progress("refining the poor quads", double(round) / options.refinement_rounds);
+    internal::refine_face_sizes(m, shape.frames(), report.relaxation.poor_corner_faces, edge_length * m.scale, 0.5,
+                                options.vertex_symmetry, po.face_sizes);
+    Quad_mesh_report refined;
+    refined.edge_length = edge_length;
+    PolygonMesh refined_quads;
+    std::vector<int> refined_source;
+    internal::quads_of_parametrization<EigenSolver>(shape, field, po, options, refined_quads, refined, refined_source);
+    ++report.refinement_rounds;
+    const int rounds = report.refinement_rounds, kept = report.refinement_rounds_kept;
+    std::vector<std::pair<std::string, double> > seconds = report.stage_seconds;
+    for(const auto& st : refined.stage_seconds) seconds.emplace_back("refinement " + st.first, st.second);
+    if(internal::better_quads(refined, report)) {
+      report = refined;
+      report.refinement_rounds_kept = kept + 1;
+      quads = std::move(refined_quads);
+      source.swap(refined_source);
     }
-    std::vector<char> moved;
-    // projected onto the whole input surface, with the faces the merges removed
-    report.relaxation = internal::relax_quad_mesh(quads, m, anchored, options.relaxation_sweeps, &moved);
-    for(std::size_t v = 0; v < moved.size(); ++v)
-      if(moved[v] && !anchored[v]) source[v] = -1; // no longer on that input vertex
+    report.refinement_rounds = rounds;
+    report.stage_seconds = seconds;
   }
-  report.stage_seconds.emplace_back("relaxation", timer.time());
-
-  // irregular vertices against singularities
-  std::vector<char> singular_seen(m.number_of_vertices(), 0);
-  std::size_t i = 0;
-  for(auto v : vertices(quads)) {
-    const int s = source[i++];
-    if(is_border(v, quads)) continue;
-    const bool irregular = degree(v, quads) != 4;
-    const bool singular = s >= 0 && px.vertex_is_singular[s];
-    if(irregular && !singular) ++report.irregular_vertices_off_singularities;
-    if(irregular && singular) singular_seen[s] = 1;
-  }
-  for(int v = 0; v < m.number_of_vertices(); ++v)
-    if(px.vertex_is_singular[v] && !singular_seen[v]) ++report.singularities_without_irregular_vertex;
   if(source_vertex) source_vertex->swap(source);
   return report;
 }

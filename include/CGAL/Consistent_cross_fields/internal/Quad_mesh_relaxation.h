@@ -52,6 +52,12 @@ struct Quad_relaxation_report
   /// those of `untangled_regions` whose corners got better (fewer inverted, then fewer below
   /// 0.5, then a better worst corner): their new positions are kept
   int untangled_regions_kept = 0;
+  /// corners whose scaled Jacobian stays below 0.5 after the relaxation (inverted ones
+  /// included)
+  int poor_corners = 0;
+  /// for each of `poor_corners`, the input face under its vertex (several corners may name
+  /// the same face)
+  std::vector<int> poor_corner_faces;
 };
 
 namespace internal {
@@ -201,6 +207,12 @@ Quad_relaxation_report improve_quad_mesh(PolygonMesh& quads, const Surface_proje
     if(everywhere) relax_vertices(r, surface, sweeps, std::vector<char>(r.x.size(), 0), was_moved, report);
     if(untangle) untangle_and_polish(r, surface, sweeps, was_moved, report);
     r.corner_summary(report.inverted_corners_after, report.min_scaled_jacobian_after);
+    for(int q = 0; q < static_cast<int>(r.quads.size()); ++q)
+      for(int k = 0; k < 4; ++k)
+        if(r.corner(q, k) < 0.5) {
+          ++report.poor_corners;
+          report.poor_corner_faces.push_back(static_cast<int>(r.face[r.quads[q][k]]));
+        }
   }
   VPM vpm = get(CGAL::vertex_point, quads);
   for(auto v : vertices(quads)) {
