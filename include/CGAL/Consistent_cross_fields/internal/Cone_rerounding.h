@@ -166,6 +166,141 @@ struct Rerounded_map
   int defects = 0;
 };
 
+/// The defects (`layout_defects()`) of maps that differ from a reference map only in a few
+/// free unknowns, judged where they change: the faces whose corners move and the vertices
+/// around them. A step of the re-rounding then costs what it changes, not the whole map (the
+/// map's parameters, degenerate faces, folds and windings are O(faces) each). The answer is
+/// the reference's count minus what the changed faces and vertices had, plus what they have
+/// in the new map; the degenerate faces are judged by `degenerate_faces()`'s rule, with the
+/// wedges that depend on the integers alone found once.
+class Local_defects
+{
+public:
+  Local_defects(const Triangle_mesh_arrays& m, const Grid_energy& energy, const Cut_mesh& cm, const Grid_unknowns& u,
+                const Grid_constraints& c)
+      : m_mesh(m), m_energy(energy), m_cm(cm), m_c(c), m_nw(u.number_of_wedges),
+        m_wedge_faces(u.number_of_wedges), m_vertex_faces(m.number_of_vertices()), m_pinned(u.number_of_wedges, 1),
+        m_wedge_seen(u.number_of_wedges, 0), m_face_seen(m.number_of_faces(), 0), m_vertex_seen(m.number_of_vertices(), 0)
+  {
+    for(int f = 0; f < m.number_of_faces(); ++f)
+      for(int i = 0; i < 3; ++i) {
+        m_wedge_faces[cm.wedge[3 * f + i]].push_back(f);
+        m_vertex_faces[m.faces[f][i]].push_back(f);
+      }
+    for(int r = 0; r < 2 * m_nw; ++r)
+      for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(c.Nr, r); it; ++it)
+        if(!c.is_integer[it.col()]) m_pinned[r / 2] = 0;
+  }
+
+  /// The reference map: its free unknowns, their parameters and its defects.
+  void set_reference(const Eigen::VectorXd& y, int defects)
+  {
+    m_y = y;
+    m_x = m_c.parameters(y);
+    m_defects = defects;
+  }
+
+  /// The defects of the map `z`, which differs from the reference only in the free unknowns
+  /// `unknowns` (others may be listed too).
+  int defects(const Eigen::VectorXd& z, const std::vector<int>& unknowns)
+  {
+    // the rows of the parameters that change, and their new values
+    std::vector<int> rows;
+    for(int j : unknowns) {
+      if(z(j) == m_y(j)) continue;
+      for(Sparse_matrix::InnerIterator it(m_c.N, j); it; ++it) {
+        const int w = static_cast<int>(it.row()) / 2;
+        if(w < m_nw && !m_wedge_seen[w]) {
+          m_wedge_seen[w] = 1;
+          m_wedges.push_back(w);
+        }
+      }
+    }
+    for(int w : m_wedges)
+      for(int k = 0; k < 2; ++k) rows.push_back(2 * w + k);
+    Eigen::VectorXd x1 = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rows.size()));
+    for(std::size_t i = 0; i < rows.size(); ++i) {
+      double v = m_c.d(rows[i]);
+      for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(m_c.Nr, rows[i]); it; ++it)
+        v += it.value() * z(it.col());
+      x1(static_cast<Eigen::Index>(i)) = v;
+    }
+    // the faces whose corners change, and the faces around their vertices
+    std::vector<int> faces, vertices, ring;
+    for(int w : m_wedges)
+      for(int f : m_wedge_faces[w])
+        if(!m_face_seen[f]) {
+          m_face_seen[f] = 1;
+          faces.push_back(f);
+        }
+    for(int f : faces)
+      for(int v : m_mesh.faces[f])
+        if(!m_vertex_seen[v]) {
+          m_vertex_seen[v] = 1;
+          vertices.push_back(v);
+        }
+    const int before = local_count(faces, vertices, m_x);
+    // the new values in place, counted, then the reference restored
+    Eigen::VectorXd saved(static_cast<Eigen::Index>(rows.size()));
+    for(std::size_t i = 0; i < rows.size(); ++i) {
+      saved(static_cast<Eigen::Index>(i)) = m_x(rows[i]);
+      m_x(rows[i]) = x1(static_cast<Eigen::Index>(i));
+    }
+    const int after = local_count(faces, vertices, m_x);
+    for(std::size_t i = 0; i < rows.size(); ++i) m_x(rows[i]) = saved(static_cast<Eigen::Index>(i));
+    for(int w : m_wedges) m_wedge_seen[w] = 0;
+    for(int f : faces) m_face_seen[f] = 0;
+    for(int v : vertices) m_vertex_seen[v] = 0;
+    m_wedges.clear();
+    return m_defects - before + after;
+  }
+
+private:
+  bool degenerate(int f, const Eigen::VectorXd& x) const
+  {
+    for(int i = 0; i < 3; ++i) {
+      const int a = m_cm.wedge[3 * f + i], b = m_cm.wedge[3 * f + (i + 1) % 3];
+      if(m_pinned[a] && m_pinned[b] && std::abs(x(2 * a) - x(2 * b)) < 1e-6 &&
+         std::abs(x(2 * a + 1) - x(2 * b + 1)) < 1e-6)
+        return true;
+    }
+    return false;
+  }
+  // the folds among `faces` and the winding defects among `vertices` (as `folded_faces()`
+  // and `winding_defects()` judge them)
+  int local_count(const std::vector<int>& faces, const std::vector<int>& vertices, const Eigen::VectorXd& x) const
+  {
+    int count = 0;
+    for(int f : faces)
+      if(m_energy.area(f) > 0. && !degenerate(f, x) && !(doubled_area(corner_parameters(m_cm.wedge, x, f)) > 0.))
+        ++count;
+    for(int v : vertices) {
+      if(m_mesh.vertex_on_boundary[v]) continue;
+      double angle = 0.;
+      bool skip = false;
+      for(int f : m_vertex_faces[v]) {
+        const auto q = corner_parameters(m_cm.wedge, x, f);
+        const int i = m_mesh.faces[f][0] == v ? 0 : m_mesh.faces[f][1] == v ? 1 : 2;
+        if(q[i] == q[(i + 1) % 3] || q[i] == q[(i + 2) % 3]) skip = true;
+        else angle += Seamless_parametrization::corner_angle(q, i);
+      }
+      if(!skip && std::abs(angle - (2. * M_PI - 0.5 * M_PI * m_cm.index[v])) > 1.) ++count;
+    }
+    return count;
+  }
+
+  const Triangle_mesh_arrays& m_mesh;
+  const Grid_energy& m_energy;
+  const Cut_mesh& m_cm;
+  const Grid_constraints& m_c;
+  int m_nw;
+  std::vector<std::vector<int> > m_wedge_faces, m_vertex_faces;
+  std::vector<char> m_pinned, m_wedge_seen, m_face_seen, m_vertex_seen;
+  std::vector<int> m_wedges;
+  Eigen::VectorXd m_y, m_x;
+  int m_defects = 0;
+};
+
 /// the map y with its degenerate faces and defects
 inline Rerounded_map rerounded_map(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_unknowns& u,
                                    const Grid_constraints& c, const Grid_energy& energy, Eigen::VectorXd y)
@@ -205,6 +340,8 @@ int reround_cones(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_
 {
   const int nf = m.number_of_faces();
   Rerounded_map current = rerounded_map(m, cm, u, c, energy, y);
+  Local_defects local_defects(m, energy, cm, u, c);
+  local_defects.set_reference(current.y, current.defects);
   const double max_energy = (1. + max_energy_growth) * energy.energy(c.parameters(y));
   report.defects_before = current.defects;
   std::vector<char> tried(m.number_of_vertices(), 0);
@@ -223,11 +360,14 @@ int reround_cones(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_
         break;
       }
       ++report.cones_tried;
-      // every step solved and ranked by its defects before any untangling; the best few kept
-      std::vector<Rerounded_map> best;
+      // every step solved and ranked by its defects before any untangling (judged where it
+      // changes the map, `Local_defects`); the best few kept
+      std::vector<std::pair<int, Eigen::VectorXd> > ranked;
       for(const Cone_move& move : moves) {
         const Grid_region region = regions.region(faces_moved_by(m, u, c, move), solve_rings);
         Local_solver<EigenSolver> local(energy, c, region);
+        std::vector<int> changed_unknowns = region.unknowns;
+        changed_unknowns.insert(changed_unknowns.end(), move.unknown.begin(), move.unknown.end());
         for(int du = -1; du <= 1; ++du)
           for(int dv = -1; dv <= 1; ++dv) {
             if(du == 0 && dv == 0) continue;
@@ -235,13 +375,15 @@ int reround_cones(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_
             Eigen::VectorXd z = current.y;
             move.apply(z, du, dv);
             local.solve(z);
-            Rerounded_map r = rerounded_map(m, cm, u, c, energy, std::move(z));
-            auto at = std::upper_bound(best.begin(), best.end(), r.defects,
-                                       [](int d, const Rerounded_map& b) { return d < b.defects; });
-            if(std::size_t(at - best.begin()) < untangled_per_cone) best.insert(at, std::move(r));
-            if(best.size() > untangled_per_cone) best.pop_back();
+            const int d = local_defects.defects(z, changed_unknowns);
+            auto at = std::upper_bound(ranked.begin(), ranked.end(), d,
+                                       [](int dd, const std::pair<int, Eigen::VectorXd>& b) { return dd < b.first; });
+            if(std::size_t(at - ranked.begin()) < untangled_per_cone) ranked.insert(at, std::make_pair(d, std::move(z)));
+            if(ranked.size() > untangled_per_cone) ranked.pop_back();
           }
       }
+      std::vector<Rerounded_map> best;
+      for(auto& r : ranked) best.push_back(rerounded_map(m, cm, u, c, energy, std::move(r.second)));
       const Eigen::VectorXd x0 = c.parameters(current.y);
       Rerounded_map kept;
       kept.defects = current.defects;
@@ -261,6 +403,7 @@ int reround_cones(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_
       }
       if(kept.defects < current.defects) {
         current = std::move(kept);
+        local_defects.set_reference(current.y, current.defects);
         ++report.moves_kept;
         moved = true;
         break; // the windings changed: look again
