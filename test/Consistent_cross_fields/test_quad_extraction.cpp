@@ -42,7 +42,8 @@
 //               removes those of a shaken patch); the untangling never adds folds
 //   igp_exact   the exact values satisfy every seam transition exactly, on multiples of 2^-24
 //   igp_cone_moves the moves of the cones by one grid unit (internal/Cone_rerounding.h) keep
-//               every constraint exact and move a copy of the cone by exactly that unit, on the cube
+//               every constraint exact and move a copy of the cone by exactly that unit, on the cube;
+//               their defects judged where they change the map equal the whole map's
 //   igp_features  feature lines (internal/Feature_lines.h): the edges of a box with the field
 //               along them, of a slab thinner than half a quad one of each close parallel
 //               pair, nothing below the angle or across the field; on a sheet folded at a
@@ -2689,6 +2690,44 @@ static int case_igp_cone_moves()
   }
   std::cout << "cube: " << movable << " of " << cones << " cones movable, " << checked << " moves checked" << std::endl;
   VERIFY(cones == 8 && movable >= 7 && checked >= 7 * 8);
+
+  // the defects of a step judged where it changes the map (Local_defects) are those of the
+  // whole map, on a random map with folds and windings all over: each step of each move,
+  // with a few continuous unknowns changed as the local solve changes them
+  const CI::Grid_energy energy(P.m, P.frames, P.cm, P.u.number_of_variables, P.h);
+  const CI::Rerounded_map reference = CI::rerounded_map(P.m, P.cm, P.u, P.c, energy, y);
+  CI::Local_defects local(P.m, energy, P.cm, P.u, P.c);
+  local.set_reference(y, reference.defects);
+  std::vector<int> continuous;
+  for(int j = 0; j < P.c.number_of_free_unknowns(); ++j)
+    if(!P.c.is_integer[j]) continuous.push_back(j);
+  std::uniform_int_distribution<std::size_t> pick(0, continuous.size() - 1);
+  std::uniform_real_distribution<double> shift(-0.5, 0.5);
+  int compared = 0, differing_from_reference = 0;
+  for(int s = 0; s < P.m.number_of_vertices(); ++s) {
+    if(P.cm.index[s] == 0) continue;
+    for(const CI::Cone_move& move : CI::cone_moves(P.u, P.c, s))
+      for(int du = -1; du <= 1; ++du)
+        for(int dv = -1; dv <= 1; ++dv) {
+          if(du == 0 && dv == 0) continue;
+          Eigen::VectorXd z = y;
+          move.apply(z, du, dv);
+          std::vector<int> changed(move.unknown.begin(), move.unknown.end());
+          for(int k = 0; k < 4; ++k) {
+            const int j = continuous[pick(rng)];
+            z(j) += shift(rng);
+            changed.push_back(j);
+          }
+          changed.push_back(continuous[pick(rng)]); // listed, unchanged
+          const int whole = CI::rerounded_map(P.m, P.cm, P.u, P.c, energy, z).defects;
+          VERIFY(local.defects(z, changed) == whole);
+          differing_from_reference += whole != reference.defects;
+          ++compared;
+        }
+  }
+  std::cout << "cube: local defect counts of " << compared << " steps equal the whole map's (" << reference.defects
+            << " defects before, " << differing_from_reference << " steps change the count)" << std::endl;
+  VERIFY(compared >= 7 * 8 && differing_from_reference > 0 && reference.defects > 0);
   return failures;
 }
 

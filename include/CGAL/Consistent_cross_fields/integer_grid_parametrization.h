@@ -89,7 +89,9 @@ struct Parametrization_options
   /// `integer_grid_parametrization()`)
   bool reround_cones = true;
   /// the moves of cones the re-rounding tries at most (8 neighboring grid points per move;
-  /// see `reround_cones`): a bound on its time where the map winds wrongly all over
+  /// see `reround_cones`): a bound on its time where the map winds wrongly all over. Each
+  /// move still costs a few passes over the whole map, so the bound is lowered to 2 million
+  /// over the number of faces where that is smaller (at least 8)
   int max_rerounding_trials = 96;
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
@@ -329,8 +331,10 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
      !internal::winding_defects(m, cm, constraints.parameters(y)).empty()) {
     progress("re-rounding the cones at winding defects", 0.);
     internal::Cone_rerounding_report rerounding;
+    // each move costs a few passes over the map: at most about 2 million face visits in all
+    const int trials = (std::min)(options.max_rerounding_trials, (std::max)(8, 2000000 / (std::max)(nf, 1)));
     internal::reround_cones<EigenSolver>(m, cm, unknowns, constraints, regions, degenerate, h, energy, y, rerounding,
-                                         options.max_rerounding_trials);
+                                         trials);
     report.rerounded_cones = rerounding.moves_kept;
     report.rerounding_trials = rerounding.trials;
     lap("cone re-rounding");

@@ -62,8 +62,9 @@ struct Quad_mesh_options
   int repair_rounds = 1;
   /// see `repair_rounds`
   double repair_distance = 6.;
-  /// rounds of refinement where the quads stay poor: if, after the relaxation, a corner is
-  /// inverted or more than 1% of the corners have a scaled Jacobian below 0.5, the size is
+  /// rounds of refinement where the quads stay poor: if the quads are valid (`Quad_mesh_report::valid()`)
+  /// but, after the relaxation, a corner is inverted or more than 1% of the corners have a
+  /// scaled Jacobian below 0.5, the size is
   /// halved within one edge length of the input faces under those corners
   /// (`Parametrization_options::face_sizes`) and the quads are computed again from the
   /// parametrization on. A round is kept if its quads are better: valid before not, then
@@ -330,11 +331,14 @@ void quads_of_parametrization(const Cross_field_shape& shape, const Cross_field&
     if(px.vertex_is_singular[v] && !singular_seen[v]) ++report.singularities_without_irregular_vertex;
 }
 
-/// whether the relaxed quads of `r` have an inverted corner or more than 1% of their corners
-/// below 0.5 (`Quad_mesh_options::refinement_rounds`)
+/// whether the quads of `r` are valid but their relaxed corners poor: an inverted corner or
+/// more than 1% of them below 0.5 (`Quad_mesh_options::refinement_rounds`). Where the map
+/// itself fails (folds, windings, loops the extraction drops) the repairs have had their
+/// turn, and a second quad stage costs more than it gives.
 inline bool quads_are_poor(const Quad_mesh_report& r)
 {
-  return r.relaxation.inverted_corners_after > 0 || 100 * r.relaxation.poor_corners > 4 * r.extraction.quads;
+  return r.valid() &&
+         (r.relaxation.inverted_corners_after > 0 || 100 * r.relaxation.poor_corners > 4 * r.extraction.quads);
 }
 
 /// whether the quads of `a` are better than those of `b` (`Quad_mesh_options::refinement_rounds`)
