@@ -179,17 +179,15 @@ public:
   Local_defects(const Triangle_mesh_arrays& m, const Grid_energy& energy, const Cut_mesh& cm, const Grid_unknowns& u,
                 const Grid_constraints& c)
       : m_mesh(m), m_energy(energy), m_cm(cm), m_c(c), m_nw(u.number_of_wedges),
-        m_wedge_faces(u.number_of_wedges), m_vertex_faces(m.number_of_vertices()), m_pinned(u.number_of_wedges, 1),
-        m_wedge_seen(u.number_of_wedges, 0), m_face_seen(m.number_of_faces(), 0), m_vertex_seen(m.number_of_vertices(), 0)
+        m_wedge_faces(u.number_of_wedges), m_vertex_faces(m.number_of_vertices()),
+        m_pinned(pinned_wedges(c, u.number_of_wedges)), m_wedge_seen(u.number_of_wedges, 0),
+        m_face_seen(m.number_of_faces(), 0), m_vertex_seen(m.number_of_vertices(), 0)
   {
     for(int f = 0; f < m.number_of_faces(); ++f)
       for(int i = 0; i < 3; ++i) {
         m_wedge_faces[cm.wedge[3 * f + i]].push_back(f);
         m_vertex_faces[m.faces[f][i]].push_back(f);
       }
-    for(int r = 0; r < 2 * m_nw; ++r)
-      for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(c.Nr, r); it; ++it)
-        if(!c.is_integer[it.col()]) m_pinned[r / 2] = 0;
   }
 
   /// The reference map: its free unknowns, their parameters and its defects.
@@ -199,13 +197,14 @@ public:
     m_x = m_c.parameters(y);
     m_defects = defects;
   }
+  /// the parameters \f$ N y + d \f$ of the reference map
+  const Eigen::VectorXd& reference_parameters() const { return m_x; }
 
   /// The defects of the map `z`, which differs from the reference only in the free unknowns
   /// `unknowns` (others may be listed too).
   int defects(const Eigen::VectorXd& z, const std::vector<int>& unknowns)
   {
-    // the rows of the parameters that change, and their new values
-    std::vector<int> rows;
+    // the wedges whose parameters change
     for(int j : unknowns) {
       if(z(j) == m_y(j)) continue;
       for(Sparse_matrix::InnerIterator it(m_c.N, j); it; ++it) {
@@ -216,17 +215,8 @@ public:
         }
       }
     }
-    for(int w : m_wedges)
-      for(int k = 0; k < 2; ++k) rows.push_back(2 * w + k);
-    Eigen::VectorXd x1 = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rows.size()));
-    for(std::size_t i = 0; i < rows.size(); ++i) {
-      double v = m_c.d(rows[i]);
-      for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(m_c.Nr, rows[i]); it; ++it)
-        v += it.value() * z(it.col());
-      x1(static_cast<Eigen::Index>(i)) = v;
-    }
-    // the faces whose corners change, and the faces around their vertices
-    std::vector<int> faces, vertices, ring;
+    // the faces whose corners change, and their vertices
+    std::vector<int> faces, vertices;
     for(int w : m_wedges)
       for(int f : m_wedge_faces[w])
         if(!m_face_seen[f]) {
@@ -239,15 +229,22 @@ public:
           m_vertex_seen[v] = 1;
           vertices.push_back(v);
         }
-    const int before = local_count(faces, vertices, m_x);
-    // the new values in place, counted, then the reference restored
-    Eigen::VectorXd saved(static_cast<Eigen::Index>(rows.size()));
-    for(std::size_t i = 0; i < rows.size(); ++i) {
-      saved(static_cast<Eigen::Index>(i)) = m_x(rows[i]);
-      m_x(rows[i]) = x1(static_cast<Eigen::Index>(i));
-    }
-    const int after = local_count(faces, vertices, m_x);
-    for(std::size_t i = 0; i < rows.size(); ++i) m_x(rows[i]) = saved(static_cast<Eigen::Index>(i));
+    const int before = local_count(faces, vertices);
+    // the new values of the rows that change in place, counted, then the reference restored
+    std::vector<double> saved;
+    saved.reserve(2 * m_wedges.size());
+    for(int w : m_wedges)
+      for(int r = 2 * w; r < 2 * w + 2; ++r) {
+        saved.push_back(m_x(r));
+        double v = m_c.d(r);
+        for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(m_c.Nr, r); it; ++it)
+          v += it.value() * z(it.col());
+        m_x(r) = v;
+      }
+    const int after = local_count(faces, vertices);
+    std::size_t k = 0;
+    for(int w : m_wedges)
+      for(int r = 2 * w; r < 2 * w + 2; ++r) m_x(r) = saved[k++];
     for(int w : m_wedges) m_wedge_seen[w] = 0;
     for(int f : faces) m_face_seen[f] = 0;
     for(int v : vertices) m_vertex_seen[v] = 0;
@@ -256,35 +253,22 @@ public:
   }
 
 private:
-  bool degenerate(int f, const Eigen::VectorXd& x) const
-  {
-    for(int i = 0; i < 3; ++i) {
-      const int a = m_cm.wedge[3 * f + i], b = m_cm.wedge[3 * f + (i + 1) % 3];
-      if(m_pinned[a] && m_pinned[b] && std::abs(x(2 * a) - x(2 * b)) < 1e-6 &&
-         std::abs(x(2 * a + 1) - x(2 * b + 1)) < 1e-6)
-        return true;
-    }
-    return false;
-  }
-  // the folds among `faces` and the winding defects among `vertices` (as `folded_faces()`
-  // and `winding_defects()` judge them)
-  int local_count(const std::vector<int>& faces, const std::vector<int>& vertices, const Eigen::VectorXd& x) const
+  // the folds among `faces` and the winding defects among `vertices` in the current m_x, by
+  // the rules of `folded_faces()` (with `degenerate_faces()`'s) and `winding_defects()`
+  int local_count(const std::vector<int>& faces, const std::vector<int>& vertices) const
   {
     int count = 0;
     for(int f : faces)
-      if(m_energy.area(f) > 0. && !degenerate(f, x) && !(doubled_area(corner_parameters(m_cm.wedge, x, f)) > 0.))
-        ++count;
+      count += face_is_folded(m_energy, m_cm.wedge, face_is_degenerate(m_cm.wedge, m_pinned, m_x, f), m_x, f);
     for(int v : vertices) {
       if(m_mesh.vertex_on_boundary[v]) continue;
       double angle = 0.;
       bool skip = false;
       for(int f : m_vertex_faces[v]) {
-        const auto q = corner_parameters(m_cm.wedge, x, f);
         const int i = m_mesh.faces[f][0] == v ? 0 : m_mesh.faces[f][1] == v ? 1 : 2;
-        if(q[i] == q[(i + 1) % 3] || q[i] == q[(i + 2) % 3]) skip = true;
-        else angle += Seamless_parametrization::corner_angle(q, i);
+        add_corner_angle(corner_parameters(m_cm.wedge, m_x, f), i, angle, skip);
       }
-      if(!skip && std::abs(angle - (2. * M_PI - 0.5 * M_PI * m_cm.index[v])) > 1.) ++count;
+      count += !skip && winds_wrongly(angle, m_cm.index[v]);
     }
     return count;
   }
@@ -384,7 +368,7 @@ int reround_cones(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_
       }
       std::vector<Rerounded_map> best;
       for(auto& r : ranked) best.push_back(rerounded_map(m, cm, u, c, energy, std::move(r.second)));
-      const Eigen::VectorXd x0 = c.parameters(current.y);
+      const Eigen::VectorXd& x0 = local_defects.reference_parameters();
       Rerounded_map kept;
       kept.defects = current.defects;
       for(Rerounded_map& r : best) {

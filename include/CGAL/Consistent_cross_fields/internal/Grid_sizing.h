@@ -47,6 +47,14 @@ inline void smooth_face_field(const Triangle_mesh_arrays& m, const Face_frames& 
   }
 }
 
+/// The mean over the faces of sqrt(2 area): the edge length of a face, on average (0 without faces).
+inline double mean_face_edge(const Face_frames& frames, int number_of_faces)
+{
+  double mean_edge = 0.;
+  for(int f = 0; f < number_of_faces; ++f) mean_edge += std::sqrt(std::max(0., 2. * frames.area(f)));
+  return number_of_faces > 0 ? mean_edge / double(number_of_faces) : 0.;
+}
+
 /// The size factor of every face, in [min_ratio, 1]: the quads over face f should have the
 /// edge length s_f h. s_f = beta / (h max(|k1|, |k2|)) clamped, its logarithm smoothed over
 /// about h so that the size varies slowly. All 1 if beta <= 0.
@@ -58,9 +66,7 @@ inline std::vector<double> curvature_sizing(const Triangle_mesh_arrays& m, const
   std::vector<double> s(nf, 0.);
   min_ratio = std::max(1e-3, std::min(1., min_ratio));
   const std::vector<Face_curvature> k = principal_curvatures(m, frames);
-  double mean_edge = 0.;
-  for(int f = 0; f < nf; ++f) mean_edge += std::sqrt(std::max(0., 2. * frames.area(f)));
-  mean_edge /= double(nf);
+  const double mean_edge = mean_face_edge(frames, nf);
   for(int f = 0; f < nf; ++f) {
     const double kappa = std::max(std::abs(k[f].k1), std::abs(k[f].k2));
     const double r = kappa * h > beta ? beta / (kappa * h) : 1.;

@@ -159,6 +159,28 @@ inline double doubled_area(const std::array<std::array<double, 2>, 3>& uv)
   return (uv[1][0] - uv[0][0]) * (uv[2][1] - uv[0][1]) - (uv[1][1] - uv[0][1]) * (uv[2][0] - uv[0][0]);
 }
 
+/// The wedges whose values depend on the integer free unknowns alone (independent of y).
+inline std::vector<char> pinned_wedges(const Grid_constraints& c, int number_of_wedges)
+{
+  std::vector<char> pinned(number_of_wedges, 1);
+  for(int r = 0; r < 2 * number_of_wedges; ++r)
+    for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(c.Nr, r); it; ++it)
+      if(!c.is_integer[it.col()]) pinned[r / 2] = 0;
+  return pinned;
+}
+
+/// Whether face f is degenerate in x (see `degenerate_faces()`), `pinned` from `pinned_wedges()`.
+inline bool face_is_degenerate(const std::vector<int>& wedge, const std::vector<char>& pinned, const Eigen::VectorXd& x,
+                               int f)
+{
+  for(int i = 0; i < 3; ++i) {
+    const int a = wedge[3 * f + i], b = wedge[3 * f + (i + 1) % 3];
+    if(pinned[a] && pinned[b] && std::abs(x(2 * a) - x(2 * b)) < 1e-6 && std::abs(x(2 * a + 1) - x(2 * b + 1)) < 1e-6)
+      return true;
+  }
+  return false;
+}
+
 /// The faces with two corners on one point (within \f$ 10^{-6} \f$ in both coordinates)
 /// whose wedges both depend on the integer free unknowns alone: their area is zero whatever
 /// the continuous unknowns do. They are a degenerate region of the map, not a fold (two
@@ -168,18 +190,10 @@ inline double doubled_area(const std::array<std::array<double, 2>, 3>& uv)
 inline std::vector<char> degenerate_faces(const std::vector<int>& wedge, int number_of_wedges,
                                           const Grid_constraints& c, const Eigen::VectorXd& x)
 {
-  const int nf = static_cast<int>(wedge.size()) / 3, nw = number_of_wedges;
+  const int nf = static_cast<int>(wedge.size()) / 3;
+  const std::vector<char> pinned = pinned_wedges(c, number_of_wedges);
   std::vector<char> degenerate(nf, 0);
-  std::vector<char> pinned(nw, 1); // wedges whose values depend on the integers alone
-  for(int r = 0; r < 2 * nw; ++r)
-    for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(c.Nr, r); it; ++it)
-      if(!c.is_integer[it.col()]) pinned[r / 2] = 0;
-  for(int f = 0; f < nf; ++f)
-    for(int i = 0; i < 3; ++i) {
-      const int a = wedge[3 * f + i], b = wedge[3 * f + (i + 1) % 3];
-      if(pinned[a] && pinned[b] && std::abs(x(2 * a) - x(2 * b)) < 1e-6 && std::abs(x(2 * a + 1) - x(2 * b + 1)) < 1e-6)
-        degenerate[f] = 1;
-    }
+  for(int f = 0; f < nf; ++f) degenerate[f] = face_is_degenerate(wedge, pinned, x, f);
   return degenerate;
 }
 
@@ -418,6 +432,14 @@ int stiffen_folds(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_
 // ------------------------------------------------------------------------------------------
 // 6. untangling
 
+/// Whether face f has a non-positive parameter area in x, unless it is `degenerate` or of
+/// zero area on the surface.
+inline bool face_is_folded(const Grid_energy& energy, const std::vector<int>& wedge, bool degenerate,
+                           const Eigen::VectorXd& x, int f)
+{
+  return energy.area(f) > 0. && !degenerate && !(doubled_area(corner_parameters(wedge, x, f)) > 0.);
+}
+
 /// Marks the faces of non-positive parameter area in x, degenerate ones and faces of zero
 /// area aside; returns their number.
 inline int folded_faces(const Grid_energy& energy, const std::vector<int>& wedge, const std::vector<char>& degenerate,
@@ -427,9 +449,23 @@ inline int folded_faces(const Grid_energy& energy, const std::vector<int>& wedge
   folded.assign(nf, 0);
   int count = 0;
   for(int f = 0; f < nf; ++f)
-    if(energy.area(f) > 0. && !degenerate[f] && !(doubled_area(corner_parameters(wedge, x, f)) > 0.))
-      count += folded[f] = 1;
+    if(face_is_folded(energy, wedge, degenerate[f] != 0, x, f)) count += folded[f] = 1;
   return count;
+}
+
+/// Adds the signed parameter angle of corner i of the face of parameters q to `angle`, or sets
+/// `skip` if one of its edges has length 0 (the winding is then not judged).
+inline void add_corner_angle(const std::array<std::array<double, 2>, 3>& q, int i, double& angle, bool& skip)
+{
+  if(q[i] == q[(i + 1) % 3] || q[i] == q[(i + 2) % 3]) skip = true;
+  else angle += Seamless_parametrization::corner_angle(q, i);
+}
+
+/// Whether the corner angles around an interior vertex of quarter index `index` add up to
+/// something other than \f$ 2\pi - k\pi/2 \f$ (more than a radian away).
+inline bool winds_wrongly(double angle, int index)
+{
+  return std::abs(angle - (2. * M_PI - 0.5 * M_PI * index)) > 1.;
 }
 
 /// The interior vertices whose one-ring winds around them a wrong number of times: the
@@ -440,6 +476,7 @@ inline int folded_faces(const Grid_energy& energy, const std::vector<int>& wedge
 /// extraction cannot close into quads. Vertices with a corner edge of length 0 are skipped.
 inline std::vector<int> winding_defects(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Eigen::VectorXd& x)
 {
+  // per vertex: the corner angles (`add_corner_angle()`), then `winds_wrongly()`
   const int nv = m.number_of_vertices();
   std::vector<double> angle(nv, 0.);
   std::vector<char> skip(nv, 0);
@@ -447,14 +484,14 @@ inline std::vector<int> winding_defects(const Triangle_mesh_arrays& m, const Cut
     const auto q = corner_parameters(cm.wedge, x, f);
     for(int i = 0; i < 3; ++i) {
       const int v = m.faces[f][i];
-      if(q[i] == q[(i + 1) % 3] || q[i] == q[(i + 2) % 3]) skip[v] = 1;
-      else angle[v] += Seamless_parametrization::corner_angle(q, i);
+      bool s = skip[v] != 0;
+      add_corner_angle(q, i, angle[v], s);
+      skip[v] = s;
     }
   }
   std::vector<int> out;
   for(int v = 0; v < nv; ++v)
-    if(!m.vertex_on_boundary[v] && !skip[v] && std::abs(angle[v] - (2. * M_PI - 0.5 * M_PI * cm.index[v])) > 1.)
-      out.push_back(v);
+    if(!m.vertex_on_boundary[v] && !skip[v] && winds_wrongly(angle[v], cm.index[v])) out.push_back(v);
   return out;
 }
 

@@ -8,7 +8,8 @@
 // made of a few triangles whose curvature the smoothing of the sizes dilutes. Here the
 // quads themselves say where they are too large: within one edge length of the input faces
 // under the poor corners, the size is halved, going back to the size asked for over about
-// half an edge length beyond, and the map is computed again (`quad_mesh()`, `Quad_mesh_options::refinement_rounds`).
+// half an edge length beyond, and the map is computed again (`quad_mesh()`,
+// `Quad_mesh_options::refinement_rounds`).
 
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_QUAD_REFINEMENT_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_QUAD_REFINEMENT_H
@@ -82,9 +83,7 @@ inline void refine_face_sizes(const Triangle_mesh_arrays& m, const Face_frames& 
   std::vector<double> log_factor(nf, 0.);
   for(int f = 0; f < nf; ++f)
     if(near[f]) log_factor[f] = std::log(factor);
-  double mean_edge = 0.;
-  for(int f = 0; f < nf; ++f) mean_edge += std::sqrt(std::max(0., 2. * frames.area(f)));
-  mean_edge /= double(std::max(1, nf));
+  const double mean_edge = mean_face_edge(frames, nf);
   const double faces_across = mean_edge > 0. ? 0.5 * h / mean_edge : 1.;
   const int rounds = std::max(1, std::min(200, int(std::ceil(faces_across * faces_across))));
   smooth_face_field(m, frames, rounds, log_factor);
