@@ -2065,9 +2065,10 @@ static int case_igp_rounding()
 
 static int case_igp_degenerate()
 {
-  // 9 wedges, one free unknown per variable; wedges 0-5 integer, 6-8 continuous, and the u
-  // of wedge 5 also depends on the continuous unknown 12 (the u of wedge 6)
-  const int nw = 9;
+  // 11 wedges, one free unknown per variable; wedges 0-5 and 9 integer, 6-8 continuous, the u
+  // of wedge 5 also depends on the continuous unknown 12 (the u of wedge 6), and wedge 10 has
+  // an integer u and a continuous v
+  const int nw = 11;
   CI::Grid_constraints c;
   std::vector<Eigen::Triplet<double> > t;
   for(int j = 0; j < 2 * nw; ++j) t.emplace_back(j, j, 1.);
@@ -2077,7 +2078,7 @@ static int case_igp_degenerate()
   c.Nr = c.N;
   c.d = Eigen::VectorXd::Zero(2 * nw);
   c.is_integer.assign(2 * nw, 0);
-  for(int j = 0; j < 12; ++j) {
+  for(int j : {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 18, 19, 20}) {
     c.is_integer[j] = 1;
     c.integers.push_back(j);
   }
@@ -2091,6 +2092,8 @@ static int case_igp_degenerate()
   at[6] = {2., 3.};        // on wedge 0's point, continuous
   at[7] = {0.5, 0.5};
   at[8] = {1.5, 0.5};
+  at[9] = {7., 3.};        // on the line v = 3 of wedges 0 and 2
+  at[10] = {2., 5.};       // on the line u = 2 of wedges 0 and 1, by its u alone
   Eigen::VectorXd x(2 * nw);
   for(int w = 0; w < nw; ++w) {
     x(2 * w) = at[w][0];
@@ -2103,9 +2106,14 @@ static int case_igp_degenerate()
     {2, 4, 8}, // 2e-6 apart: not
     {0, 5, 7}, // wedge 5 moves with a continuous unknown: not
     {0, 6, 7}, // wedge 6 is continuous: not
-    {0, 2, 4}, // three pinned corners on three points: not
-    {6, 7, 8}};
-  const std::vector<char> expected = {1, 1, 1, 0, 0, 0, 0, 0};
+    {0, 2, 4}, // three pinned corners on three points, not on one line (2e-6 off): not
+    {6, 7, 8},
+    {0, 2, 9}, // three pinned corners on the line v = 3: degenerate (flat)
+    {9, 0, 2}, // the same, the middle corner first
+    {0, 4, 9}, // v = 3, 3 + 2e-6, 3: not
+    {0, 10, 7}, // u pinned at 2 for two corners, the third off the line: not
+    {0, 9, 10}}; // u = 2, 7, 2: not; v = 3, 3, 5: not
+  const std::vector<char> expected = {1, 1, 1, 0, 0, 0, 0, 0, 1, 1, 0, 0, 0};
   std::vector<int> wedge;
   for(const auto& f : faces) wedge.insert(wedge.end(), f.begin(), f.end());
   VERIFY(CI::degenerate_faces(wedge, nw, c, x) == expected);
@@ -2640,6 +2648,73 @@ static int case_igp_features()
   return failures;
 }
 
+// Ears (internal/Boundary_ears.h): a face with two boundary edges at 166 degrees, below the
+// bottom edge of a flat square, lies flat on the boundary's integer line (its corners share
+// their v). It is not a fold, and the quad vertices on its third edge lie on its boundary
+// edges, on the input boundary: the quad mesh is valid. A flat ear with its tip outside the
+// other two corners, two corners on one point or the corners on two lines is not flat.
+static int case_igp_ears()
+{
+  {
+    CI::Triangle_mesh_arrays m;
+    // an ear below the edge from 0 to 1 of two triangles; 4 is the only interior vertex
+    m.points = {Eigen::Vector3d(0., 0., 0.), Eigen::Vector3d(2., 0., 0.), Eigen::Vector3d(1., -0.1, 0.),
+                Eigen::Vector3d(2., 2., 0.), Eigen::Vector3d(1., 0.6, 0.), Eigen::Vector3d(0., 2., 0.)};
+    m.faces = {{0, 2, 1}, {0, 1, 4}, {1, 3, 4}, {3, 5, 4}, {5, 0, 4}};
+    CI::finish_triangle_mesh_arrays(m);
+    VERIFY(CI::ear_tip(m, 0) == 1);
+    for(int f = 1; f < 5; ++f) VERIFY(CI::ear_tip(m, f) == -1);
+    typedef std::array<std::array<double, 2>, 3> Chart;
+    VERIFY(CI::is_flat_boundary_ear(m, Chart{{{0., 3.}, {1., 3.}, {2., 3.}}}, 0));
+    VERIFY(CI::is_flat_boundary_ear(m, Chart{{{5., 2.}, {5., 1.5}, {5., 0.}}}, 0));
+    VERIFY(!CI::is_flat_boundary_ear(m, Chart{{{0., 3.}, {3., 3.}, {2., 3.}}}, 0)); // tip outside
+    VERIFY(!CI::is_flat_boundary_ear(m, Chart{{{0., 3.}, {0., 3.}, {2., 3.}}}, 0)); // on one point
+    VERIFY(!CI::is_flat_boundary_ear(m, Chart{{{0., 3.}, {1., 3.5}, {2., 3.}}}, 0)); // not flat
+    VERIFY(!CI::is_flat_boundary_ear(m, Chart{{{0., 3.}, {1., 3.}, {2., 3.}}}, 1)); // not an ear
+  }
+  const int k = 10;
+  Mesh square = grid_mesh(k, k, [] { Grid_options o; o.triangles = true; return o; }());
+  // the bottom edge from (0.4, 0) to (0.5, 0): the ear below it, its tip 0.012 under it
+  Mesh::Vertex_index a, b;
+  for(auto v : vertices(square)) {
+    const K::Point_3& q = square.point(v);
+    if(q.y() == 0. && std::abs(q.x() - 0.4) < 1e-12) a = v;
+    if(q.y() == 0. && std::abs(q.x() - 0.5) < 1e-12) b = v;
+  }
+  const Mesh::Vertex_index tip = square.add_vertex(K::Point_3(0.45, -0.006, 0.));
+  VERIFY(square.add_face(a, tip, b) != Mesh::null_face());
+  const CCF::Cross_field_shape shape(square);
+  const CI::Triangle_mesh_arrays& m = shape.mesh();
+  int ears = 0;
+  for(int f = 0; f < m.number_of_faces(); ++f) ears += CI::ear_tip(m, f) >= 0;
+  VERIFY(ears == 3); // and the triangles at two corners of the square
+  std::vector<CCF::Complex> crosses(m.number_of_faces());
+  for(int f = 0; f < m.number_of_faces(); ++f) crosses[f] = shape.frames().to_complex(f, Eigen::Vector3d(1., 0., 0.));
+  const std::vector<int> indices(m.number_of_vertices(), 0);
+  // edge lengths that put integer lines of v across the ear's boundary edges
+  for(const double h : {0.047, 0.1 / 3., 0.021}) {
+    CCF::Parametrization_options o;
+    o.edge_length = h;
+    o.curvature_sizing = 0.;
+    CCF::Parametrization_report r;
+    const CCF::Seamless_parametrization p = CCF::integer_grid_parametrization(shape, crosses, indices, o, r);
+    int flat = 0;
+    for(int f = 0; f < m.number_of_faces(); ++f) flat += CI::is_flat_boundary_ear(m, p.uv[f], f);
+    Mesh quads;
+    std::vector<int> source;
+    const CCF::Quad_extraction_report e = CCF::extract_quad_mesh(m, p, quads, &source);
+    const CCF::Quad_mesh_quality q = CCF::quad_mesh_quality(quads, square, source, p.vertex_is_singular);
+    std::cout << "square with an ear, h " << h << ": " << flat << " flat ear, " << r.flipped_triangles
+              << " flipped, " << r.degenerate_triangles << " degenerate, " << e.quads << " quads, "
+              << q.boundary_vertices_off_input_boundary << " boundary vertices off the input boundary; "
+              << q.message() << std::endl;
+    VERIFY(flat == 1 && r.flipped_triangles == 0 && r.degenerate_triangles == 1 && r.defect_vertices.empty());
+    VERIFY(e.valid() && e.flipped_triangles == 0);
+    VERIFY(q.boundary_vertices_off_input_boundary == 0 && q.topology_matches && q.non_quad_faces == 0);
+  }
+  return failures;
+}
+
 // ------------------------------------------------------------------------------------------
 // the moves of the cones on the grid (internal/Cone_rerounding.h)
 
@@ -2744,7 +2819,7 @@ int main(int argc, char** argv)
     {"igp_constraints", case_igp_constraints}, {"igp_rounding", case_igp_rounding},
     {"igp_degenerate", case_igp_degenerate}, {"igp_stiffening", case_igp_stiffening},
     {"igp_exact", case_igp_exact}, {"igp_sizing", case_igp_sizing}, {"igp_features", case_igp_features},
-    {"igp_cone_moves", case_igp_cone_moves}};
+    {"igp_cone_moves", case_igp_cone_moves}, {"igp_ears", case_igp_ears}};
   if(argc < 2 || (cases.count(argv[1]) == 0 && std::string(argv[1]) != "all")) {
     std::cerr << "usage: " << argv[0] << " <case> [data directory]; cases: all";
     for(const auto& c : cases) std::cerr << " " << c.first;

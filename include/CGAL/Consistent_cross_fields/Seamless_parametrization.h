@@ -49,7 +49,10 @@ struct Seamless_parametrization
   }
 
   /// true if face f is inverted in its chart: a non-positive area without two corners on
-  /// one point (a degenerate face, where two singularities were rounded together, is not)
+  /// one point (a degenerate face, where two singularities were rounded together, is not).
+  /// The chart alone does not show the ears that lie flat on their boundary line (see
+  /// `Parametrization_report::degenerate_triangles`): this is true for them, the reports
+  /// count them as degenerate
   bool is_flipped(int f) const
   {
     if(doubled_parameter_area(f) > 0.) return false;

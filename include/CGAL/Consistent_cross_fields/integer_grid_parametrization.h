@@ -115,7 +115,10 @@ struct Parametrization_report
   int flipped_triangles = 0;     ///< faces of non-positive parameter area at the end, other than the degenerate ones
   /// faces with two corners on the same point of the parameter domain (two singularities
   /// rounded onto one grid point): a degenerate region, not a fold; `quad_mesh()` merges
-  /// those corners before the extraction
+  /// those corners before the extraction. Also the ears (faces with two boundary edges)
+  /// whose boundary edges lie on one integer line, laid flat on it with their tip between
+  /// their other two corners: `extract_quad_mesh()` puts the quad vertices of their third
+  /// edge on their boundary edges
   int degenerate_triangles = 0;
   int stiffening_steps = 0;      ///< re-solves of the local stiffening
   int flipped_before_untangling = 0; ///< faces still folded after the stiffening, before the untangling
@@ -351,7 +354,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   report.flipped_triangles = exact.flipped_triangles;
   report.degenerate_triangles = exact.degenerate_triangles;
   for(int f = 0; f < nf; ++f)
-    if(p.is_flipped(f))
+    if(internal::is_inverted_face(m, p, f))
       for(int v : m.faces[f]) report.defect_vertices.push_back(v);
   std::sort(report.defect_vertices.begin(), report.defect_vertices.end());
   report.defect_vertices.erase(std::unique(report.defect_vertices.begin(), report.defect_vertices.end()),

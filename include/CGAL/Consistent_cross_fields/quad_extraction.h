@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
+#include <CGAL/Consistent_cross_fields/internal/Boundary_ears.h>
 #include <CGAL/Consistent_cross_fields/internal/Quad_hole_filling.h>
 #include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
 
@@ -130,6 +131,7 @@ private:
   int trace_cap_ = 0;
 
   std::vector<char> usable_;              // per face: positive parameter area
+  std::vector<char> on_ear_;              // per face edge: the neighbor is an ear flat on its boundary line
   std::vector<signed char> rot_;          // per face edge: rotation of the transition
   std::vector<std::array<double, 2> > tr_; // per face edge: translation of the transition
   std::vector<int> vertex_corner_;        // per vertex: 3 f + c of an incident (usable) face
@@ -192,8 +194,15 @@ private:
     usable_.assign(nf_, 0);
     for(int f = 0; f < nf_; ++f) {
       usable_[f] = p_.doubled_parameter_area(f) > 0.;
-      if(!usable_[f]) ++report.flipped_triangles;
+      if(!usable_[f] && !is_flat_boundary_ear(m_, p_.uv[f], f)) ++report.flipped_triangles;
     }
+    on_ear_.assign(3 * nf_, 0);
+    for(int f = 0; f < nf_; ++f)
+      for(int i = 0; i < 3; ++i) {
+        const int g = m_.neighbor[f][i];
+        on_ear_[3 * f + i] = usable_[f] && g >= 0 && !usable_[g] && is_flat_boundary_ear(m_, p_.uv[g], g) &&
+                             ear_tip(m_, g) == (m_.neighbor_edge[f][i] + 2) % 3;
+      }
     rot_.assign(3 * nf_, 0);
     tr_.assign(3 * nf_, {0., 0.});
     for(int f = 0; f < nf_; ++f)
@@ -230,6 +239,19 @@ private:
 
   Eigen::Vector3d world(int v) const { return m_.to_world(m_.points[v]); }
 
+  // The point at t (from corner i to corner i+1) of edge i of f, whose neighbor is an ear flat
+  // on its boundary line: the point of the ear's boundary edges at the same place of the line.
+  Eigen::Vector3d on_ear(int f, int i, double t) const
+  {
+    const int g = m_.neighbor[f][i], j = m_.neighbor_edge[f][i];
+    const std::array<double, 2>&a = uv(g, (j + 1) % 3), &b = uv(g, j), &tip = uv(g, (j + 2) % 3);
+    const int k = a[0] == b[0] ? 1 : 0; // the coordinate along the line
+    const double s = (tip[k] - a[k]) / (b[k] - a[k]); // where the tip is, in (0, 1)
+    const Eigen::Vector3d A = world(m_.faces[g][(j + 1) % 3]), B = world(m_.faces[g][j]),
+                          T = world(m_.faces[g][(j + 2) % 3]);
+    return t <= s ? A + (t / s) * (T - A) : T + ((t - s) / (1. - s)) * (B - T);
+  }
+
   void find_grid_points()
   {
     const int nv = m_.number_of_vertices();
@@ -256,7 +278,7 @@ private:
           const double o = std::round(a[1 - k] + t * (b[1 - k] - a[1 - k]));
           const double u = k == 0 ? s : o, v = k == 0 ? o : s;
           if(orient(a, b, u, v) != CGAL::COLLINEAR) continue;
-          const int id = add_point(ON_EDGE, 3 * f + i, u, v, (1. - t) * A + t * B);
+          const int id = add_point(ON_EDGE, 3 * f + i, u, v, on_ear_[3 * f + i] ? on_ear(f, i, t) : (1. - t) * A + t * B);
           keys_.push_back({nf_ + 3LL * f + i, u, v, id});
         }
       }
@@ -721,7 +743,8 @@ private:
       if(nused == 0) continue;
       const int source = gp_kind_[gp] == ON_VERTEX ? gp_ref_[gp] : -1;
       const bool on_boundary = gp_kind_[gp] == ON_VERTEX ? m_.vertex_on_boundary[gp_ref_[gp]] != 0
-                               : gp_kind_[gp] == ON_EDGE ? m_.neighbor[gp_ref_[gp] / 3][gp_ref_[gp] % 3] < 0
+                               : gp_kind_[gp] == ON_EDGE ? m_.neighbor[gp_ref_[gp] / 3][gp_ref_[gp] % 3] < 0 ||
+                                                               on_ear_[gp_ref_[gp]]
                                                           : false;
       if(nused == deg) {
         for(int k = 0; k < deg; ++k) out_of[b + k] = static_cast<int>(out_vertices.size());

@@ -180,7 +180,7 @@ public:
                 const Grid_constraints& c)
       : m_mesh(m), m_energy(energy), m_cm(cm), m_c(c), m_nw(u.number_of_wedges),
         m_wedge_faces(u.number_of_wedges), m_vertex_faces(m.number_of_vertices()),
-        m_pinned(pinned_wedges(c, u.number_of_wedges)), m_wedge_seen(u.number_of_wedges, 0),
+        m_pinned(pinned_coordinates(c, u.number_of_wedges)), m_wedge_seen(u.number_of_wedges, 0),
         m_face_seen(m.number_of_faces(), 0), m_vertex_seen(m.number_of_vertices(), 0)
   {
     for(int f = 0; f < m.number_of_faces(); ++f)

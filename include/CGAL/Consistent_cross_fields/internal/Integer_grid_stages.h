@@ -10,6 +10,7 @@
 
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
 #include <CGAL/Consistent_cross_fields/Sparse_solver_traits.h>
+#include <CGAL/Consistent_cross_fields/internal/Boundary_ears.h>
 #include <CGAL/Consistent_cross_fields/internal/Integer_grid_system.h>
 #include <CGAL/Consistent_cross_fields/internal/Integer_last_cholesky.h>
 #include <CGAL/Consistent_cross_fields/internal/Parametrization_untangler.h>
@@ -159,39 +160,50 @@ inline double doubled_area(const std::array<std::array<double, 2>, 3>& uv)
   return (uv[1][0] - uv[0][0]) * (uv[2][1] - uv[0][1]) - (uv[1][1] - uv[0][1]) * (uv[2][0] - uv[0][0]);
 }
 
-/// The wedges whose values depend on the integer free unknowns alone (independent of y).
-inline std::vector<char> pinned_wedges(const Grid_constraints& c, int number_of_wedges)
+/// The coordinates (variable \f$ 2w + a \f$ of wedge w, a = 0 for u, 1 for v) whose values
+/// depend on the integer free unknowns alone (independent of y).
+inline std::vector<char> pinned_coordinates(const Grid_constraints& c, int number_of_wedges)
 {
-  std::vector<char> pinned(number_of_wedges, 1);
+  std::vector<char> pinned(2 * number_of_wedges, 1);
   for(int r = 0; r < 2 * number_of_wedges; ++r)
     for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(c.Nr, r); it; ++it)
-      if(!c.is_integer[it.col()]) pinned[r / 2] = 0;
+      if(!c.is_integer[it.col()]) pinned[r] = 0;
   return pinned;
 }
 
-/// Whether face f is degenerate in x (see `degenerate_faces()`), `pinned` from `pinned_wedges()`.
+/// Whether face f is degenerate in x (see `degenerate_faces()`), `pinned` from
+/// `pinned_coordinates()`.
 inline bool face_is_degenerate(const std::vector<int>& wedge, const std::vector<char>& pinned, const Eigen::VectorXd& x,
                                int f)
 {
+  auto same = [&](int a, int b, int coordinate) {
+    const int ra = 2 * a + coordinate, rb = 2 * b + coordinate;
+    return pinned[ra] && pinned[rb] && std::abs(x(ra) - x(rb)) < 1e-6;
+  };
+  const std::array<int, 3> w = {{wedge[3 * f], wedge[3 * f + 1], wedge[3 * f + 2]}};
   for(int i = 0; i < 3; ++i) {
-    const int a = wedge[3 * f + i], b = wedge[3 * f + (i + 1) % 3];
-    if(pinned[a] && pinned[b] && std::abs(x(2 * a) - x(2 * b)) < 1e-6 && std::abs(x(2 * a + 1) - x(2 * b + 1)) < 1e-6)
-      return true;
+    const int a = w[i], b = w[(i + 1) % 3];
+    if(same(a, b, 0) && same(a, b, 1)) return true; // two corners on one point
   }
+  for(int coordinate = 0; coordinate < 2; ++coordinate) // three corners on one line
+    if(same(w[0], w[1], coordinate) && same(w[1], w[2], coordinate)) return true;
   return false;
 }
 
-/// The faces with two corners on one point (within \f$ 10^{-6} \f$ in both coordinates)
-/// whose wedges both depend on the integer free unknowns alone: their area is zero whatever
-/// the continuous unknowns do. They are a degenerate region of the map, not a fold (two
-/// singularities rounded onto one grid point), collapsed before the extraction; the
-/// stiffening and the untangling leave them alone. `wedge` per corner 3f+i, x the variables
-/// \f$ N y + d \f$ of `c`.
+/// The faces whose parameter area is zero whatever the continuous unknowns do: two corners
+/// on one point (within \f$ 10^{-6} \f$ in both coordinates), or the three corners on one
+/// line of constant u or v (within \f$ 10^{-6} \f$), where the coordinates in question
+/// depend on the integer free unknowns alone. The first are a degenerate region of the map,
+/// not a fold (two singularities rounded onto one grid point), collapsed before the
+/// extraction; the second are ears (faces with two boundary edges) whose boundary lines are
+/// one line, laid flat on it (see `is_flat_boundary_ear()`; elsewhere they count as folds in
+/// the final map). The stiffening and the untangling leave them alone. `wedge` per corner
+/// 3f+i, x the variables \f$ N y + d \f$ of `c`.
 inline std::vector<char> degenerate_faces(const std::vector<int>& wedge, int number_of_wedges,
                                           const Grid_constraints& c, const Eigen::VectorXd& x)
 {
   const int nf = static_cast<int>(wedge.size()) / 3;
-  const std::vector<char> pinned = pinned_wedges(c, number_of_wedges);
+  const std::vector<char> pinned = pinned_coordinates(c, number_of_wedges);
   std::vector<char> degenerate(nf, 0);
   for(int f = 0; f < nf; ++f) degenerate[f] = face_is_degenerate(wedge, pinned, x, f);
   return degenerate;
@@ -592,7 +604,9 @@ struct Exact_parametrization_report
 {
   int seam_mismatches = 0;      ///< copies of a vertex whose values break an exact transition
   int flipped_triangles = 0;    ///< faces of non-positive parameter area, other than the degenerate ones
-  int degenerate_triangles = 0; ///< faces of non-positive parameter area with two corners on one point
+  /// faces of non-positive parameter area with two corners on one point, or ears flat on
+  /// their boundary line (`is_flat_boundary_ear()`)
+  int degenerate_triangles = 0;
 };
 
 /// The copies of every vertex joined across its cut edges: per wedge, (the copy in the
@@ -697,7 +711,7 @@ inline Seamless_parametrization exact_parametrization(const Triangle_mesh_arrays
     }
   for(int f = 0; f < nf; ++f) {
     if(p.doubled_parameter_area(f) > 0.) continue;
-    if(p.is_flipped(f)) ++report.flipped_triangles;
+    if(is_inverted_face(m, p, f)) ++report.flipped_triangles;
     else ++report.degenerate_triangles;
   }
   return p;
