@@ -77,13 +77,9 @@ struct Cli_error : std::runtime_error
 [[noreturn]] void fail(const std::string& message) { throw Cli_error(message, 1); }
 [[noreturn]] void usage_error(const std::string& message) { throw Cli_error(message, 2); }
 
-/// the program's --curvature-sizing (the library's default is no sizing): at 2% of the
-/// diagonal, 0.5 leaves a fifth of the folds and a third of the winding defects of no sizing
-/// on the sweep of libcgal-demo's meshes (benchmark/Consistent_cross_fields/README.md)
-constexpr double default_curvature_sizing = 0.5;
-
-/// the program's --feature-angle (the library's default is no feature lines), in degrees
-constexpr double default_feature_angle = 80.;
+/// the program's --curvature-sizing and --feature-angle: the library's
+const double default_curvature_sizing = CCF::Quad_mesh_options().curvature_sizing;
+const double default_feature_angle = CCF::Quad_mesh_options().feature_angle;
 
 /// the exit status of a run whose quad mesh is not valid (see --keep-invalid)
 constexpr int invalid_quads_status = 3;

@@ -35,13 +35,15 @@ struct Quad_mesh_options
   /// see `Parametrization_options`
   int stiffening_iterations = 8;
   /// where the surface bends fast, quads of edge at most `curvature_sizing` times the radius
-  /// of curvature (see `Parametrization_options::curvature_sizing`; 0: one edge length)
-  double curvature_sizing = 0.;
+  /// of curvature (see `Parametrization_options::curvature_sizing`; 0: one edge length). At
+  /// 2% of the diagonal, 0.5 leaves a fifth of the folds and a third of the winding defects
+  /// of no sizing on the sweep of libcgal-demo's meshes (benchmark/Consistent_cross_fields)
+  double curvature_sizing = 0.5;
   /// the smallest edge length the curvature sizing asks for, as a fraction of the edge length
   double min_size_ratio = 0.25;
   /// sharp edges that become feature lines of the quads, by the angle their faces turn, in
   /// degrees (see `Parametrization_options::feature_angle`; 0: none)
-  double feature_angle = 0.;
+  double feature_angle = 80.;
   /// sweeps of the relaxation of the quad vertices after the extraction (0: none). The
   /// interior vertices move along the input surface towards the position a regular grid
   /// would give them, a move being kept only if it inverts no corner and the worst corner of
