@@ -1528,7 +1528,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"defect_vertices_after\": " << r.parametrization.defect_vertices.size()
         << ", \"cancelled_pairs\": " << r.repair_cancelled_pairs
         << ", \"merged_pairs\": " << r.repair_merged_pairs
-        << ", \"spread_singularities\": " << r.repair_spread_singularities << "}"
+        << ", \"spread_singularities\": " << r.repair_spread_singularities
+        << ", \"moved_singularities\": " << r.repair_moved_singularities << "}"
         // input vertices: a mirrored layout's defects are vertices of the half ("mirror")
         << ", \"defect_vertices\": " << json_int_list(q.mirrored ? std::vector<int>() : r.parametrization.defect_vertices)
         << ", \"feature_lines\": {\"edges\": " << r.parametrization.feature_edges

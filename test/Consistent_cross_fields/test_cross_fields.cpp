@@ -596,6 +596,59 @@ static void test_simplification_spread()
   VERIFY(plan(0.5 * d, true, r).empty(), "no spread beyond the merge distance");
 }
 
+// The move onto a defect: a +1/4 alone (nothing of its sign within the merge distance, no
+// opposite one to cancel) whose neighbour is a regular defect vertex moves onto it, the
+// nearest of two such; not without a regular defect vertex, not beyond the merge distance,
+// not without a focus on the singularity.
+static void test_simplification_move_onto_defect()
+{
+  const Mesh m = load("cube-meshed.off");
+  const CCF::Cross_field_shape s(m);
+  const CCF::internal::Triangle_mesh_arrays& tm = s.mesh();
+  const int nv = s.number_of_vertices();
+  const CCF::internal::Vertex_graph graph(tm);
+  const CCF::internal::Admissible_indices admissible(tm);
+  // a flat vertex with flat neighbours that admit +1/4
+  int a = -1;
+  for(int v = 0; v < nv && a < 0; ++v) {
+    if(!admissible(v, 0) || !admissible(v, 1)) continue;
+    bool flat = graph.out(v).size() >= 2;
+    for(const auto& e : graph.out(v)) flat = flat && admissible(e.target, 1) && admissible(e.target, 0);
+    if(flat) a = v;
+  }
+  VERIFY(a >= 0, "a flat vertex with flat neighbours");
+  if(a < 0) return;
+  CCF::internal::Bounded_dijkstra search(graph);
+  search.run(a, 10., [](int) { return true; });
+  int near = -1, far = -1; // the nearest and the farthest neighbour
+  for(const auto& e : graph.out(a)) {
+    if(near < 0 || search.distance(e.target) < search.distance(near)) near = e.target;
+    if(far < 0 || search.distance(e.target) > search.distance(far)) far = e.target;
+  }
+  VERIFY(search.distance(near) < search.distance(far), "neighbours at two distances");
+  const double d = search.distance(far);
+  auto plan = [&](std::vector<int> defects, double radius, bool focused, CCF::Singularity_simplification_report& r) {
+    std::vector<int> q(nv, 0);
+    q[a] = 1;
+    std::vector<char> focus(nv, 0);
+    if(focused) focus[a] = 1;
+    for(int v : defects) focus[v] |= 2;
+    return CCF::internal::plan_index_moves(tm, graph, q, 0., 0., std::vector<int>(), 0., std::vector<char>(nv, 0),
+                                           focus, 0., radius, false, r);
+  };
+  CCF::Singularity_simplification_report r;
+  const std::vector<CCF::internal::Index_move> moves = plan({far, near}, 1.5 * d, true, r);
+  VERIFY(r.moved_onto_defects == 1 && r.merged_singularities == 0 && r.spread_singularities == 0 &&
+             r.cancelled_pairs == 0 && moves.size() == 1,
+         "one move onto a defect (" + std::to_string(r.moved_onto_defects) + ")");
+  if(moves.size() == 1)
+    VERIFY(moves[0].path.front() == near && moves[0].path.back() == a && moves[0].delta == 1,
+           "the +1/4 moves, whole, onto the nearer regular defect vertex");
+  VERIFY(plan({}, 1.5 * d, true, r).empty(), "no move without a regular defect vertex");
+  VERIFY(plan({far}, 0.5 * search.distance(near), true, r).empty(), "no move beyond the merge distance");
+  VERIFY(plan({far, near}, 1.5 * d, false, r).empty(), "no move without a focus on the singularity");
+}
+
 // A field without close pairs is left as it is.
 static void test_simplification_no_op()
 {
@@ -910,6 +963,7 @@ int main(int argc, char** argv)
       {"simplification_dipole", test_simplification_dipole}, {"simplification_focus", test_simplification_focus},
       {"simplification_merge", test_simplification_merge},
       {"simplification_spread", test_simplification_spread},
+      {"simplification_move_onto_defect", test_simplification_move_onto_defect},
       {"simplification_no_op", test_simplification_no_op},
       {"simplification_symmetric_cow", test_simplification_symmetric_cow},
       {"simplification_frame_invariance", test_simplification_frame_invariance},

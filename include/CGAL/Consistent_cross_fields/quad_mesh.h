@@ -59,7 +59,10 @@ struct Quad_mesh_options
   /// lengths away, or merged with one of the same sign closer than 1.5 edge lengths, or
   /// where the mesh cannot carry the sum moved away from it
   /// (`simplify_singularities()` with `focus_vertices`: cones the grid cannot place apart at
-  /// this scale), and the parametrization is computed again.
+  /// this scale), and the parametrization is computed again. The first round tries the most
+  /// local repair first: without the cancellations, a singularity next to a regular defect
+  /// vertex moves onto it (`Quad_mesh_report::repair_moved_singularities`), kept if that
+  /// leaves fewer defect vertices.
   /// The round with the fewest defect vertices is kept; 0: no repair
   int repair_rounds = 1;
   /// see `repair_rounds`
@@ -111,6 +114,9 @@ struct Quad_mesh_report
   int repair_cancelled_pairs = 0;  ///< opposite singularities the kept round of repair cancelled
   int repair_merged_pairs = 0;     ///< singularities of the same sign it merged into one
   int repair_spread_singularities = 0; ///< singularities it moved away from one of the same sign
+  /// singularities it moved onto a regular defect vertex next to them
+  /// (`Singularity_simplification_report::moved_onto_defects`)
+  int repair_moved_singularities = 0;
   /// feature edges released near the defects of the first parametrization (see
   /// `Quad_mesh_options::feature_angle`)
   int released_feature_edges = 0;
@@ -176,7 +182,7 @@ Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape
       integer_grid_parametrization<EigenSolver>(shape, field, po, report.parametrization);
   report.stage_seconds = report.parametrization.stage_seconds;
   report.defects_before_repair = static_cast<int>(report.parametrization.defect_vertices.size());
-  int cancelled = 0, merged = 0, spread = 0;
+  int cancelled = 0, merged = 0, spread = 0, moved = 0;
   auto add_stage = [&](const std::string& stage, double seconds) {
     for(auto& st : report.stage_seconds)
       if(st.first == stage) {
@@ -227,36 +233,55 @@ Seamless_parametrization repaired_parametrization(const Cross_field_shape& shape
     }
   }
   for(int round = 0; round < options.repair_rounds && !focus.empty(); ++round) {
-    CGAL::Real_timer timer;
-    timer.start();
     if(po.progress) po.progress("repairing the layout", double(round) / options.repair_rounds);
-    Singularity_simplification_options so;
-    so.edge_length = po.edge_length;
-    so.cancellation_distance = 0.; // only the pairs at the defects
-    so.split_high_indices = false;
-    so.vertex_symmetry = options.vertex_symmetry;
-    so.focus_vertices = focus;
-    so.focus_distance = options.repair_distance;
-    Singularity_simplification_report sr;
-    repaired = simplify_singularities(shape, repaired, so, sr);
-    add_stage("layout repair", timer.time());
-    ++report.repair_rounds;
-    if(sr.cancelled_pairs + sr.merged_singularities + sr.spread_singularities == 0) break;
-    cancelled += sr.cancelled_pairs;
-    merged += sr.merged_singularities;
-    spread += sr.spread_singularities;
-    Parametrization_report pr;
-    if(first_feature_edges > 0) released = with_released(released, focus);
-    Seamless_parametrization p = integer_grid_parametrization<EigenSolver>(shape, repaired, released, pr);
-    for(const auto& st : pr.stage_seconds) add_stage("repair " + st.first, st.second);
-    focus = pr.defect_vertices;
-    if(pr.defect_vertices.size() < report.parametrization.defect_vertices.size()) {
-      report.parametrization = pr;
-      report.repair_cancelled_pairs = cancelled;
-      report.repair_merged_pairs = merged;
-      report.repair_spread_singularities = spread;
-      best = std::move(p);
+    // the first round tries the most local repair first: no cancellation with a farther
+    // singularity, only the merges, spreads and moves onto the defects (a cone that the
+    // rounding wound a neighbor's ring around moves onto that neighbor), kept only if it
+    // leaves fewer defect vertices; then the repair with the cancellations
+    std::vector<double> reaches;
+    if(round == 0) reaches.push_back(0.);
+    reaches.push_back(options.repair_distance);
+    bool changed = false;
+    for(const double reach : reaches) {
+      if(focus.empty()) break;
+      CGAL::Real_timer timer;
+      timer.start();
+      Singularity_simplification_options so;
+      so.edge_length = po.edge_length;
+      so.cancellation_distance = 0.; // only the pairs at the defects
+      so.split_high_indices = false;
+      so.vertex_symmetry = options.vertex_symmetry;
+      so.focus_vertices = focus;
+      so.focus_distance = reach;
+      Singularity_simplification_report sr;
+      Cross_field candidate = simplify_singularities(shape, repaired, so, sr);
+      add_stage("layout repair", timer.time());
+      if(sr.cancelled_pairs + sr.merged_singularities + sr.spread_singularities + sr.moved_onto_defects == 0) continue;
+      changed = true;
+      const Parametrization_options o = first_feature_edges > 0 ? with_released(released, focus) : released;
+      Parametrization_report pr;
+      Seamless_parametrization p = integer_grid_parametrization<EigenSolver>(shape, candidate, o, pr);
+      for(const auto& st : pr.stage_seconds) add_stage("repair " + st.first, st.second);
+      const bool fewer = pr.defect_vertices.size() < report.parametrization.defect_vertices.size();
+      if(reach == 0. && !fewer) continue; // the local repair did not help: the full one instead
+      repaired = std::move(candidate);
+      released = o;
+      focus = pr.defect_vertices;
+      cancelled += sr.cancelled_pairs;
+      merged += sr.merged_singularities;
+      spread += sr.spread_singularities;
+      moved += sr.moved_onto_defects;
+      if(fewer) {
+        report.parametrization = pr;
+        report.repair_cancelled_pairs = cancelled;
+        report.repair_merged_pairs = merged;
+        report.repair_spread_singularities = spread;
+        report.repair_moved_singularities = moved;
+        best = std::move(p);
+      }
     }
+    ++report.repair_rounds;
+    if(!changed) break;
   }
   report.released_feature_edges = first_feature_edges - report.parametrization.feature_edges;
   return best;

@@ -59,7 +59,9 @@ struct Singularity_simplification_options
   /// valence 6, or 2 for positive ones, which `quad_mesh()` turns into two of valence 3);
   /// where neither vertex can carry the sum, the one near the focus moves instead to the
   /// regular vertex within that distance farthest from the singularities of its sign
-  /// (`Singularity_simplification_report::spread_singularities`)
+  /// (`Singularity_simplification_report::spread_singularities`); a singularity near a
+  /// focus vertex that none of this changes moves onto the nearest regular focus vertex
+  /// within that distance (`Singularity_simplification_report::moved_onto_defects`)
   double merge_distance = 1.5;
 };
 
@@ -81,6 +83,10 @@ struct Singularity_simplification_report
   /// singularities near the focus vertices moved away from one of the same sign closer than
   /// `merge_distance` where the two could not merge
   int spread_singularities = 0;
+  /// singularities near the focus vertices moved onto a regular focus vertex within
+  /// `merge_distance` (whose one-ring the layout wound around the singularity) where none
+  /// of the above applied
+  int moved_onto_defects = 0;
   /// quarter singularities split off an index of +3/4 or more without their mirror image,
   /// where the split that keeps the symmetry was not possible (on a feature thinner than
   /// the quads, across the plane): a quad vertex of valence 1 or 0 is never made
@@ -434,7 +440,7 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
 
   // the candidate pairs, closest first
   std::vector<std::tuple<double, int, int> > candidates;
-  auto focused = [&](int v) { return !focus.empty() && focus[v]; };
+  auto focused = [&](int v) { return !focus.empty() && (focus[v] & 1) != 0; };
   for(int s : singular) {
     const double reach = focused(s) ? (std::max)(radius, focus_radius) : radius;
     for(int v : search.run(s, reach, interior))
@@ -566,6 +572,43 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
           spread(s, v);
         }
       }
+
+    // moves onto a defect: a focused singularity that none of the above changed moves onto
+    // the regular defect vertex (`focus_vertices`) nearest to it within `merge_radius`: the
+    // rounding wound the one-ring of that neighbor around the cone (twice around it, the
+    // cone's own ring a full turn short), so the neighbor carries the cone instead. With a
+    // symmetry, the mirror image moves to the mirror vertex; one on the plane stays
+    auto defect = [&](int v) { return (focus[v] & 2) != 0; };
+    auto defect_target = [&](int s) {
+      int best = -1;
+      double best_distance = std::numeric_limits<double>::infinity();
+      for(int v : search.run(s, merge_radius, interior))
+        if(v != s && defect(v) && can_take(v, quarters[s]) && search.distance(v) < best_distance) {
+          best_distance = search.distance(v);
+          best = v;
+        }
+      return best;
+    };
+    auto move_onto = [&](int s, int v) {
+      if(v < 0 || used[s] || used[v] || !admissible(s, 0) || !move(v, s, quarters[s], 2. * merge_radius)) return false;
+      used[s] = used[v] = 1;
+      ++report.moved_onto_defects;
+      return true;
+    };
+    for(int s : singular) {
+      if(used[s] || !focused(s) || !interior(s)) continue;
+      const int ms = symmetry.empty() ? -1 : mirror[s];
+      if(ms == s) continue;
+      const int v = defect_target(s);
+      if(v < 0) continue;
+      if(ms >= 0) {
+        const int mv = symmetry[v];
+        if(used[ms] || mv == v || !can_take(mv, quarters[ms]) || !admissible(ms, 0)) continue;
+        if(move_onto(s, v)) move_onto(ms, mv);
+      } else {
+        move_onto(s, v);
+      }
+    }
   }
 
   std::vector<int> left(quarters);
@@ -816,9 +859,13 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
     if(!options.focus_vertices.empty()) {
       focus.assign(nv, 0);
       Bounded_dijkstra search(graph);
-      for(int v : options.focus_vertices)
+      for(int v : options.focus_vertices) {
         for(int w : search.run(v, h, [](int) { return true; }))
-          if(combed.index[w] != 0) focus[w] = 1;
+          if(combed.index[w] != 0) focus[w] |= 1; // a singularity near a defect
+        // a regular defect vertex, until a singularity moved onto one (once: the next round
+        // would move it back where the defect it left is)
+        if(combed.index[v] == 0 && report.moved_onto_defects == 0) focus[v] |= 2;
+      }
     }
     // a round whose result does not have the planned indices is made again without the
     // moves near the vertices that differ: their singularities are frozen where they are

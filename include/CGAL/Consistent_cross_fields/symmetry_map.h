@@ -17,6 +17,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -61,14 +64,26 @@ public:
     m_tree.accelerate_distance_queries();
   }
 
+  /// a point of the surface, in face `face`: the start of a search (`query()`)
+  struct Hint
+  {
+    Eigen::Vector3d point;
+    typename GT::face_descriptor face;
+  };
+
   /// the closest point of the surface to p, its face and the barycentric weights of the
-  /// face's vertices (in `vertices_around_face` order)
+  /// face's vertices (in `vertices_around_face` order). `hint`, if given, is a point of the
+  /// surface near the answer: the search starts from it (the answer is the same, found
+  /// faster); `hint_out`, if given, receives the answer as a hint for a query nearby.
   template <class VertexIndexMap>
   Surface_point query(const Eigen::Vector3d& p, VertexIndexMap vim, double* squared_distance = nullptr,
-                      typename GT::face_descriptor* face_out = nullptr) const
+                      typename GT::face_descriptor* face_out = nullptr, const Hint* hint = nullptr,
+                      Hint* hint_out = nullptr) const
   {
     const Point q(p.x(), p.y(), p.z());
-    const auto pp = m_tree.closest_point_and_primitive(q);
+    const auto pp = hint ? m_tree.closest_point_and_primitive(
+                               q, std::make_pair(Point(hint->point.x(), hint->point.y(), hint->point.z()), hint->face))
+                         : m_tree.closest_point_and_primitive(q);
     const typename GT::face_descriptor f = pp.second;
     std::array<Eigen::Vector3d, 3> c;
     Surface_point s;
@@ -84,6 +99,7 @@ public:
     s.weights = clamped_barycentric(c, x);
     if(squared_distance) *squared_distance = (x - p).squaredNorm();
     if(face_out) *face_out = f;
+    if(hint_out) *hint_out = Hint{x, f};
     return s;
   }
 
@@ -92,6 +108,69 @@ private:
   VertexPointMap m_vpm;
   Tree m_tree;
 };
+
+/// The vertex indices of `tm` in breadth-first order over its edges, component after
+/// component, and the parent of each (the neighbor it was reached from, or -1 at the start
+/// of a component): consecutive queries about neighbors start from each other's answers.
+template <class TriangleMesh, class VertexIndexMap>
+std::pair<std::vector<int>, std::vector<int> > breadth_first_vertices(const TriangleMesh& tm, VertexIndexMap vim)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  const std::size_t nv = num_vertices(tm);
+  std::vector<vertex_descriptor> by_index(nv);
+  for(vertex_descriptor v : vertices(tm)) by_index[get(vim, v)] = v;
+  std::vector<int> order, parent(nv, -1);
+  std::vector<char> seen(nv, 0);
+  order.reserve(nv);
+  for(std::size_t s = 0; s < nv; ++s) {
+    if(seen[s]) continue;
+    seen[s] = 1;
+    const std::size_t begin = order.size();
+    order.push_back(static_cast<int>(s));
+    for(std::size_t k = begin; k < order.size(); ++k) {
+      const vertex_descriptor v = by_index[order[k]];
+      if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge()) continue;
+      for(auto h : CGAL::halfedges_around_target(v, tm)) {
+        const int w = static_cast<int>(get(vim, source(h, tm)));
+        if(seen[w]) continue;
+        seen[w] = 1;
+        parent[w] = order[k];
+        order.push_back(w);
+      }
+    }
+  }
+  return {order, parent};
+}
+
+/// The mean distance from the mirror images across `plane` of the vertices `order` (of
+/// positions `p`) to the surface of `closest`, each search starting from the answer of the
+/// vertex's `parent` where it has one (`breadth_first_vertices()`: its mirror image is an
+/// edge away, so the same closest points are found faster). The images go to `images` (per
+/// vertex index) if it is not null; the mean is summed in the order of the indices.
+template <class Closest, class VertexIndexMap>
+double mirror_distance(const Closest& closest, const std::vector<Eigen::Vector3d>& p, VertexIndexMap vim,
+                       const Reflection_plane& plane, const std::vector<int>& order, const std::vector<int>& parent,
+                       std::vector<Surface_point>* images = nullptr)
+{
+  std::vector<typename Closest::Hint> answer(p.size());
+  std::vector<double> distance(p.size(), -1.);
+  for(int v : order) {
+    double d2 = 0.;
+    const int from = parent.empty() ? -1 : parent[v];
+    const Surface_point s =
+        closest.query(plane.reflect_point(p[v]), vim, &d2, nullptr, from >= 0 ? &answer[from] : nullptr, &answer[v]);
+    if(images) (*images)[v] = s;
+    distance[v] = std::sqrt(d2);
+  }
+  double sum = 0.;
+  std::size_t n = 0;
+  for(double d : distance)
+    if(d >= 0.) {
+      sum += d;
+      ++n;
+    }
+  return n == 0 ? 0. : sum / double(n);
+}
 
 template <class TriangleMesh, class NamedParameters>
 std::vector<Eigen::Vector3d> vertex_positions(const TriangleMesh& tm, const NamedParameters& np)
@@ -152,18 +231,14 @@ Pointwise_map reflection_symmetry_map(const TriangleMesh& tm, const Reflection_p
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, tm));
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  internal::Closest_surface_point<TriangleMesh, decltype(vpm)> closest(tm, vpm);
+  const internal::Closest_surface_point<TriangleMesh, decltype(vpm)> closest(tm, vpm);
   const std::vector<Eigen::Vector3d> p = internal::vertex_positions(tm, np);
+  const auto [order, parent] = internal::breadth_first_vertices(tm, vim);
   Pointwise_map phi;
   phi.number_of_target_vertices = static_cast<int>(p.size());
   phi.images.resize(p.size());
-  double sum = 0.;
-  for(std::size_t v = 0; v < p.size(); ++v) {
-    double d2 = 0.;
-    phi.images[v] = closest.query(plane.reflect_point(p[v]), vim, &d2);
-    sum += std::sqrt(d2);
-  }
-  if(mean_distance) *mean_distance = p.empty() ? 0. : sum / double(p.size());
+  const double mean = internal::mirror_distance(closest, p, vim, plane, order, parent, &phi.images);
+  if(mean_distance) *mean_distance = mean;
   return phi;
 }
 
@@ -221,7 +296,9 @@ Reflection_plane axis_reflection_plane(const TriangleMesh& tm, int axis,
 /// The best mirror plane among candidates through the area centroid: normal to the x, y
 /// and z axes and to the three principal axes of the vertex cloud. The best plane is the
 /// one whose mirror images of the vertices lie closest to the surface on average (the
-/// `mean_distance` of `reflection_symmetry_map()`). It costs six closest-point maps.
+/// `mean_distance` of `reflection_symmetry_map()`). The candidates are compared on at most
+/// about 4096 vertices, and those within 25% of the best again on all the vertices: on a
+/// mesh with a clear symmetry, about two closest-point maps in all.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`, triangles only
 /// \tparam NamedParameters a sequence of named parameters
@@ -255,19 +332,31 @@ Reflection_plane best_reflection_plane(const TriangleMesh& tm,
   std::vector<Eigen::Vector3d> normals = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
                                           Eigen::Vector3d::UnitZ()};
   for(int i = 0; i < 3; ++i) normals.push_back(es.eigenvectors().col(i).normalized());
-  double best = std::numeric_limits<double>::infinity();
-  Reflection_plane out = base;
-  for(const Eigen::Vector3d& n : normals) {
-    Reflection_plane cand = base;
-    cand.normal = n;
-    double d = 0.;
-    reflection_symmetry_map(tm, cand, np, &d);
-    if(d < best) {
-      best = d;
-      out = cand;
-    }
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                              get_const_property_map(CGAL::vertex_point, tm));
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const internal::Closest_surface_point<TriangleMesh, decltype(vpm)> closest(tm, vpm);
+  std::vector<Reflection_plane> candidates(normals.size(), base);
+  for(std::size_t i = 0; i < normals.size(); ++i) candidates[i].normal = normals[i];
+  // every candidate measured on at most about 4096 vertices (evenly spread over the indices);
+  // those within a quarter of the best measured again on all of them, the first best kept
+  const std::size_t stride = (std::max)(std::size_t(1), p.size() / 4096);
+  std::vector<int> sample;
+  for(std::size_t v = 0; v < p.size(); v += stride) sample.push_back(static_cast<int>(v));
+  std::vector<double> measured(candidates.size());
+  for(std::size_t i = 0; i < candidates.size(); ++i)
+    measured[i] = internal::mirror_distance(closest, p, vim, candidates[i], sample, {});
+  if(stride > 1) {
+    const double best_sampled = *std::min_element(measured.begin(), measured.end());
+    const auto [order, parent] = internal::breadth_first_vertices(tm, vim);
+    for(std::size_t i = 0; i < candidates.size(); ++i)
+      measured[i] = measured[i] <= 1.25 * best_sampled
+                        ? internal::mirror_distance(closest, p, vim, candidates[i], order, parent)
+                        : std::numeric_limits<double>::infinity();
   }
-  return out;
+  return candidates[std::min_element(measured.begin(), measured.end()) - measured.begin()];
 }
 
 } // namespace Consistent_cross_fields
