@@ -93,6 +93,71 @@ static void test_poincare_hopf()
   VERIFY(sum == 8, "sphere with consistency: index sum 2");
 }
 
+// A closed surface of 120 x 80 quads split in two (9482 vertices, beyond the sample of
+// best_reflection_plane()): the ellipsoid of semi-axes 3, 2, 1 bent by z += 0.4 x + 0.3 y^2,
+// a mirror symmetry across y = 0 and no other, moved by `rotation` and `shift`.
+static Mesh bent_ellipsoid(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& shift)
+{
+  const int nu = 120, nv = 80;
+  Mesh m;
+  auto add = [&](double x, double y, double z) {
+    const Eigen::Vector3d p(3. * x, 2. * y, z);
+    const Eigen::Vector3d q = rotation * Eigen::Vector3d(p.x(), p.y(), p.z() + 0.4 * p.x() + 0.3 * p.y() * p.y()) + shift;
+    return m.add_vertex(K::Point_3(q.x(), q.y(), q.z()));
+  };
+  const Mesh::Vertex_index south = add(0., 0., -1.), north = add(0., 0., 1.);
+  std::vector<Mesh::Vertex_index> ring;
+  for(int j = 1; j < nv; ++j)
+    for(int i = 0; i < nu; ++i) {
+      const double theta = M_PI * j / nv - 0.5 * M_PI, phi = 2. * M_PI * i / nu;
+      ring.push_back(add(std::cos(theta) * std::cos(phi), std::cos(theta) * std::sin(phi), std::sin(theta)));
+    }
+  auto at = [&](int j, int i) { return ring[(j - 1) * nu + (i % nu)]; };
+  for(int i = 0; i < nu; ++i) {
+    m.add_face(south, at(1, i + 1), at(1, i));
+    m.add_face(north, at(nv - 1, i), at(nv - 1, i + 1));
+    for(int j = 1; j + 1 < nv; ++j) {
+      m.add_face(at(j, i), at(j, i + 1), at(j + 1, i + 1));
+      m.add_face(at(j, i), at(j + 1, i + 1), at(j + 1, i));
+    }
+  }
+  return m;
+}
+
+// best_reflection_plane() on a mesh larger than its sample: the plane of the symmetry, the
+// best of the six candidates measured on every vertex, its mirror images on the surface; the
+// same plane, moved with the mesh, after a rigid motion.
+static void test_best_reflection_plane()
+{
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g;
+  Eigen::Matrix3d rotation = Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix();
+  for(const bool moved : {false, true}) {
+    const Eigen::Matrix3d r = moved ? rotation : Eigen::Matrix3d::Identity();
+    const Mesh m = bent_ellipsoid(r, moved ? Eigen::Vector3d(5., -2., 1.) : Eigen::Vector3d::Zero());
+    VERIFY(num_vertices(m) > 8192 && CGAL::is_closed(m), "a closed mesh beyond the sample");
+    const CCF::Reflection_plane best = CCF::best_reflection_plane(m);
+    const Eigen::Vector3d y = r * Eigen::Vector3d::UnitY();
+    VERIFY(std::abs(best.normal.dot(y)) > 1. - 1e-9,
+           std::string(moved ? "moved: " : "") + "the plane is the mirror plane y = 0 of the mesh");
+    double d_best = 0.;
+    CCF::reflection_symmetry_map(m, best, CGAL::parameters::default_values(), &d_best);
+    // (through the centroid and along a principal axis when moved: both computed in floating point)
+    std::ostringstream d_text;
+    d_text << d_best;
+    VERIFY(d_best < 1e-6, "its mirror images lie on the surface (mean distance " + d_text.str() + ", semi-axes 3, 2, 1)");
+    // the other candidates, measured on every vertex, are not better
+    const CCF::Reflection_plane base = CCF::axis_reflection_plane(m, 0);
+    for(int a = 0; a < 3; ++a) {
+      CCF::Reflection_plane c = base;
+      c.normal = Eigen::Vector3d::Unit(a);
+      double d = 0.;
+      CCF::reflection_symmetry_map(m, c, CGAL::parameters::default_values(), &d);
+      VERIFY(d >= d_best, "axis candidate " + std::to_string(a) + " is not better");
+    }
+  }
+}
+
 static void test_known_indices()
 {
   // a planar disk, fan of 12 triangles around the origin, with the power field z (a +1/4
@@ -963,6 +1028,7 @@ int main(int argc, char** argv)
       {"simplification_dipole", test_simplification_dipole}, {"simplification_focus", test_simplification_focus},
       {"simplification_merge", test_simplification_merge},
       {"simplification_spread", test_simplification_spread},
+      {"symmetry_best_plane", test_best_reflection_plane},
       {"simplification_move_onto_defect", test_simplification_move_onto_defect},
       {"simplification_no_op", test_simplification_no_op},
       {"simplification_symmetric_cow", test_simplification_symmetric_cow},
