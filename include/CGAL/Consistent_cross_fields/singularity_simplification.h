@@ -551,27 +551,30 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
       }
       return best;
     };
-    auto spread = [&](int s, int v) {
-      if(v < 0 || used[s] || used[v] || !admissible(s, 0) || !move(v, s, quarters[s], 2. * merge_radius)) return false;
-      used[s] = used[v] = 1;
-      ++report.spread_singularities;
-      return true;
+    // the focused singularity s moves, whole, onto the vertex v (and, with a symmetry, its
+    // mirror image onto the image of v; one on the plane stays); `count` counts the moves
+    auto relocate = [&](int s, int v, int& count) {
+      auto one = [&](int from, int to) {
+        if(to < 0 || used[from] || used[to] || !admissible(from, 0) ||
+           !move(to, from, quarters[from], 2. * merge_radius))
+          return false;
+        used[from] = used[to] = 1;
+        ++count;
+        return true;
+      };
+      const int ms = symmetry.empty() ? -1 : mirror[s];
+      if(ms == s || v < 0) return;
+      if(ms < 0) {
+        one(s, v);
+        return;
+      }
+      const int mv = symmetry[v];
+      if(used[ms] || mv == v || !can_take(mv, quarters[ms]) || !admissible(ms, 0)) return;
+      if(one(s, v)) one(ms, mv);
     };
     for(const auto& [d, a, b] : close)
-      for(int s : {a, b}) {
-        if(used[s] || !focused(s)) continue;
-        const int ms = symmetry.empty() ? -1 : mirror[s];
-        if(ms == s) continue;
-        const int v = spread_target(s);
-        if(v < 0) continue;
-        if(ms >= 0) {
-          const int mv = symmetry[v];
-          if(used[ms] || mv == v || !can_take(mv, quarters[ms]) || !admissible(ms, 0)) continue;
-          if(spread(s, v)) spread(ms, mv);
-        } else {
-          spread(s, v);
-        }
-      }
+      for(int s : {a, b})
+        if(!used[s] && focused(s)) relocate(s, spread_target(s), report.spread_singularities);
 
     // moves onto a defect: a focused singularity that none of the above changed moves onto
     // the regular defect vertex (`focus_vertices`) nearest to it within `merge_radius`: the
@@ -589,26 +592,8 @@ inline std::vector<Index_move> plan_index_moves(const Triangle_mesh_arrays& m, c
         }
       return best;
     };
-    auto move_onto = [&](int s, int v) {
-      if(v < 0 || used[s] || used[v] || !admissible(s, 0) || !move(v, s, quarters[s], 2. * merge_radius)) return false;
-      used[s] = used[v] = 1;
-      ++report.moved_onto_defects;
-      return true;
-    };
-    for(int s : singular) {
-      if(used[s] || !focused(s) || !interior(s)) continue;
-      const int ms = symmetry.empty() ? -1 : mirror[s];
-      if(ms == s) continue;
-      const int v = defect_target(s);
-      if(v < 0) continue;
-      if(ms >= 0) {
-        const int mv = symmetry[v];
-        if(used[ms] || mv == v || !can_take(mv, quarters[ms]) || !admissible(ms, 0)) continue;
-        if(move_onto(s, v)) move_onto(ms, mv);
-      } else {
-        move_onto(s, v);
-      }
-    }
+    for(int s : singular)
+      if(!used[s] && focused(s) && interior(s)) relocate(s, defect_target(s), report.moved_onto_defects);
   }
 
   std::vector<int> left(quarters);

@@ -109,6 +109,17 @@ private:
   Tree m_tree;
 };
 
+/// The closest-point queries on `tm`, with the vertex point map of `np`.
+template <class TriangleMesh, class NamedParameters>
+auto closest_surface_point(const TriangleMesh& tm, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                              get_const_property_map(CGAL::vertex_point, tm));
+  return Closest_surface_point<TriangleMesh, decltype(vpm)>(tm, vpm);
+}
+
 /// The vertex indices of `tm` in breadth-first order over its edges, component after
 /// component, and the parent of each (the neighbor it was reached from, or -1 at the start
 /// of a component): consecutive queries about neighbors start from each other's answers.
@@ -226,12 +237,8 @@ Pointwise_map reflection_symmetry_map(const TriangleMesh& tm, const Reflection_p
                                       const NamedParameters& np = CGAL::parameters::default_values(),
                                       double* mean_distance = nullptr)
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                              get_const_property_map(CGAL::vertex_point, tm));
+  const auto closest = internal::closest_surface_point(tm, np);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  const internal::Closest_surface_point<TriangleMesh, decltype(vpm)> closest(tm, vpm);
   const std::vector<Eigen::Vector3d> p = internal::vertex_positions(tm, np);
   const auto [order, parent] = internal::breadth_first_vertices(tm, vim);
   Pointwise_map phi;
@@ -332,12 +339,8 @@ Reflection_plane best_reflection_plane(const TriangleMesh& tm,
   std::vector<Eigen::Vector3d> normals = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
                                           Eigen::Vector3d::UnitZ()};
   for(int i = 0; i < 3; ++i) normals.push_back(es.eigenvectors().col(i).normalized());
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                              get_const_property_map(CGAL::vertex_point, tm));
+  const auto closest = internal::closest_surface_point(tm, np);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  const internal::Closest_surface_point<TriangleMesh, decltype(vpm)> closest(tm, vpm);
   std::vector<Reflection_plane> candidates(normals.size(), base);
   for(std::size_t i = 0; i < normals.size(); ++i) candidates[i].normal = normals[i];
   // every candidate measured on at most about 4096 vertices (evenly spread over the indices);
