@@ -563,25 +563,43 @@ static void test_simplification_focus()
          "but not beyond the focus distance");
 }
 
+// cube-meshed.off, and the moves that the repair near focus vertices alone plans on it
+// (`plan_index_moves()` without cancellation distance, splits or symmetry)
+struct Meshed_cube
+{
+  const Mesh m = load("cube-meshed.off");
+  const CCF::Cross_field_shape s{m};
+  const CCF::internal::Triangle_mesh_arrays& tm = s.mesh();
+  const int nv = s.number_of_vertices();
+  const CCF::internal::Vertex_graph graph{tm};
+  const CCF::internal::Admissible_indices admissible{tm};
+
+  /// the moves for the quarter indices `q` and the marks `focus`, merges within `merge_radius`
+  std::vector<CCF::internal::Index_move> plan(const std::vector<int>& q, const std::vector<char>& focus,
+                                              double merge_radius, CCF::Singularity_simplification_report& r) const
+  {
+    return CCF::internal::plan_index_moves(tm, graph, q, 0., 0., std::vector<int>(), 0., std::vector<char>(nv, 0),
+                                           focus, 0., merge_radius, false, r);
+  }
+};
+
 // The merge of a repair: near a focus vertex, a quarter singularity one edge from another
 // of the same sign moves onto it if that vertex admits the sum (a corner of a cube, of angle
 // defect pi/2, admits +1/2; its neighbours on the edges admit 0), in either order; not beyond
 // the merge distance, not with an opposite sign, not without a focus.
 static void test_simplification_merge()
 {
-  const Mesh m = load("cube-meshed.off");
-  const CCF::Cross_field_shape s(m);
-  const CCF::internal::Triangle_mesh_arrays& tm = s.mesh();
-  const int nv = s.number_of_vertices();
+  const Meshed_cube cube;
+  const CCF::internal::Triangle_mesh_arrays& tm = cube.tm;
+  const int nv = cube.nv;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   for(const Eigen::Vector3d& p : tm.points) center += p / double(nv);
   int corner = 0;
   for(int v = 0; v < nv; ++v)
     if((tm.points[v] - center).norm() > (tm.points[corner] - center).norm()) corner = v;
-  const CCF::internal::Vertex_graph graph(tm);
-  CCF::internal::Bounded_dijkstra search(graph);
+  CCF::internal::Bounded_dijkstra search(cube.graph);
   int next = -1;
-  for(const auto& e : graph.out(corner)) next = e.target; // a vertex on an edge of the cube
+  for(const auto& e : cube.graph.out(corner)) next = e.target; // a vertex on an edge of the cube
   search.run(corner, 1., [](int) { return true; });
   const double d = search.distance(next);
   auto plan = [&](int a, int b, int qb, double radius, bool focused, CCF::Singularity_simplification_report& r) {
@@ -590,8 +608,7 @@ static void test_simplification_merge()
     q[b] = qb;
     std::vector<char> focus(nv, 0);
     if(focused) focus[a] = 1;
-    return CCF::internal::plan_index_moves(tm, graph, q, 0., 0., std::vector<int>(), 0., std::vector<char>(nv, 0),
-                                           focus, 0., radius, false, r);
+    return cube.plan(q, focus, radius, r);
   };
   for(const auto& [a, b] : {std::make_pair(corner, next), std::make_pair(next, corner)}) {
     CCF::Singularity_simplification_report r;
@@ -614,12 +631,11 @@ static void test_simplification_merge()
 // a focus or beyond the merge distance.
 static void test_simplification_spread()
 {
-  const Mesh m = load("cube-meshed.off");
-  const CCF::Cross_field_shape s(m);
-  const CCF::internal::Triangle_mesh_arrays& tm = s.mesh();
-  const int nv = s.number_of_vertices();
-  const CCF::internal::Vertex_graph graph(tm);
-  const CCF::internal::Admissible_indices admissible(tm);
+  const Meshed_cube cube;
+  const CCF::internal::Triangle_mesh_arrays& tm = cube.tm;
+  const int nv = cube.nv;
+  const CCF::internal::Vertex_graph& graph = cube.graph;
+  const CCF::internal::Admissible_indices& admissible = cube.admissible;
   // a flat vertex whose neighbours are flat too, and one of them, neither admitting +1/2
   int a = -1, b = -1;
   for(int v = 0; v < nv && a < 0; ++v) {
@@ -640,8 +656,7 @@ static void test_simplification_spread()
     q[a] = q[b] = 1;
     std::vector<char> focus(nv, 0);
     if(focused) focus[a] = 1;
-    return CCF::internal::plan_index_moves(tm, graph, q, 0., 0., std::vector<int>(), 0., std::vector<char>(nv, 0),
-                                           focus, 0., radius, false, r);
+    return cube.plan(q, focus, radius, r);
   };
   CCF::Singularity_simplification_report r;
   const std::vector<CCF::internal::Index_move> moves = plan(1.5 * d, true, r);
@@ -667,12 +682,10 @@ static void test_simplification_spread()
 // not without a focus on the singularity.
 static void test_simplification_move_onto_defect()
 {
-  const Mesh m = load("cube-meshed.off");
-  const CCF::Cross_field_shape s(m);
-  const CCF::internal::Triangle_mesh_arrays& tm = s.mesh();
-  const int nv = s.number_of_vertices();
-  const CCF::internal::Vertex_graph graph(tm);
-  const CCF::internal::Admissible_indices admissible(tm);
+  const Meshed_cube cube;
+  const int nv = cube.nv;
+  const CCF::internal::Vertex_graph& graph = cube.graph;
+  const CCF::internal::Admissible_indices& admissible = cube.admissible;
   // a flat vertex with flat neighbours that admit +1/4
   int a = -1;
   for(int v = 0; v < nv && a < 0; ++v) {
@@ -698,8 +711,7 @@ static void test_simplification_move_onto_defect()
     std::vector<char> focus(nv, 0);
     if(focused) focus[a] = 1;
     for(int v : defects) focus[v] |= 2;
-    return CCF::internal::plan_index_moves(tm, graph, q, 0., 0., std::vector<int>(), 0., std::vector<char>(nv, 0),
-                                           focus, 0., radius, false, r);
+    return cube.plan(q, focus, radius, r);
   };
   CCF::Singularity_simplification_report r;
   const std::vector<CCF::internal::Index_move> moves = plan({far, near}, 1.5 * d, true, r);

@@ -2771,7 +2771,8 @@ static int case_igp_cone_moves()
   // with a few continuous unknowns changed as the local solve changes them
   const CI::Grid_energy energy(P.m, P.frames, P.cm, P.u.number_of_variables, P.h);
   const CI::Rerounded_map reference = CI::rerounded_map(P.m, P.cm, P.u, P.c, energy, y);
-  CI::Local_defects local(P.m, energy, P.cm, P.u, P.c);
+  const CI::Grid_regions regions(P.m, P.cm, P.u, P.c);
+  CI::Local_defects local(P.m, energy, P.cm, P.u, P.c, regions);
   local.set_reference(y, reference.defects);
   std::vector<int> continuous;
   for(int j = 0; j < P.c.number_of_free_unknowns(); ++j)

@@ -176,18 +176,16 @@ struct Rerounded_map
 class Local_defects
 {
 public:
+  /// `regions` gives the faces around each vertex (`Grid_regions::vertex_faces()`)
   Local_defects(const Triangle_mesh_arrays& m, const Grid_energy& energy, const Cut_mesh& cm, const Grid_unknowns& u,
-                const Grid_constraints& c)
+                const Grid_constraints& c, const Grid_regions& regions)
       : m_mesh(m), m_energy(energy), m_cm(cm), m_c(c), m_nw(u.number_of_wedges),
-        m_wedge_faces(u.number_of_wedges), m_vertex_faces(m.number_of_vertices()),
+        m_wedge_faces(u.number_of_wedges), m_vertex_faces(regions.vertex_faces()),
         m_pinned(pinned_coordinates(c, u.number_of_wedges)), m_wedge_seen(u.number_of_wedges, 0),
         m_face_seen(m.number_of_faces(), 0), m_vertex_seen(m.number_of_vertices(), 0)
   {
     for(int f = 0; f < m.number_of_faces(); ++f)
-      for(int i = 0; i < 3; ++i) {
-        m_wedge_faces[cm.wedge[3 * f + i]].push_back(f);
-        m_vertex_faces[m.faces[f][i]].push_back(f);
-      }
+      for(int i = 0; i < 3; ++i) m_wedge_faces[cm.wedge[3 * f + i]].push_back(f);
   }
 
   /// The reference map: its free unknowns, their parameters and its defects.
@@ -278,7 +276,8 @@ private:
   const Cut_mesh& m_cm;
   const Grid_constraints& m_c;
   int m_nw;
-  std::vector<std::vector<int> > m_wedge_faces, m_vertex_faces;
+  std::vector<std::vector<int> > m_wedge_faces;
+  const std::vector<std::vector<int> >& m_vertex_faces;
   std::vector<char> m_pinned, m_wedge_seen, m_face_seen, m_vertex_seen;
   std::vector<int> m_wedges;
   Eigen::VectorXd m_y, m_x;
@@ -324,7 +323,7 @@ int reround_cones(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_
 {
   const int nf = m.number_of_faces();
   Rerounded_map current = rerounded_map(m, cm, u, c, energy, y);
-  Local_defects local_defects(m, energy, cm, u, c);
+  Local_defects local_defects(m, energy, cm, u, c, regions);
   local_defects.set_reference(current.y, current.defects);
   const double max_energy = (1. + max_energy_growth) * energy.energy(c.parameters(y));
   report.defects_before = current.defects;

@@ -230,6 +230,9 @@ public:
       for(int i = 0; i < 3; ++i) m_vertex_faces[m.faces[f][i]].push_back(f);
   }
 
+  /// per vertex: the faces around it
+  const std::vector<std::vector<int> >& vertex_faces() const { return m_vertex_faces; }
+
   /// The continuous free unknowns of the wedges of the faces within `rings` rings (through
   /// vertices) of the `marked` faces, and the faces around every vertex that one of them
   /// moves (through any row of N, a seam moves the copies on both sides).
