@@ -120,6 +120,18 @@ std::string format_double(double x, const char* fmt = "%.10g")
   return buf;
 }
 
+/// where the quad mesh lost the input's genus: the input's handles too small for its quads
+std::string small_handles_text(const std::vector<CCF::Small_handle>& handles, double edge_length)
+{
+  std::string s = "the genus was lost at " + std::to_string(handles.size()) +
+                  " handle(s) of the input that fit in a ball of about an edge length (";
+  for(std::size_t i = 0; i < handles.size() && i < 5; ++i)
+    s += (i ? "; " : "") + std::string("around vertex ") + std::to_string(handles[i].vertex) + ", radius " +
+         format_double(handles[i].radius / edge_length, "%.2g") + " edge length";
+  if(handles.size() > 5) s += "; ...";
+  return s + "): quads of this size cannot keep them";
+}
+
 std::string lower(std::string s)
 {
   for(char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -1330,6 +1342,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     CCF::Quad_mesh_consistency consistency;
     bool valid = false;
     std::string message;
+    std::vector<CCF::Small_handle> small_handles; // named in the message where the genus was lost
   };
   std::array<Quads, 2> quads;
   for(int k = 0; k < 2; ++k) {
@@ -1435,6 +1448,13 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     q.message = q.mirrored ? q.mirror.message() : q.transferred ? q.transfer.message() : q.report.message();
     if(q.mesh.number_of_faces() > 0 && !q.quality.valid())
       append_new_parts(q.message, q.quality.message());
+    if(q.mesh.number_of_faces() > 0 && !q.quality.topology_matches) {
+      // say why the genus was lost where the input's handles are too small for the quads
+      if(!q.report.small_handles.empty() || q.mirrored || q.transferred)
+        q.small_handles = q.mirrored || q.transferred ? CCF::small_handles(k == 0 ? mesh : mesh2, edge_length[k])
+                                                      : q.report.small_handles;
+      if(!q.small_handles.empty()) q.message += "; " + small_handles_text(q.small_handles, edge_length[k]);
+    }
     if(q.mesh.number_of_faces() == 0)
       q.message = "no quad could be built" + (q.message.empty() ? std::string(" (is the edge length larger than the "
                                                                               "mesh?)")
@@ -1564,6 +1584,13 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"quality\": " << quality_json(q.quality);
       s << ", \"layout\": " << json_string(q.mirrored ? "mirror" : q.transferred ? "transfer" : "independent");
       if(!q.mirror_fallback.empty()) s << ", \"consistent_layout_not_kept\": " << json_string(q.mirror_fallback);
+      if(!q.small_handles.empty()) {
+        s << ", \"small_handles\": [";
+        for(std::size_t i = 0; i < q.small_handles.size(); ++i)
+          s << (i ? ", " : "") << "{\"vertex\": " << q.small_handles[i].vertex
+            << ", \"radius\": " << json_number(q.small_handles[i].radius) << ", \"genus\": " << q.small_handles[i].genus << "}";
+        s << "]";
+      }
       if(q.transferred)
         s << ", \"transfer\": {\"torn_vertices\": " << q.transfer.torn_vertices
           << ", \"median_stretch\": " << json_number(q.transfer.median_stretch) << "}";

@@ -43,13 +43,13 @@ endforeach()
 
 add_executable(test_quad_meshes test_quad_meshes.cpp)
 target_link_libraries(test_quad_meshes PRIVATE Consistent_cross_fields)
-foreach(case quads_closed quads_organic quads_boundary quads_symmetric quads_pair quads_invariance quads_bad_input quads_features quads_noisy quads_mirror_parts quads_mirror quads_transfer quads_rerounding quads_refinement)
+foreach(case quads_closed quads_organic quads_boundary quads_symmetric quads_pair quads_invariance quads_bad_input quads_features quads_noisy quads_mirror_parts quads_mirror quads_transfer quads_rerounding quads_refinement quads_small_handles)
   add_test(NAME quads_${case} COMMAND test_quad_meshes ${case} ${CCF_TEST_DATA})
 endforeach()
 
 add_test(NAME cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh
-                 $<TARGET_FILE:consistent_cross_fields> ${CMAKE_CURRENT_BINARY_DIR}/cli_scratch)
+                 $<TARGET_FILE:consistent_cross_fields> ${CMAKE_CURRENT_BINARY_DIR}/cli_scratch ${CCF_TEST_DATA})
 
 # the installed package: cmake --install into a fresh prefix, a user's project built against it
 add_test(NAME installed_package

@@ -7,14 +7,16 @@
 # output file written or overwritten. Also good runs that must write their outputs, among
 # them the quad meshes (--quads, --quads2) of a generated icosphere.
 #
-# usage: cli_bad_input_test.sh PATH/TO/consistent_cross_fields SCRATCH_DIRECTORY
+# usage: cli_bad_input_test.sh PATH/TO/consistent_cross_fields SCRATCH_DIRECTORY [DATA_DIRECTORY]
+# (with the test data directory, also a real mesh whose quads cannot keep its genus)
 
 set -u
 
-if [ $# -ne 2 ]; then
-  echo "usage: $0 EXECUTABLE SCRATCH_DIRECTORY" >&2
+if [ $# -ne 2 ] && [ $# -ne 3 ]; then
+  echo "usage: $0 EXECUTABLE SCRATCH_DIRECTORY [DATA_DIRECTORY]" >&2
   exit 2
 fi
+DATA=${3:-}
 EXE=$1
 if [ ! -x "$EXE" ]; then
   echo "$0: $EXE is not an executable" >&2
@@ -588,6 +590,15 @@ if [ $status -eq 3 ] && ! cmp -s "$OUT/pre_quads.obj" "$W/pre_quads.obj.referenc
 else
   fail "--keep-invalid: every output written, valid false, exit status 3" "exit status $status" \
     "stderr: $(cat "$W/stderr")" "stats: $(cat "$OUT/q.json" 2>&1)"
+fi
+# a scan whose two handles are a few triangles each: the quads lose its genus, and the
+# message says where and why
+if [ -n "$DATA" ]; then
+  run_bad "quad mesh without the input's small handles (femur)" \
+    "femur.off|not valid|Euler characteristic 2 (input -2)|2 handle(s) of the input|around vertex|cannot keep them" \
+    --mesh "$DATA/femur.off" --alpha-c 0 --quads "$OUT/pre_quads.obj"
+  if [ "$BAD_STATUS" -eq 3 ]; then pass "small handles lost: exit status 3"
+  else fail "small handles lost: exit status 3" "exit status $BAD_STATUS"; fi
 fi
 run_bad "--keep-invalid without --quads" "--keep-invalid|--quads" --mesh "$ICO" --symmetry x --keep-invalid
 

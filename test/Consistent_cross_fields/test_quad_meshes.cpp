@@ -27,6 +27,8 @@
 //                     defects, exact seams
 //   quads_refinement  smaller quads where the corners stay poor: the sizes alone, then the
 //                     rotor at 4%, valid only with the refinement
+//   quads_small_handles the handles that fit in a ball (small_handles()): known answers on a
+//                     torus, invariance under motion and scaling, none on a sphere, the femur's two
 //   quads_features    the fandisk with feature lines: valid, its creases on quad edges (not
 //                     so without them), a better 1st percentile of the scaled Jacobian
 
@@ -36,6 +38,7 @@
 #include <CGAL/Consistent_cross_fields/quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/transferred_quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
+#include <CGAL/Consistent_cross_fields/small_handles.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -53,6 +56,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <numeric>
 #include <random>
 #include <vector>
 
@@ -761,6 +765,98 @@ static void test_quads_noisy()
             << f.report.extraction.irregular_vertices << " irregular vertices; " << f.report.message() << std::endl;
   VERIFY(f.report.parametrization.index_mismatches == 0, "femur: the parametrization has the indices of its field");
   VERIFY(singular <= 60, "femur: " + std::to_string(singular) + " singularities at the scale of the quads");
+  // its two handles are a few triangles each: the report names them
+  int handle_genus = 0;
+  for(const CCF::Small_handle& hd : f.report.small_handles) {
+    handle_genus += hd.genus;
+    VERIFY(hd.radius <= 1.5 * f.report.edge_length, "femur: a handle within 1.5 edge lengths");
+  }
+  VERIFY(f.report.small_handles.size() == 2 && handle_genus == 2,
+         "femur: the report names its two small handles (" + std::to_string(f.report.small_handles.size()) + ")");
+}
+
+/// a torus of revolution about z, ring radius R and tube radius a, on an n x k grid
+static Mesh torus(double R, double a, int n, int k)
+{
+  Mesh m;
+  std::vector<Mesh::Vertex_index> v(n * k);
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < k; ++j) {
+      const double t = 2. * CGAL_PI * i / n, p = 2. * CGAL_PI * j / k;
+      v[i * k + j] = m.add_vertex(K::Point_3((R + a * std::cos(p)) * std::cos(t), (R + a * std::cos(p)) * std::sin(t),
+                                             a * std::sin(p)));
+    }
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < k; ++j) {
+      const int i1 = (i + 1) % n, j1 = (j + 1) % k;
+      m.add_face(v[i * k + j], v[i1 * k + j], v[i1 * k + j1]);
+      m.add_face(v[i * k + j], v[i1 * k + j1], v[i * k + j1]);
+    }
+  return m;
+}
+
+// Small handles (`small_handles()`), with known answers. The genus of a set of faces: the
+// whole torus 1, a band around it (an annulus) 0, two faces touching at one vertex 0 (a pinch
+// is no handle). On a torus of tube radius a no ball of radius below half the meridian holds
+// a handle (it would hold a non-contractible loop through its center of length at most twice
+// its radius plus an edge), and a ball holding the whole torus does; the answer moves and
+// scales with the mesh. The sphere has none at any radius; the femur exactly its two.
+static void test_quads_small_handles()
+{
+  const double R = 1., a = 0.3;
+  const Mesh t = torus(R, a, 60, 20);
+  const CCF::internal::Triangle_mesh_arrays arrays = CCF::internal::make_triangle_mesh_arrays(t, CGAL::parameters::default_values());
+  CCF::internal::Region_genus genus(arrays);
+  std::vector<int> all(arrays.number_of_faces()), band, pinch;
+  std::iota(all.begin(), all.end(), 0);
+  for(int f = 0; f < 2 * 20 * 5; ++f) band.push_back(f); // rows 0..4 of the grid: all around the tube
+  pinch = {0, 2 * (21) + 1};  // faces (0, 0) lower and (1, 1) upper: they share vertex (1, 1) only
+  VERIFY(genus(all) == 1, "the torus has genus 1");
+  VERIFY(genus(band) == 0, "a band of the torus has genus 0");
+  VERIFY(genus(pinch) == 0, "two triangles touching at a vertex have genus 0");
+  double max_edge = 0.;
+  for(auto e : edges(t)) max_edge = std::max(max_edge, std::sqrt(CGAL::squared_distance(t.point(source(e.halfedge(), t)), t.point(target(e.halfedge(), t)))));
+  const double meridian = 20. * 2. * a * std::sin(CGAL_PI / 20.);
+  const double small = (meridian - max_edge) / 2. / 1.5 * 0.95; // even 1.5 times it is too small
+  VERIFY(CCF::small_handles(t, small).empty(), "no handle of the torus in a ball of radius " + std::to_string(small));
+  const std::vector<CCF::Small_handle> whole = CCF::small_handles(t, 2. * CGAL_PI * (R + a));
+  VERIFY(whole.size() == 1 && whole[0].genus == 1, "the whole torus fits in a large ball: one handle");
+  VERIFY(!whole.empty() && whole[0].radius >= (meridian - max_edge) / 2., "no smaller ball than the bound");
+
+  Mesh moved = t;
+  const double scale = 3.;
+  for(auto v : vertices(moved)) {
+    const K::Point_3& p = moved.point(v);
+    // a rotation about (1, 1, 1) / sqrt(3) by 120 degrees permutes the axes
+    moved.point(v) = K::Point_3(scale * p.z() + 5., scale * p.x() - 2., scale * p.y() + 1.);
+  }
+  const std::vector<CCF::Small_handle> whole_moved = CCF::small_handles(moved, scale * 2. * CGAL_PI * (R + a));
+  VERIFY(whole_moved.size() == 1 && !whole.empty() && whole_moved[0].genus == 1 &&
+             std::abs(whole_moved[0].radius - scale * whole[0].radius) <= 1e-6 * scale * whole[0].radius,
+         "the same handle and ball after a rigid motion and a scaling");
+  VERIFY(CCF::small_handles(moved, scale * small).empty(), "and none in the small balls");
+
+  const Mesh sphere = load("sphere966.off");
+  VERIFY(CCF::small_handles(sphere, 10. * diagonal(sphere)).empty(), "the sphere has no handle");
+  const Mesh femur = load("femur.off");
+  const double h = 0.02 * diagonal(femur);
+  const std::vector<CCF::Small_handle> f = CCF::small_handles(femur, h);
+  VERIFY(f.size() == 2, "the femur's two handles, found in balls of radius 2% of its diagonal (" + std::to_string(f.size()) + ")");
+  if(f.size() == 2) {
+    const double d = std::sqrt(CGAL::squared_distance(femur.point(Mesh::Vertex_index(Mesh::size_type(f[0].vertex))),
+                                                      femur.point(Mesh::Vertex_index(Mesh::size_type(f[1].vertex)))));
+    std::cout << "femur: handles of radius " << f[0].radius / h << " and " << f[1].radius / h << " h, " << d / h << " h apart"
+              << std::endl;
+    VERIFY(f[0].genus == 1 && f[1].genus == 1 && d > f[0].radius + f[1].radius, "two distinct handles of genus 1");
+    VERIFY(f[0].radius < 0.5 * h && f[1].radius < 0.5 * h, "each a few triangles: well within half the radius");
+  }
+  bool thrown = false;
+  try {
+    CCF::small_handles(t, -1.);
+  } catch(const std::invalid_argument&) {
+    thrown = true;
+  }
+  VERIFY(thrown, "a negative radius is refused");
 }
 
 static void test_quads_bad_input()
@@ -929,5 +1025,6 @@ int main(int argc, char** argv)
                         {"quads_mirror", test_quads_mirror},
                         {"quads_transfer", test_quads_transfer},
                         {"quads_rerounding", test_quads_rerounding},
-                        {"quads_refinement", test_quads_refinement}});
+                        {"quads_refinement", test_quads_refinement},
+                        {"quads_small_handles", test_quads_small_handles}});
 }

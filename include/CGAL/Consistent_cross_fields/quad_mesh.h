@@ -11,6 +11,7 @@
 #include <CGAL/Consistent_cross_fields/internal/Quad_mesh_relaxation.h>
 #include <CGAL/Consistent_cross_fields/internal/Quad_refinement.h>
 #include <CGAL/Consistent_cross_fields/quad_extraction.h>
+#include <CGAL/Consistent_cross_fields/small_handles.h>
 
 #include <CGAL/Real_timer.h>
 
@@ -124,6 +125,10 @@ struct Quad_mesh_report
   /// per input vertex: singular in the final layout (after the merges), where the quad mesh
   /// must have its irregular vertices
   std::vector<char> singular_vertices;
+  /// the handles of the input that fit in a ball of radius one edge length (`small_handles()`):
+  /// quads of this size cannot keep them, and where the quad mesh has lost the input's genus
+  /// these are the handles it lost. Empty on a mesh of genus 0.
+  std::vector<Small_handle> small_handles;
   std::vector<std::pair<std::string, double> > stage_seconds; ///< in the order they ran
 
   /// an all-quad mesh of the whole surface, with irregular vertices at the singularities
@@ -429,6 +434,8 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
   if(!(edge_length > 0.) || !std::isfinite(edge_length))
     throw std::invalid_argument("the edge length must be positive");
   report.edge_length = edge_length;
+  std::vector<Small_handle> handles = internal::small_handles_of_arrays(m, edge_length);
+  const double handle_seconds = timer.time();
 
   Parametrization_options po;
   po.edge_length = edge_length;
@@ -463,6 +470,8 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
     report.stage_seconds = seconds;
   }
   if(source_vertex) source_vertex->swap(source);
+  report.small_handles.swap(handles);
+  report.stage_seconds.insert(report.stage_seconds.begin(), std::make_pair(std::string("small handles"), handle_seconds));
   return report;
 }
 
