@@ -24,6 +24,10 @@
 //     --no-labels              no file name under each panel (labels are drawn only when
 //                              there are several inputs)
 //     --ssaa N                 supersampling factor, 1 to 4 (default 2)
+//     --face-colors FILE       the colors of the polygons of the next input without colors
+//                              yet (the first --face-colors goes to the first input, and so
+//                              on): one line per polygon, "r g b" in [0, 1], in the order of
+//                              the file; the default is a light blue-gray
 //
 // Several inputs are laid out side by side, each fitted in its own panel, for comparing the
 // two meshes of a pair. The rendering is a z-buffer software rasterizer with orthographic
@@ -36,6 +40,7 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -435,6 +440,7 @@ struct Mesh
   std::string filename;
   std::vector<Point_3> points;
   std::vector<Polygon> polygons;
+  std::vector<std::array<double, 3> > colors; // one per polygon, or empty: the default
 };
 
 // The supersampled frame: colors, depths (larger is nearer) and the edge coverage.
@@ -578,10 +584,12 @@ void render_panel(Frame& f, const Mesh& mesh, const Camera& cam, int px0, int px
 
   // Faces: flat two-sided Lambert shading with a headlight and some ambient light.
   const double ambient = 0.22;
-  const double base[3] = {0.74, 0.80, 0.90};
-  for(const Polygon& poly : mesh.polygons) {
+  const std::array<double, 3> gray{{0.74, 0.80, 0.90}};
+  for(std::size_t p = 0; p < mesh.polygons.size(); ++p) {
+    const Polygon& poly = mesh.polygons[p];
     if(poly.size() < 3)
       continue;
+    const std::array<double, 3>& base = mesh.colors.empty() ? gray : mesh.colors[p];
     ++stats.faces;
     Vec3 n{0, 0, 0}; // Newell's normal
     for(std::size_t k = 0; k < poly.size(); ++k) {
@@ -739,7 +747,9 @@ void print_usage(std::ostream& os)
         "                            red > 4 (6 instead of 4 on triangle meshes)\n"
         "  --title TEXT              title at the top of the image\n"
         "  --no-labels               no file names under the panels\n"
-        "  --ssaa N                  supersampling factor 1..4 (default 2)\n";
+        "  --ssaa N                  supersampling factor 1..4 (default 2)\n"
+        "  --face-colors FILE        colors of the next input's polygons: \"r g b\" in [0, 1],\n"
+        "                            one line per polygon (one option per input, in order)\n";
 }
 
 bool parse_int(const std::string& s, int lo, int hi, int& out)
@@ -762,6 +772,40 @@ bool parse_double(const std::string& s, double& out)
   return true;
 }
 
+// Reads one color per polygon ("r g b" in [0, 1], one line each); says what is wrong.
+bool read_colors(const std::string& file, std::size_t polygons, std::vector<std::array<double, 3> >& colors)
+{
+  std::ifstream in(file);
+  if(!in) {
+    std::cerr << "render_mesh: cannot read the colors '" << file << "'\n";
+    return false;
+  }
+  std::string line;
+  std::size_t number = 0;
+  while(std::getline(in, line)) {
+    ++number;
+    if(line.find_first_not_of(" \t\r") == std::string::npos)
+      continue;
+    std::array<double, 3> c;
+    char* at = &line[0];
+    for(double& x : c) {
+      char* end = nullptr;
+      x = std::strtod(at, &end);
+      if(end == at || !(x >= 0. && x <= 1.)) {
+        std::cerr << "render_mesh: " << file << ":" << number << ": expected three numbers in [0, 1]\n";
+        return false;
+      }
+      at = end;
+    }
+    colors.push_back(c);
+  }
+  if(colors.size() != polygons) {
+    std::cerr << "render_mesh: " << file << " has " << colors.size() << " colors for " << polygons << " polygons\n";
+    return false;
+  }
+  return true;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -778,7 +822,7 @@ int main(int argc, char** argv)
   double opt_azimuth = 0., opt_elevation = 0.;
   bool draw_edges = true, mark_irregular = false, labels = true;
   std::string title;
-  std::vector<std::string> positional;
+  std::vector<std::string> positional, color_files;
 
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -838,6 +882,10 @@ int main(int argc, char** argv)
     } else if(a == "--title") {
       if(!value(title))
         return 1;
+    } else if(a == "--face-colors") {
+      if(!value(v))
+        return 1;
+      color_files.push_back(v);
     } else if(a.size() > 1 && a[0] == '-' && a[1] == '-') {
       std::cerr << "render_mesh: unknown option " << a << "\n";
       print_usage(std::cerr);
@@ -886,6 +934,13 @@ int main(int argc, char** argv)
           return 1;
         }
   }
+  if(color_files.size() > meshes.size()) {
+    std::cerr << "render_mesh: " << color_files.size() << " --face-colors for " << meshes.size() << " input(s)\n";
+    return 1;
+  }
+  for(std::size_t m = 0; m < color_files.size(); ++m)
+    if(!read_colors(color_files[m], meshes[m].polygons.size(), meshes[m].colors))
+      return 1;
   const auto t1 = Clock::now();
 
   // Layout: a title band, the panels side by side, a label band.
