@@ -1569,7 +1569,11 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"min_scaled_jacobian_after\": " << json_number(r.relaxation.min_scaled_jacobian_after)
         << ", \"untangled_regions\": " << r.relaxation.untangled_regions
         << ", \"untangled_regions_kept\": " << r.relaxation.untangled_regions_kept
-        << ", \"poor_corners\": " << r.relaxation.poor_corners << "}"
+        << ", \"poor_corners\": " << r.relaxation.poor_corners
+        << ", \"budgets_exhausted\": " << r.relaxation.budgets_exhausted
+        << ", \"trial_moves\": " << r.relaxation.trial_moves
+        << ", \"untangling_steps\": " << r.relaxation.untangling_steps
+        << ", \"untangling_budgets_exhausted\": " << r.relaxation.untangling_budgets_exhausted << "}"
         << ", \"refinement\": {\"rounds\": " << r.refinement_rounds
         << ", \"kept\": " << r.refinement_rounds_kept << "}"
         << ", \"failed_traces\": " << r.extraction.failed_traces

@@ -1491,6 +1491,23 @@ static int case_relax()
     }
   }
   {
+    // the budget of trial moves: a shaken grid relaxed with 3 trials per vertex stops there
+    // (and says so), with the default budget it converges within it
+    Mesh q = shaken_grid(n, 0.45 * h, 1), full = q;
+    const CCF::Quad_relaxation_report tight =
+        CCF::internal::relax_quad_mesh(q, m, std::vector<char>(), 50, nullptr, 1., false, 3);
+    const CCF::Quad_relaxation_report loose = CCF::internal::relax_quad_mesh(full, m, std::vector<char>(), 50, nullptr, 1., false);
+    long long movable = 0;
+    for(auto v : vertices(q)) movable += !is_border(v, q);
+    std::cout << "budget: " << tight.trial_moves << " trial moves with 3 per vertex (" << movable << " movable), "
+              << loose.trial_moves << " with the default; " << tight.sweeps << " and " << loose.sweeps << " sweeps"
+              << std::endl;
+    VERIFY(tight.budgets_exhausted == 1 && tight.trial_moves >= 3 * movable && tight.trial_moves <= 3 * movable + 27);
+    VERIFY(loose.budgets_exhausted == 0 && loose.trial_moves > tight.trial_moves &&
+           loose.trial_moves <= CCF::internal::relaxation_trials_per_vertex * movable);
+    VERIFY(loose.inverted_corners_after <= tight.inverted_corners_after);
+  }
+  {
     // an anchored vertex (an irregular one) moves at most its radius
     Mesh q = grid_mesh(n, n);
     const Mesh::Vertex_index a(std::size_t(3 * (n + 1) + 3));

@@ -758,6 +758,28 @@ static void test_quads_noisy()
   check_quad_mesh(sphere, q, "crumpled sphere");
   VERIFY(q.report.parametrization.index_mismatches == 0 && q.report.extraction.irregular_vertices <= 12,
          "crumpled sphere: " + std::to_string(q.report.extraction.irregular_vertices) + " irregular vertices");
+  // quads finer than the triangles of a noisy surface: the sweeps of the relaxation keep
+  // finding tiny improvements of corners judged against noisy normals. Its trial moves and the
+  // untangling's steps stay within their budgets, which the smooth sphere does not reach.
+  const Mesh smooth = load("sphere966.off");
+  for(int noisy = 0; noisy < 2; ++noisy) {
+    const Mesh& s = noisy ? sphere : smooth;
+    const Quad_result r = quads_of(s, 0., 0.02 * diagonal(s), 0, true);
+    const CCF::Quad_relaxation_report& x = r.report.relaxation;
+    const long long n = static_cast<long long>(num_vertices(r.quads));
+    const std::string what = noisy ? "crumpled sphere at 2%" : "sphere at 2%";
+    std::cout << what << ": " << n << " quad vertices, " << x.trial_moves << " trial moves, " << x.untangling_steps
+              << " untangling steps in " << x.untangled_regions << " regions, budgets exhausted " << x.budgets_exhausted
+              << " and " << x.untangling_budgets_exhausted << std::endl;
+    // two relaxations (everywhere, then the polish after the untangling), each stopping
+    // within one vertex's trials (27) of its budget
+    VERIFY(x.trial_moves <= 2 * (CCF::internal::relaxation_trials_per_vertex * n + 27),
+           what + ": the relaxation's trial moves within their budget");
+    VERIFY(x.untangling_steps <= CCF::internal::untangling_steps_per_vertex * n * std::max(1, x.untangled_regions),
+           what + ": the untangling's steps within their budget");
+    if(!noisy)
+      VERIFY(x.budgets_exhausted == 0 && x.untangling_budgets_exhausted == 0, what + ": no budget reached");
+  }
   const Mesh femur = load("femur.off");
   const Quad_result f = quads_of(femur, 0., 0., 0, true);
   const int singular = static_cast<int>(f.field.indices.size() - std::count(f.field.indices.begin(), f.field.indices.end(), 0));

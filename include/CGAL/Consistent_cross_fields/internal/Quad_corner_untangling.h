@@ -228,13 +228,23 @@ inline std::vector<Tangled_region> tangled_regions(const Relaxed_quads& r, doubl
   return regions;
 }
 
+/// The steps of `untangling_step()` that the untangling of all the regions of a quad mesh
+/// may take, per quad vertex. A vertex takes at most one per sweep and value of eps (80 with
+/// the default schedule and sweeps); on libcgal-demo's organic meshes the regions take 5 to
+/// 10 per quad vertex in all, on a noisy scan one region can cover the whole quad mesh and
+/// take them all.
+constexpr long long untangling_steps_per_vertex = 40;
+
 /// Minimizes the untangling energy of the movable vertices of `region` for decreasing eps
 /// (see the top of this file), at most `sweeps` sweeps for each eps, on `surface` (the
-/// input, or its part around the region). Returns the vertices moved.
+/// input, or its part around the region), within `max_steps` steps (`steps` counts them;
+/// `exhausted` is set where they run out). Returns the vertices moved.
 inline std::vector<int> minimize_untangling_energy(Relaxed_quads& r, const Tangled_region& region,
                                                    const Surface_projector& surface, int sweeps,
-                                                   const std::vector<double>& schedule, double threshold)
+                                                   const std::vector<double>& schedule, double threshold,
+                                                   long long max_steps, long long& steps, bool& exhausted)
 {
+  long long taken = 0;
   std::vector<char> moved(r.x.size(), 0);
   // a vertex is tried again in the next sweep only if it or a vertex of its quads moved by
   // more than 0.1% of its shortest edge (the energy around it changed); every vertex is
@@ -246,6 +256,11 @@ inline std::vector<int> minimize_untangling_energy(Relaxed_quads& r, const Tangl
       bool any = false;
       for(int v : region.vertices) {
         if(!active[v]) continue;
+        if(taken >= max_steps) {
+          exhausted = true;
+          break;
+        }
+        ++taken;
         const double step = untangling_step(r, v, surface, eps, threshold);
         if(step > 0.) moved[v] = 1;
         if(step < 1e-3) continue;
@@ -253,14 +268,16 @@ inline std::vector<int> minimize_untangling_energy(Relaxed_quads& r, const Tangl
         for(const std::pair<int, int>& qk : r.around[v])
           for(int w : r.quads[qk.first]) next[w] = r.movable[w];
       }
-      if(!any) break;
+      if(!any || exhausted) break;
       for(int v : region.vertices) {
         active[v] = next[v];
         next[v] = 0;
       }
     }
     for(int v : region.vertices) next[v] = 0;
+    if(exhausted) break;
   }
+  steps += taken;
   std::vector<int> out;
   for(int v : region.vertices)
     if(moved[v]) out.push_back(v);
@@ -289,6 +306,8 @@ struct Corner_untangling_result
 {
   int regions = 0; ///< regions of poor corners optimized
   int kept = 0;    ///< regions whose corners got better, their new positions kept
+  long long steps = 0; ///< steps of `untangling_step()` taken
+  int exhausted = 0;   ///< regions cut short by the budget (`untangling_steps_per_vertex`)
 };
 
 /// Untangles the regions of corners below `poor_corner` (see the top of this file), each
@@ -319,7 +338,12 @@ inline Corner_untangling_result untangle_quad_corners(Relaxed_quads& r, const Su
     // the whole input
     const Surface_projector local(surface, region_box(r, region));
     if(local.empty()) continue;
-    const std::vector<int> changed = minimize_untangling_energy(r, region, local, sweeps, schedule, threshold);
+    bool exhausted = false;
+    const long long budget = untangling_steps_per_vertex * static_cast<long long>(r.x.size());
+    const std::vector<int> changed = minimize_untangling_energy(r, region, local, sweeps, schedule, threshold,
+                                                                (std::max)(0LL, budget - result.steps), result.steps,
+                                                                exhausted);
+    result.exhausted += exhausted;
     for(int q : region.quads)
       for(int k = 0; k < 4; ++k) r.corner_normal[4 * q + k] = r.probe_normal(q, k, surface);
     if(!changed.empty() && tally_corners(r, region.quads, poor_corner).better_than(before)) {

@@ -55,12 +55,28 @@ struct Quad_relaxation_report
   /// corners whose scaled Jacobian stays below 0.5 after the relaxation (inverted ones
   /// included)
   int poor_corners = 0;
+  /// relaxations stopped by their budget of trial moves (`relaxation_trials_per_vertex` per
+  /// vertex) before their sweeps converged: on noisy surfaces, where the corners against the
+  /// input's normals stay poor and every sweep finds tiny improvements
+  int budgets_exhausted = 0;
+  /// trial moves of vertices made, over all the relaxation's sweeps
+  long long trial_moves = 0;
+  /// steps of the untangling of the regions, and the regions cut short by its budget (at
+  /// most `untangling_steps_per_vertex` per quad vertex in all)
+  long long untangling_steps = 0;
+  int untangling_budgets_exhausted = 0; ///< see `untangling_steps`
   /// for each of `poor_corners`, the input face under its vertex (several corners may name
   /// the same face)
   std::vector<int> poor_corner_faces;
 };
 
 namespace internal {
+
+/// The trial moves one relaxation (`relax_vertices()`) may make, per vertex it may move: on
+/// libcgal-demo's smooth and organic meshes it makes 1 to 40; on a noisy scan, where every
+/// sweep finds tiny improvements of corners judged against noisy normals, 200 to 350 (and
+/// minutes on a few thousand quads).
+constexpr long long relaxation_trials_per_vertex = 100;
 
 /// One attempt to move vertex `v` to `candidate` (projected onto the surface). It is kept if
 /// the position is admissible (`admissible_position()`), does not add an inverted corner
@@ -100,15 +116,20 @@ inline bool try_move(Relaxed_quads& r, int v, const Eigen::Vector3d& candidate, 
 /// position, then halfway and a quarter of the way to it; a vertex whose worst
 /// corner is below `pattern_threshold` then tries steps in 8 directions of its tangent plane.
 /// A vertex that found no move is `stuck` until a vertex of its quads moves. Returns the
-/// number of vertices moved and the largest move relative to the shortest edge.
+/// number of vertices moved and the largest move relative to the shortest edge. `trials` counts
+/// the trial moves; the sweep stops where it reaches `max_trials`.
 inline int relaxation_sweep(Relaxed_quads& r, const Surface_projector& surface, std::vector<char>& moved,
                             std::vector<char>& stuck,
                             double settled_corner, double good_corner, double pattern_threshold,
-                            double& largest_move)
+                            double& largest_move, long long& trials, long long max_trials)
 {
   int count = 0;
   largest_move = 0.;
-  for(int v = 0; v < static_cast<int>(r.x.size()); ++v) {
+  auto attempt = [&](const Eigen::Vector3d& candidate, int v, Corners_around& now, double good) {
+    ++trials;
+    return try_move(r, v, candidate, surface, now, good);
+  };
+  for(int v = 0; v < static_cast<int>(r.x.size()) && trials < max_trials; ++v) {
     if(!r.movable[v]) continue;
     if(r.around[v].size() > 8 || stuck[v]) continue; // valence > 8, or nothing changed since it failed
     const Eigen::Vector3d start = r.x[v];
@@ -118,7 +139,7 @@ inline int relaxation_sweep(Relaxed_quads& r, const Surface_projector& surface, 
     const Eigen::Vector3d t = r.target(v);
     bool ok = false;
     for(double step : {1., 0.5, 0.25})
-      if(try_move(r, v, start + step * (t - start), surface, now, good_corner)) {
+      if(attempt(start + step * (t - start), v, now, good_corner)) {
         ok = true;
         break;
       }
@@ -132,7 +153,7 @@ inline int relaxation_sweep(Relaxed_quads& r, const Surface_projector& surface, 
         for(int d = 0; d < 8; ++d) {
           const double a = 0.25 * M_PI * d;
           const Eigen::Vector3d c = r.x[v] + len * (std::cos(a) * e0 + std::sin(a) * e1);
-          ok = try_move(r, v, c, surface, now, now.worst) || ok;
+          ok = attempt(c, v, now, now.worst) || ok;
         }
       }
     }
@@ -151,26 +172,40 @@ inline int relaxation_sweep(Relaxed_quads& r, const Surface_projector& surface, 
 }
 
 /// At most `sweeps` sweeps of `relaxation_sweep()` over the vertices not `stuck` (and those
-/// whose quads change), until no vertex moves by more than 0.1% of its shortest edge.
+/// whose quads change), until no vertex moves by more than 0.1% of its shortest edge, within
+/// `trials_per_vertex` trial moves per movable vertex.
 inline void relax_vertices(Relaxed_quads& r, const Surface_projector& surface, int sweeps, std::vector<char> stuck,
-                           std::vector<char>& moved, Quad_relaxation_report& report)
+                           std::vector<char>& moved, Quad_relaxation_report& report,
+                           long long trials_per_vertex = relaxation_trials_per_vertex)
 {
+  const long long movable = std::count_if(r.movable.begin(), r.movable.end(), [](char c) { return c != 0; });
+  const long long max_trials = trials_per_vertex * movable;
+  long long trials = 0;
   for(int s = 0; s < sweeps; ++s) {
     double largest = 0.;
     ++report.sweeps;
-    if(relaxation_sweep(r, surface, moved, stuck, 0.8, 0.5, 0.5, largest) == 0 || largest < 1e-3) break;
+    const int count = relaxation_sweep(r, surface, moved, stuck, 0.8, 0.5, 0.5, largest, trials, max_trials);
+    if(trials >= max_trials) {
+      ++report.budgets_exhausted;
+      break;
+    }
+    if(count == 0 || largest < 1e-3) break;
   }
+  report.trial_moves += trials;
 }
 
 /// The regions of corners below 0.5 untangled as a whole (`untangle_quad_corners()`), then
 /// the relaxation's sweeps around the vertices they moved, which `moved` marks.
 inline void untangle_and_polish(Relaxed_quads& r, const Surface_projector& surface, int sweeps,
-                                std::vector<char>& moved, Quad_relaxation_report& report)
+                                std::vector<char>& moved, Quad_relaxation_report& report,
+                                long long trials_per_vertex = relaxation_trials_per_vertex)
 {
   std::vector<char> untangled(r.x.size(), 0);
   const Corner_untangling_result u = untangle_quad_corners(r, surface, untangled);
   report.untangled_regions += u.regions;
   report.untangled_regions_kept += u.kept;
+  report.untangling_steps += u.steps;
+  report.untangling_budgets_exhausted += u.exhausted;
   if(u.kept == 0) return;
   std::vector<char> stuck(r.x.size(), 1);
   for(std::size_t v = 0; v < r.x.size(); ++v)
@@ -179,7 +214,7 @@ inline void untangle_and_polish(Relaxed_quads& r, const Surface_projector& surfa
       for(const std::pair<int, int>& qk : r.around[v])
         for(int w : r.quads[qk.first]) stuck[w] = 0;
     }
-  relax_vertices(r, surface, sweeps, stuck, moved, report);
+  relax_vertices(r, surface, sweeps, stuck, moved, report, trials_per_vertex);
 }
 
 /// Moves the vertices of `quads` along `surface`: with `everywhere`, the relaxation's sweeps
@@ -188,12 +223,14 @@ inline void untangle_and_polish(Relaxed_quads& r, const Surface_projector& surfa
 /// latter, so that the vertices away from the poor corners stay exactly where they are.
 /// `anchored[v]` (by vertex index) marks the vertices that carry a singularity: they move at
 /// most `anchor_radius` times their shortest edge. `moved`, if given, receives per vertex
-/// index whether the vertex was moved.
+/// index whether the vertex was moved. Each relaxation makes at most `trials_per_vertex`
+/// trial moves per vertex it may move.
 template <class PolygonMesh>
 Quad_relaxation_report improve_quad_mesh(PolygonMesh& quads, const Surface_projector& surface,
                                          const std::vector<char>& anchored, int sweeps, bool everywhere,
                                          bool untangle, std::vector<char>* moved = nullptr,
-                                         double anchor_radius = 1.)
+                                         double anchor_radius = 1.,
+                                         long long trials_per_vertex = relaxation_trials_per_vertex)
 {
   typedef typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type VPM;
   typedef typename boost::property_traits<VPM>::value_type Point;
@@ -204,8 +241,9 @@ Quad_relaxation_report improve_quad_mesh(PolygonMesh& quads, const Surface_proje
   if(sweeps > 0 && !r.quads.empty()) {
     attach_to_surface(r, surface);
     r.corner_summary(report.inverted_corners_before, report.min_scaled_jacobian_before);
-    if(everywhere) relax_vertices(r, surface, sweeps, std::vector<char>(r.x.size(), 0), was_moved, report);
-    if(untangle) untangle_and_polish(r, surface, sweeps, was_moved, report);
+    if(everywhere)
+      relax_vertices(r, surface, sweeps, std::vector<char>(r.x.size(), 0), was_moved, report, trials_per_vertex);
+    if(untangle) untangle_and_polish(r, surface, sweeps, was_moved, report, trials_per_vertex);
     r.corner_summary(report.inverted_corners_after, report.min_scaled_jacobian_after);
     for(int q = 0; q < static_cast<int>(r.quads.size()); ++q)
       for(int k = 0; k < 4; ++k)
@@ -231,14 +269,15 @@ template <class PolygonMesh>
 Quad_relaxation_report relax_quad_mesh(PolygonMesh& quads, const Triangle_mesh_arrays& m,
                                        const std::vector<char>& anchored, int sweeps,
                                        std::vector<char>* moved = nullptr, double anchor_radius = 1.,
-                                       bool untangle = true)
+                                       bool untangle = true,
+                                       long long trials_per_vertex = relaxation_trials_per_vertex)
 {
   if(sweeps <= 0 || num_faces(quads) == 0) {
     if(moved) moved->assign(num_vertices(quads), 0);
     return Quad_relaxation_report();
   }
   const Surface_projector surface(m);
-  return improve_quad_mesh(quads, surface, anchored, sweeps, true, untangle, moved, anchor_radius);
+  return improve_quad_mesh(quads, surface, anchored, sweeps, true, untangle, moved, anchor_radius, trials_per_vertex);
 }
 
 } // namespace internal
