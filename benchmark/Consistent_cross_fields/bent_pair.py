@@ -13,21 +13,7 @@
 Not a test; see the README of this directory."""
 import math, sys
 
-
-def read_off(path):
-    with open(path) as f:
-        words = f.read().split()
-    i = 1 if words[0].endswith("OFF") else 0
-    nv, nf = int(words[i]), int(words[i + 1])
-    i += 3
-    points = [[float(w) for w in words[i + 3 * v:i + 3 * v + 3]] for v in range(nv)]
-    i += 3 * nv
-    faces = []
-    for _ in range(nf):
-        k = int(words[i])
-        faces.append([int(w) for w in words[i + 1:i + 1 + k]])
-        i += 1 + k
-    return points, faces
+from quad_sweep import read_off  # this directory
 
 
 def write_off(path, points, faces):

@@ -16,28 +16,21 @@ correspondence shows at a glance.
 Prints the share of the quads that found their partner. Not a test; see the README."""
 import json, math, sys
 
+from quad_sweep import read_off  # this directory
+
 
 def read_faces(path):
+    """the points and faces of an OFF or OBJ file"""
+    if path.endswith(".off"):
+        return read_off(path)
     points, faces = [], []
     with open(path) as f:
-        if path.endswith(".off"):
-            words = f.read().split()
-            i = 1 if words[0].endswith("OFF") else 0
-            nv, nf = int(words[i]), int(words[i + 1])
-            i += 3
-            points = [tuple(float(w) for w in words[i + 3 * v:i + 3 * v + 3]) for v in range(nv)]
-            i += 3 * nv
-            for _ in range(nf):
-                k = int(words[i])
-                faces.append([int(w) for w in words[i + 1:i + 1 + k]])
-                i += 1 + k
-        else:
-            for line in f:
-                t = line.split()
-                if t and t[0] == "v":
-                    points.append(tuple(float(x) for x in t[1:4]))
-                elif t and t[0] == "f":
-                    faces.append([int(x.split("/")[0]) - 1 for x in t[1:]])
+        for line in f:
+            t = line.split()
+            if t and t[0] == "v":
+                points.append(tuple(float(x) for x in t[1:4]))
+            elif t and t[0] == "f":
+                faces.append([int(x.split("/")[0]) - 1 for x in t[1:]])
     return points, faces
 
 
