@@ -1609,6 +1609,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
           << ", \"largest_mirror_gap\": " << json_number(q.mirror.largest_mirror_gap)
           << ", \"largest_vertex_mirror_gap\": " << json_number(q.mirror.largest_vertex_mirror_gap)
           << ", \"sides_tried\": " << q.mirror.sides_tried
+          << ", \"relaxed_pairs\": " << q.mirror.relaxed_pairs
           << ", \"untangled_regions\": " << q.mirror.untangled_regions
           << ", \"untangled_regions_kept\": " << q.mirror.untangled_regions_kept
           << ", \"half_defect_vertices\": " << q.mirror.half.parametrization.defect_vertices.size()

@@ -14,8 +14,9 @@
 //   quads_invariance  rigid motion and scaling of the input (and the edge length) change
 //                     nothing but the coordinates
 //   quads_bad_input   errors are reported, not crashes
-//   quads_mirror_parts the cut along a mirror plane, the gluing to the mirror image and the
-//                     consistency measure, each alone, on meshes with known answers
+//   quads_mirror_parts the cut along a mirror plane, the gluing to the mirror image, the
+//                     consistency measure and the relaxation in mirror pairs, each alone, on
+//                     meshes with known answers
 //   quads_mirror      mirror-symmetric quad meshes (`mirror_symmetric_quad_mesh()`) of
 //                     symmetric shapes, one with a non-symmetric triangulation: valid, and
 //                     carried onto themselves by the mirror (SPEC 6), unlike the independent
@@ -38,6 +39,7 @@
 #include <CGAL/Consistent_cross_fields/quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/transferred_quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
+#include <CGAL/Random.h>
 #include <CGAL/Consistent_cross_fields/small_handles.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
@@ -370,6 +372,79 @@ static void test_quads_mirror_parts()
   const CCF::Quad_mesh_consistency one_shift =
       CCF::quad_mesh_consistency(regular, regular, [](const Eigen::Vector3d& x) { return Eigen::Vector3d(x + Eigen::Vector3d(1., 0., 0.)); });
   VERIFY(std::abs(one_shift.landed_share - 18. / 21.) < 1e-12, "consistency: a shift by one edge lands 18 of the 21 vertices");
+
+  // 4. the relaxation in pairs: a 4 x 4 grid of the plane z = 0 beside the mirror x = 0, glued
+  // to its image and shaken (every vertex of the half and its image by mirror-image offsets, the
+  // vertices on the plane along it), so that corners are inverted. Relaxed in pairs, the
+  // corners come back while every vertex stays the exact image of its partner; relaxed one
+  // vertex at a time, as quad_mesh() does, the mesh is no longer its own mirror image.
+  std::vector<Eigen::Vector3d> half_grid;
+  std::vector<char> half_on_plane;
+  for(int j = 0; j <= 4; ++j)
+    for(int i = 0; i <= 4; ++i) {
+      half_grid.emplace_back(double(i), double(j), 0.);
+      half_on_plane.push_back(i == 0);
+    }
+  std::vector<std::vector<std::size_t> > half_quads;
+  for(int j = 0; j < 4; ++j)
+    for(int i = 0; i < 4; ++i) {
+      const std::size_t a = std::size_t(5 * j + i);
+      half_quads.push_back({a, a + 1, a + 6, a + 5});
+    }
+  CGAL::Random random(17);
+  for(std::size_t v = 0; v < half_grid.size(); ++v) {
+    const bool interior = v % 5 != 4 && v / 5 != 0 && v / 5 != 4;
+    if(!interior) continue;
+    half_grid[v].y() += random.get_double(-0.75, 0.75);
+    if(!half_on_plane[v]) half_grid[v].x() += random.get_double(-0.75, 0.75);
+  }
+  const CCF::internal::Mirror_soup shaken = CCF::internal::glue_mirror_image(half_grid, half_quads, half_on_plane, yz);
+  CCF::internal::Mirror_pairing pairing;
+  pairing.normal = yz.normal;
+  pairing.partner = CCF::internal::mirror_image_partners(half_on_plane);
+  VERIFY(pairing.partner.size() == shaken.points.size(), "pairs: one partner per point of the glued grid");
+  bool images_paired = true;
+  for(std::size_t v = 0; v < shaken.points.size(); ++v)
+    images_paired = images_paired && pairing.partner[pairing.partner[v]] == int(v) &&
+                    (pairing.reflect(shaken.points[v]) - shaken.points[pairing.partner[v]]).norm() < 1e-12;
+  VERIFY(images_paired, "pairs: every point's partner is its mirror image, and its partner's partner itself");
+  std::vector<K::Point_3> sp;
+  for(const Eigen::Vector3d& p : shaken.points) sp.emplace_back(p.x(), p.y(), p.z());
+  Mesh sm;
+  PMP::polygon_soup_to_polygon_mesh(sp, shaken.polygons, sm);
+  const CCF::internal::Surface_projector flat(std::vector<std::array<Eigen::Vector3d, 3> >{
+      {{Eigen::Vector3d(-9., -5., 0.), Eigen::Vector3d(9., -5., 0.), Eigen::Vector3d(9., 9., 0.)}},
+      {{Eigen::Vector3d(-9., -5., 0.), Eigen::Vector3d(9., 9., 0.), Eigen::Vector3d(-9., 9., 0.)}}});
+  auto relaxed = [&](bool paired, int& inverted_before, int& inverted_after, double& worst_before, double& worst_after) {
+    CCF::internal::Relaxed_quads r = CCF::internal::relaxed_quads_from_mesh(
+        sm, CGAL::get_initialized_vertex_index_map(sm), std::vector<char>(num_vertices(sm), 0), 1.);
+    CCF::internal::attach_to_surface(r, flat);
+    r.corner_summary(inverted_before, worst_before);
+    std::vector<char> moved(r.x.size(), 0);
+    if(paired)
+      CCF::internal::relax_mirror_pairs(r, flat, pairing, 50, moved);
+    else {
+      CCF::Quad_relaxation_report report;
+      CCF::internal::relax_vertices(r, flat, 50, std::vector<char>(r.x.size(), 0), moved, report);
+    }
+    r.corner_summary(inverted_after, worst_after);
+    double asymmetry = 0.;
+    for(std::size_t v = 0; v < r.x.size(); ++v)
+      asymmetry = (std::max)(asymmetry, (pairing.reflect(r.x[v]) - r.x[pairing.partner[v]]).norm());
+    return asymmetry;
+  };
+  int inverted_before = 0, inverted_after = 0;
+  double worst_before = 0., worst_after = 0.;
+  const double paired_asymmetry = relaxed(true, inverted_before, inverted_after, worst_before, worst_after);
+  std::cout << "shaken grid: " << inverted_before << " inverted corners, worst " << worst_before << "; relaxed in pairs "
+            << inverted_after << ", worst " << worst_after << ", asymmetry " << paired_asymmetry << std::endl;
+  VERIFY(inverted_before > 0, "shaken grid: corners inverted before the relaxation");
+  VERIFY(inverted_after == 0 && worst_after >= 0.5, "shaken grid: relaxed in pairs, no corner below 0.5");
+  VERIFY(paired_asymmetry < 1e-12, "shaken grid: relaxed in pairs, every vertex the mirror image of its partner");
+  const double single_asymmetry = relaxed(false, inverted_before, inverted_after, worst_before, worst_after);
+  std::cout << "shaken grid relaxed vertex by vertex: " << inverted_after << " inverted, asymmetry " << single_asymmetry
+            << std::endl;
+  VERIFY(single_asymmetry > 0.01, "shaken grid: relaxed vertex by vertex, no longer its own mirror image");
 }
 
 /// the mirror-symmetric quad mesh of `m` across `plane`, checked as every quad mesh, with its

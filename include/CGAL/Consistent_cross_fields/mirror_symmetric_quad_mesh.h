@@ -15,6 +15,7 @@
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/internal/Mirror_halves.h>
+#include <CGAL/Consistent_cross_fields/internal/Mirror_paired_relaxation.h>
 #include <CGAL/Consistent_cross_fields/internal/Quad_mesh_relaxation.h>
 #include <CGAL/Consistent_cross_fields/quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
@@ -90,6 +91,11 @@ struct Mirror_quad_mesh_report
   /// quad vertices on the plane where the quads of the two halves do not close up (the half's
   /// mesh has a hole that reaches the plane): duplicated, so that the result is a manifold mesh
   int unglued_plane_vertices = 0;
+  /// pairs of mirror-image vertices of the glued mesh (and vertices on the plane) moved by
+  /// its relaxation in pairs: each pair moves together, so that the mesh stays its own
+  /// mirror image, where the quads of the two halves meet and where the mirrored copy lies on
+  /// a differently triangulated side of the input
+  int relaxed_pairs = 0;
   /// regions of corners of the glued mesh below 0.5 (where the two halves meet, mostly)
   /// untangled as in `quad_mesh()`'s relaxation
   int untangled_regions = 0;
@@ -281,7 +287,8 @@ void quads_of_half(const Mirror_input& in, const Reflection_plane& plane, int si
 /// it), into `quads`.
 template <class Mesh, class TriangleMesh, class PolygonMesh>
 void glue_half_quads(const Mesh& half_quads, const Reflection_plane& plane, const Quality_input_surface<TriangleMesh>& input,
-                     const Mirror_input& in, double edge_length, PolygonMesh& quads, Mirror_quad_mesh_report& report)
+                     const Mirror_input& in, double edge_length, PolygonMesh& quads, Mirror_pairing& pairing,
+                     Mirror_quad_mesh_report& report)
 {
   CGAL::Real_timer timer;
   timer.start();
@@ -312,13 +319,12 @@ void glue_half_quads(const Mesh& half_quads, const Reflection_plane& plane, cons
       ++report.plane_vertices;
       report.irregular_plane_vertices += 2 * half_degree[v] - 2 != 4;
     }
-  // the vertices on the input's boundary (not on the plane), in both copies
+  // the vertices on the input's boundary (not on the plane), in both copies, and the pairs
   std::vector<char> on_input_boundary(glued.points.size(), 0);
-  for(std::size_t w = 0, image = n; w < n; ++w) {
-    const char b = on_border[w] && !on_plane[w];
-    on_input_boundary[w] = b;
-    if(!on_plane[w]) on_input_boundary[image++] = b;
-  }
+  pairing.point = plane.point;
+  pairing.normal = plane.normal;
+  pairing.partner = mirror_image_partners(on_plane);
+  for(std::size_t w = 0; w < n; ++w) on_input_boundary[w] = on_input_boundary[pairing.partner[w]] = on_border[w] && !on_plane[w];
   // each copy onto the faces that reach its side
   const double tolerance = 0.05 * in.mean_edge;
   const std::vector<std::array<Eigen::Vector3d, 3> > kept_faces = faces_reaching_side(in, plane, report.side, tolerance),
@@ -345,18 +351,74 @@ void glue_half_quads(const Mesh& half_quads, const Reflection_plane& plane, cons
     CGAL::Polygon_mesh_processing::orient_polygon_soup(out_points, glued.polygons);
     report.unglued_plane_vertices = static_cast<int>(out_points.size() - before);
   }
+  pairing.partner.resize(out_points.size(), -1); // the duplicates have no image
   clear(quads);
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(out_points, glued.polygons, quads);
+  // the pairs are by index of the soup: the mesh's vertices must be in that order
+  const auto vim = CGAL::get_initialized_vertex_index_map(quads);
+  bool in_order = num_vertices(quads) == out_points.size();
+  for(auto v : vertices(quads)) {
+    const std::size_t i = get(vim, v);
+    in_order = in_order && i < out_points.size() && get(CGAL::vertex_point, quads, v) == out_points[i];
+  }
+  if(!in_order) pairing.partner.assign(num_vertices(quads), -1);
   report.stage_seconds.emplace_back("mirror glue", timer.time());
 }
 
+/// per vertex index of `quads`, whether its valence is not 4: the vertices the relaxations
+/// keep within an edge of where they are
+template <class PolygonMesh>
+std::vector<char> irregular_quad_vertices(const PolygonMesh& quads)
+{
+  const auto vim = CGAL::get_initialized_vertex_index_map(quads);
+  std::vector<char> irregular(num_vertices(quads), 0);
+  for(auto v : vertices(quads)) irregular[get(vim, v)] = degree(v, quads) != 4;
+  return irregular;
+}
+
+/// The input's faces as a `Surface_projector`.
+inline std::unique_ptr<Surface_projector> input_projector(const Mirror_input& in)
+{
+  std::vector<std::array<Eigen::Vector3d, 3> > triangles;
+  triangles.reserve(in.triangles.size());
+  for(const std::array<int, 3>& t : in.triangles) triangles.push_back(in.corners(t));
+  return std::make_unique<Surface_projector>(triangles);
+}
+
 /// Step 5 of `mirror_symmetric_quad_mesh()`, where the glued quads have corners below 0.5:
+/// the relaxation in pairs (`relax_mirror_pairs()`), every vertex with its mirror image, the
+/// irregular vertices within an edge of where they are; `report.quality` is measured again.
+template <class PolygonMesh, class TriangleMesh>
+void relax_glued_quads(PolygonMesh& quads, const TriangleMesh& tm, const Surface_projector& surface,
+                       const Mirror_pairing& pairing, int sweeps, Mirror_quad_mesh_report& report)
+{
+  if(sweeps <= 0 || (report.quality.inverted_corners == 0 &&
+                     report.quality.scaled_jacobian_percentile_1 >= Quad_mesh_quality::min_jacobian_percentile))
+    return;
+  CGAL::Real_timer timer;
+  timer.start();
+  const auto vim = CGAL::get_initialized_vertex_index_map(quads);
+  Relaxed_quads r = relaxed_quads_from_mesh(quads, vim, irregular_quad_vertices(quads), 1.);
+  attach_to_surface(r, surface);
+  std::vector<char> moved;
+  report.relaxed_pairs = relax_mirror_pairs(r, surface, pairing, sweeps, moved).moved_pairs;
+  typedef typename boost::property_traits<typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type
+      Out_point;
+  for(auto v : vertices(quads)) {
+    const std::size_t i = get(vim, v);
+    if(moved[i]) put(get(CGAL::vertex_point, quads), v, Out_point(r.x[i].x(), r.x[i].y(), r.x[i].z()));
+  }
+  if(report.relaxed_pairs > 0) report.quality = quad_mesh_quality(quads, tm);
+  report.stage_seconds.emplace_back("mirror relaxation", timer.time());
+}
+
+/// Step 6 of `mirror_symmetric_quad_mesh()`, where the glued quads have corners below 0.5:
 /// their regions untangled on the whole input (`improve_quad_mesh()` without the sweeps
 /// everywhere), the irregular vertices within an edge of where they are. The result is kept
 /// only if it makes the quad mesh valid (the moved vertices are no longer exact mirror
 /// images: the symmetry is given up only for validity).
 template <class PolygonMesh, class TriangleMesh>
-void untangle_glued_quads(PolygonMesh& quads, const TriangleMesh& tm, const Mirror_input& in, int sweeps,
+void untangle_glued_quads(PolygonMesh& quads, const TriangleMesh& tm, const Surface_projector& surface, int sweeps,
                           Mirror_quad_mesh_report& report)
 {
   if(report.quality.inverted_corners == 0 &&
@@ -364,13 +426,7 @@ void untangle_glued_quads(PolygonMesh& quads, const TriangleMesh& tm, const Mirr
     return;
   CGAL::Real_timer timer;
   timer.start();
-  std::vector<std::array<Eigen::Vector3d, 3> > triangles;
-  triangles.reserve(in.triangles.size());
-  for(const std::array<int, 3>& t : in.triangles) triangles.push_back(in.corners(t));
-  const Surface_projector surface(triangles);
-  const auto vim = CGAL::get_initialized_vertex_index_map(quads);
-  std::vector<char> anchored(num_vertices(quads), 0);
-  for(auto v : vertices(quads)) anchored[get(vim, v)] = degree(v, quads) != 4;
+  const std::vector<char> anchored = irregular_quad_vertices(quads);
   PolygonMesh untangled = quads;
   const Quad_relaxation_report r = improve_quad_mesh(untangled, surface, anchored, sweeps, false, true);
   report.untangled_regions = r.untangled_regions;
@@ -405,10 +461,14 @@ inline bool better_mirror_result(const Mirror_quad_mesh_report& a, const Mirror_
 /// edges. The mirror images of these quads, reversed, are glued to them along the plane, and
 /// every quad vertex is put onto `tm` by closest point (onto its boundary where the half's
 /// quads have theirs). Where the glued mesh has corners below a scaled Jacobian of 0.5
-/// (where the halves meet, the quads of both sides judged together), their regions are
+/// (where the halves meet, the quads of both sides judged together, and where the mirrored
+/// copy lies on a differently triangulated side of `tm`), it is relaxed in pairs: every vertex
+/// moves with its mirror image, a vertex on the plane along the plane, as `quad_mesh()`'s
+/// relaxation moves one vertex (`Mirror_quad_mesh_report::relaxed_pairs`), so that the mesh
+/// stays its own mirror image. Where corners stay below 0.5, their regions are then
 /// untangled as in `quad_mesh()`'s relaxation, and the result kept if that makes the quad
 /// mesh valid (`Mirror_quad_mesh_report::untangled_regions_kept`); the other vertices stay
-/// exact mirror images. With `Mirror_quad_mesh_options::side` 0, the fuller half is
+/// mirror images. With `Mirror_quad_mesh_options::side` 0, the fuller half is
 /// quadrangulated first and, if the result is not `Mirror_quad_mesh_report::valid()`, the
 /// other one: the better of the two is kept.
 ///
@@ -461,6 +521,7 @@ void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& 
 
   // the given side, or the fuller one and, if its quads are not valid, the other one
   const int first = options.side != 0 ? (options.side > 0 ? 1 : -1) : internal::fuller_side(in.points, plane);
+  std::unique_ptr<internal::Surface_projector> surface; // the input's faces, built when first needed
   for(int side : {first, -first}) {
     if(side != first && (options.side != 0 || report.valid())) break;
     Mirror_quad_mesh_report r;
@@ -478,11 +539,16 @@ void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& 
       report.sides_tried = r.sides_tried;
       continue;
     }
-    internal::glue_half_quads(half_quads, plane, input, in, edge_length, glued, r);
+    internal::Mirror_pairing pairing;
+    internal::glue_half_quads(half_quads, plane, input, in, edge_length, glued, pairing, r);
     timer.reset();
     if(num_faces(glued) > 0) r.quality = quad_mesh_quality(glued, tm);
     r.stage_seconds.emplace_back("mirror quality", timer.time());
-    if(num_faces(glued) > 0) internal::untangle_glued_quads(glued, tm, in, options.quads.relaxation_sweeps, r);
+    if(num_faces(glued) > 0) {
+      if(!surface) surface = internal::input_projector(in);
+      internal::relax_glued_quads(glued, tm, *surface, pairing, options.quads.relaxation_sweeps, r);
+      internal::untangle_glued_quads(glued, tm, *surface, options.quads.relaxation_sweeps, r);
+    }
     if(side == first || report.sides_tried == 0 || num_faces(quads) == 0 || internal::better_mirror_result(r, report)) {
       report = std::move(r);
       quads = std::move(glued);

@@ -104,6 +104,23 @@ inline Mirror_soup split_along_plane(const std::vector<Eigen::Vector3d>& points,
   return soup;
 }
 
+/// For every point of the soup that `glue_mirror_image()` makes of points with `on_plane`
+/// flags, the index of its mirror image: itself on the plane, otherwise its reflected copy
+/// (appended after the points, in their order) and back.
+inline std::vector<int> mirror_image_partners(const std::vector<char>& on_plane)
+{
+  std::vector<int> partner(on_plane.size(), -1);
+  for(std::size_t v = 0; v < on_plane.size(); ++v) {
+    if(on_plane[v]) {
+      partner[v] = static_cast<int>(v);
+      continue;
+    }
+    partner[v] = static_cast<int>(partner.size());
+    partner.push_back(static_cast<int>(v));
+  }
+  return partner;
+}
+
 /// The polygon mesh `half` (points and polygons) glued to its mirror image across `plane`:
 /// the points with `on_plane` set are shared by both copies, the others are reflected, and
 /// the polygons of the copy are reversed so that the whole is consistently oriented.
