@@ -167,6 +167,7 @@ struct Options
   bool unit_length = false;   // the nonlinear variant
   CCF::Unit_length_solver unit_length_solver = CCF::Design_options().unit_length_solver;
   int unit_length_iterations = CCF::Design_options().unit_length_iterations;
+  int threads = CCF::Design_options().threads; // 0: the hardware's
 };
 
 void print_help(std::ostream& out)
@@ -219,6 +220,8 @@ void print_help(std::ostream& out)
       << "  --unit-length-iterations N\n"
       << "                      at most N iterations of that minimizer, N >= 1 (default "
       << d.unit_length_iterations << ")\n"
+      << "  --threads N         threads of the solve's products, N >= 1, or 0 for one per core\n"
+      << "                      (default 0); the full-basis field is the same for every N\n"
       << "\n"
       << "Output (each written only if the whole run succeeds):\n"
       << "  --field OUT         one line per face: 'x y z', a unit vector of the cross (world)\n"
@@ -313,7 +316,7 @@ Options parse_options(int argc, char** argv)
                                             "--repair-rounds", "--refinement-rounds", "--feature-angle",
                                             "--quad-layout",
                                             "--unit-length-solver",
-                                            "--unit-length-iterations"};
+                                            "--unit-length-iterations", "--threads"};
   const std::set<std::string> flags = {"--quiet", "--unit-length", "--keep-invalid"};
 
   Options o;
@@ -402,6 +405,12 @@ Options parse_options(int argc, char** argv)
       if(!parse_integer(value, n) || n < 1 || n > 100000000)
         usage_error("--unit-length-iterations: " + quote(value) + " must be a positive integer");
       o.unit_length_iterations = static_cast<int>(n);
+    }
+    else if(name == "--threads") {
+      long long n = 0;
+      if(!parse_integer(value, n) || n < 0 || n > 1024)
+        usage_error("--threads: " + quote(value) + " must be an integer from 0 (the hardware's) to 1024");
+      o.threads = static_cast<int>(n);
     }
     else if(name == "--quad-layout") {
       if(value != "mirror" && value != "transfer" && value != "independent")
@@ -1194,6 +1203,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
   options.edge_length = want_quads[0] && want_quads[1] ? (std::min)(edge_length[0], edge_length[1])
                                                        : (std::max)(edge_length[0], edge_length[1]);
   options.cancellation_distance = o.cancellation_distance;
+  options.threads = o.threads;
   // one line per stage, and every tenth of the unit-length iterations
   std::string last_stage;
   int last_tenth = -1;
@@ -1666,6 +1676,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     }
     j << "  \"alpha_c\": " << json_number(o.alpha_c) << ",\n";
     j << "  \"alpha_l\": " << json_number(o.alpha_l) << ",\n";
+    j << "  \"threads\": " << CCF::internal::thread_count(options.threads) << ",\n";
     if(options.edge_length > 0.)
       j << "  \"design_scale\": {\"edge_length\": " << json_number(options.edge_length)
         << ", \"cancellation_distance\": " << json_number(options.cancellation_distance) << "},\n";

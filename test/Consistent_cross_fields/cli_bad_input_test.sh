@@ -297,6 +297,10 @@ run_bad "--unit-length-iterations without --unit-length" "--unit-length-iteratio
 run_bad "--unit-length given twice" "--unit-length|more than once" --mesh "$OCT" --symmetry x --unit-length --unit-length
 run_bad "--unit-length takes no value" "--unit-length|no value" --mesh "$OCT" --symmetry x --unit-length=1
 run_bad "least squares in a reduced basis" "least-squares|full basis" --mesh "$OCT" --symmetry x --basis 3 --unit-length --unit-length-solver least-squares
+# the threads of the solve
+for v in -1 2.5 many 2000; do
+  run_bad "--threads $v" "--threads|$v" --mesh "$OCT" --symmetry x --threads "$v"
+done
 # quad meshes
 run_bad "--quads with an unsupported format" "--quads|new.ply|.obj or .off" --mesh "$OCT" --symmetry x --quads "$OUT/new.ply"
 run_bad "--quads without an extension" "--quads|new_quads" --mesh "$OCT" --symmetry x --quads "$OUT/new_quads"
@@ -417,6 +421,8 @@ run_good "good run: octahedron --self-map (vertex form)" --mesh "$OCT" --self-ma
 run_good "good run: octahedron --self-map (face form)" --mesh "$OCT" --self-map "$IN/face_form.map" --quiet
 run_good "good run: octahedron --alpha-c 0 without a map" --mesh "$OCT" --alpha-c 0 --quiet
 run_good "good run: octahedron --symmetry x --basis 3" --mesh "$OCT" --symmetry x --basis 3 --quiet
+run_good "good run: octahedron --symmetry x --threads 1" --mesh "$OCT" --symmetry x --threads 1 --quiet
+run_good "good run: octahedron --symmetry x --threads 0" --mesh "$OCT" --symmetry x --threads 0 --quiet
 run_good "good run: octahedron --symmetry x --unit-length" --mesh "$OCT" --symmetry x --unit-length --quiet
 run_good "good run: octahedron --unit-length, least squares" --mesh "$OCT" --symmetry x --unit-length --unit-length-solver least-squares --unit-length-iterations 50 --quiet
 run_good "good run: octahedron pair --basis 3 --unit-length" --mesh "$OCT" --mesh2 "$OCT" --map12 "$IN/mirror_x.map" --basis 3 --unit-length --quiet

@@ -343,6 +343,47 @@ static void test_consistency_hessian()
   VERIFY((Hy - H * y).norm() < 1e-10 * (H * y).norm(), "matrix-free product matches the assembled Hessian");
 }
 
+static void test_threads()
+{
+  // the products of the solve on 1, 2 and 3 threads (Design_options::threads): the same field
+  // to the last bit, in the full basis and in a reduced one, on the symmetric design of a
+  // mesh large enough that every product is cut into several blocks
+  const Mesh m = load("camel.off");
+  CCF::Cross_field_shape shape(m);
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::best_reflection_plane(m));
+  VERIFY(shape.number_of_faces() > 4 * 2048, "camel: more faces than four blocks of the products");
+  for(int basis : {0, 30}) {
+    const std::string name = basis == 0 ? "full basis" : "reduced basis (k = 30)";
+    std::vector<CCF::Cross_field> fields;
+    std::vector<int> iterations;
+    for(int threads : {1, 2, 3}) {
+      CCF::Design_options o;
+      o.basis_size = basis;
+      o.threads = threads;
+      CCF::Design_report r;
+      fields.push_back(CCF::design_symmetric_cross_field(shape, phi, o, r));
+      iterations.push_back(r.solve.iterations);
+    }
+    for(std::size_t k = 1; k < fields.size(); ++k) {
+      bool same = fields[k].crosses.size() == fields[0].crosses.size();
+      for(std::size_t f = 0; same && f < fields[0].crosses.size(); ++f) same = fields[k].crosses[f] == fields[0].crosses[f];
+      VERIFY(same && iterations[k] == iterations[0],
+             name + ": " + std::to_string(k + 1) + " threads give the field of one, bit for bit (" +
+                 std::to_string(iterations[k]) + " and " + std::to_string(iterations[0]) + " iterations)");
+    }
+  }
+  CCF::Design_options bad;
+  bad.threads = -1;
+  CCF::Design_report r;
+  bool thrown = false;
+  try {
+    CCF::design_symmetric_cross_field(shape, phi, bad, r);
+  } catch(const std::invalid_argument& e) {
+    thrown = std::string(e.what()).find("threads") != std::string::npos;
+  }
+  VERIFY(thrown, "threads = -1 is refused, naming the option");
+}
+
 static void test_polyhedron_model()
 {
   typedef CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3> Polyhedron;
@@ -1046,6 +1087,6 @@ int main(int argc, char** argv)
       {"simplification_symmetric_cow", test_simplification_symmetric_cow},
       {"simplification_frame_invariance", test_simplification_frame_invariance},
       {"simplification_noisy", test_simplification_noisy},
-      {"io_files", test_io_files}};
+      {"io_files", test_io_files},                 {"threads", test_threads}};
   return run_test_case(argc, argv, cases);
 }

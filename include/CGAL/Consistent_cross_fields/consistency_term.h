@@ -5,6 +5,7 @@
 #define CGAL_CONSISTENT_CROSS_FIELDS_CONSISTENCY_TERM_H
 
 #include <CGAL/Consistent_cross_fields/energy_terms.h>
+#include <CGAL/Consistent_cross_fields/internal/Parallel_for.h>
 
 #include <Eigen/Core>
 #include <Eigen/Sparse>
@@ -13,7 +14,6 @@
 #include <cmath>
 #include <array>
 #include <functional>
-#include <thread>
 #include <vector>
 
 namespace CGAL {
@@ -100,6 +100,14 @@ public:
     (void)gamma;
     (void)f;
   }
+  /// The threads the products with H may use: `threads` if positive, 0 for the hardware's
+  /// (the default). The products of the full basis give the same result whatever the count.
+  void set_threads(int threads) { m_threads = threads; }
+  /// see `set_threads()`
+  int threads() const { return m_threads; }
+
+protected:
+  int m_threads = 0; ///< see `set_threads()`
 };
 
 /// \ingroup PkgConsistentCrossFieldsRef
@@ -159,30 +167,56 @@ public:
     m_Ct_rows = C.transpose();
     m_source_corners = corners(*source.interpolation);
     m_target_corners = corners(*target.interpolation);
+    m_source_incidence = Incidence(m_source_corners, source.mesh->number_of_vertices());
+    m_target_incidence = Incidence(m_target_corners, target.mesh->number_of_vertices());
   }
 
   /// out += gamma H y, matrix-free (appendix B: products with the low-rank factors only).
   /// With all m test functions at once: the face values \f$ h = \langle y, q_i \rangle \f$
   /// are scattered to the vertices through the interpolation, mapped by C, weighted by
   /// the mass, and gathered back; h and \f$ A^T M A h \f$ are never stored per face.
+  ///
+  /// Every entry of the result is computed by one thread in a fixed order (the vertices
+  /// gather their faces instead of the faces scattering to their vertices), so that it is the
+  /// same whatever `threads()`.
   void apply(double gamma, const Eigen::VectorXd& y, Eigen::VectorXd& out) const override
   {
     const int nfs = static_cast<int>(m_Qs_even.rows()), nft = static_cast<int>(m_Qt_even.rows());
     const int m = static_cast<int>(m_Qs_even.cols());
     if(m == 0) return;
-    std::vector<double> tmp(m);
+    const int nvs = m_source.mesh->number_of_vertices(), nvt = m_target.mesh->number_of_vertices();
+    const int threads = internal::thread_count(m_threads);
+    const double* ys = y.data() + m_source.offset;
+    const double* yt = y.data() + m_target.offset;
     // u = I_s h_s
-    m_u.setZero(m_source.mesh->number_of_vertices(), m);
-    scatter(m_source_corners, m_Qs_even, m_Qs_odd, y.data() + m_source.offset, nfs, 1., m_u, tmp.data());
+    face_values(m_Qs_even, m_Qs_odd, ys, threads, m_h);
+    m_u.resize(nvs, m);
+    internal::parallel_for(nvs, threads, block, [&](int a, int b) {
+      for(int v = a; v < b; ++v) {
+        double* uv = m_u.data() + std::size_t(v) * m;
+        std::fill(uv, uv + m, 0.);
+        interpolate_at(m_source_incidence, v, m_h, 1., uv);
+      }
+    });
     // r = M_t (C u - I_t h_t)
-    m_r.noalias() = m_C_rows * m_u;
-    scatter(m_target_corners, m_Qt_even, m_Qt_odd, y.data() + m_target.offset, nft, -1., m_r, tmp.data());
-    m_r = m_target.mass->asDiagonal() * m_r;
+    face_values(m_Qt_even, m_Qt_odd, yt, threads, m_h);
+    m_r.resize(nvt, m);
+    const Eigen::VectorXd& mass = *m_target.mass;
+    internal::parallel_for(nvt, threads, block, [&](int a, int b) {
+      for(int v = a; v < b; ++v) {
+        double* rv = m_r.data() + std::size_t(v) * m;
+        row_product(m_C_rows, v, m_u, rv);
+        interpolate_at(m_target_incidence, v, m_h, -1., rv);
+        for(int j = 0; j < m; ++j) rv[j] *= mass(v);
+      }
+    });
     // A^T r = [I_s^T C^T r; -I_t^T r], then the inner products with the q's
-    m_u.noalias() = m_Ct_rows * m_r;
+    internal::parallel_for(nvs, threads, block, [&](int a, int b) {
+      for(int v = a; v < b; ++v) row_product(m_Ct_rows, v, m_r, m_u.data() + std::size_t(v) * m);
+    });
     const double g = gamma * m_nu;
-    gather(m_source_corners, m_Qs_even, m_Qs_odd, m_u, nfs, g, out.data() + m_source.offset, tmp.data());
-    gather(m_target_corners, m_Qt_even, m_Qt_odd, m_r, nft, -g, out.data() + m_target.offset, tmp.data());
+    gather(m_source_corners, m_Qs_even, m_Qs_odd, m_u, nfs, g, out.data() + m_source.offset, threads);
+    gather(m_target_corners, m_Qt_even, m_Qt_odd, m_r, nft, -g, out.data() + m_target.offset, threads);
   }
 
   /// Adds to `d` (one entry per face of the global unknowns) gamma times the isotropic part
@@ -345,56 +379,107 @@ private:
     return c;
   }
 
-  // x.row(v) += sign * sum_f I(v, f) h_f, h_f = y_f0 Q0.row(f) + y_f1 Q1.row(f)
-  static void scatter(const std::vector<Corner>& c, const Row_matrix& Q0, const Row_matrix& Q1, const double* y, int nf,
-                      double sign, Row_matrix& x, double* h)
+  // the faces of every vertex in an interpolation, with their weights, in face order
+  struct Incidence
   {
-    const int m = static_cast<int>(Q0.cols());
-    for(int f = 0; f < nf; ++f) {
-      const double a = sign * y[2 * f], b = sign * y[2 * f + 1];
-      const double* q0 = Q0.data() + std::size_t(f) * m;
-      const double* q1 = Q1.data() + std::size_t(f) * m;
-      for(int j = 0; j < m; ++j) h[j] = a * q0[j] + b * q1[j];
-      for(int k = 0; k < 3; ++k) {
-        const Corner& cr = c[3 * f + k];
-        if(cr.weight == 0.) continue;
-        double* xv = x.data() + std::size_t(cr.vertex) * m;
-        for(int j = 0; j < m; ++j) xv[j] += cr.weight * h[j];
+    std::vector<int> start;  // per vertex, into face and weight (one past the last vertex too)
+    std::vector<int> face;
+    std::vector<double> weight;
+    Incidence() = default;
+    Incidence(const std::vector<Corner>& c, int vertices) : start(std::size_t(vertices) + 1, 0)
+    {
+      for(const Corner& cr : c)
+        if(cr.weight != 0.) ++start[std::size_t(cr.vertex) + 1];
+      for(int v = 0; v < vertices; ++v) start[std::size_t(v) + 1] += start[std::size_t(v)];
+      face.resize(std::size_t(start.back()));
+      weight.resize(face.size());
+      std::vector<int> next(start.begin(), start.end() - 1);
+      for(std::size_t k = 0; k < c.size(); ++k) // in face order
+        if(c[k].weight != 0.) {
+          const int at = next[std::size_t(c[k].vertex)]++;
+          face[std::size_t(at)] = static_cast<int>(k / 3);
+          weight[std::size_t(at)] = c[k].weight;
+        }
+    }
+  };
+
+  // the rows of the parallel products: vertices per block
+  static constexpr int block = 1024;
+
+  // h.row(f) = y_f0 Q0.row(f) + y_f1 Q1.row(f) for every face f
+  static void face_values(const Row_matrix& Q0, const Row_matrix& Q1, const double* y, int threads, Row_matrix& h)
+  {
+    const int nf = static_cast<int>(Q0.rows()), m = static_cast<int>(Q0.cols());
+    h.resize(nf, m);
+    internal::parallel_for(nf, threads, block, [&](int a, int b) {
+      for(int f = a; f < b; ++f) {
+        const double y0 = y[2 * f], y1 = y[2 * f + 1];
+        const double* q0 = Q0.data() + std::size_t(f) * m;
+        const double* q1 = Q1.data() + std::size_t(f) * m;
+        double* hf = h.data() + std::size_t(f) * m;
+        for(int j = 0; j < m; ++j) hf[j] = y0 * q0[j] + y1 * q1[j];
       }
+    });
+  }
+
+  // x += sign * sum_f I(v, f) h.row(f) over the faces f of v
+  static void interpolate_at(const Incidence& inc, int v, const Row_matrix& h, double sign, double* x)
+  {
+    const int m = static_cast<int>(h.cols());
+    for(int k = inc.start[std::size_t(v)]; k < inc.start[std::size_t(v) + 1]; ++k) {
+      const double w = sign * inc.weight[std::size_t(k)];
+      const double* hf = h.data() + std::size_t(inc.face[std::size_t(k)]) * m;
+      for(int j = 0; j < m; ++j) x[j] += w * hf[j];
+    }
+  }
+
+  // x = row v of A times X (A by rows, X with m columns)
+  static void row_product(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A, int v, const Row_matrix& X, double* x)
+  {
+    const int m = static_cast<int>(X.cols());
+    std::fill(x, x + m, 0.);
+    for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(A, v); it; ++it) {
+      const double c = it.value();
+      const double* xs = X.data() + std::size_t(it.col()) * m;
+      for(int j = 0; j < m; ++j) x[j] += c * xs[j];
     }
   }
 
   // out_f += scale [<z_f, Q0.row(f)>, <z_f, Q1.row(f)>], z_f = sum_v I(v, f) x.row(v)
   static void gather(const std::vector<Corner>& c, const Row_matrix& Q0, const Row_matrix& Q1, const Row_matrix& x,
-                     int nf, double scale, double* out, double* z)
+                     int nf, double scale, double* out, int threads)
   {
     const int m = static_cast<int>(Q0.cols());
-    for(int f = 0; f < nf; ++f) {
-      for(int j = 0; j < m; ++j) z[j] = 0.;
-      for(int k = 0; k < 3; ++k) {
-        const Corner& cr = c[3 * f + k];
-        if(cr.weight == 0.) continue;
-        const double* xv = x.data() + std::size_t(cr.vertex) * m;
-        for(int j = 0; j < m; ++j) z[j] += cr.weight * xv[j];
+    internal::parallel_for(nf, threads, block, [&](int begin, int end) {
+      std::vector<double> z(static_cast<std::size_t>(m));
+      for(int f = begin; f < end; ++f) {
+        std::fill(z.begin(), z.end(), 0.);
+        for(int k = 0; k < 3; ++k) {
+          const Corner& cr = c[3 * f + k];
+          if(cr.weight == 0.) continue;
+          const double* xv = x.data() + std::size_t(cr.vertex) * m;
+          for(int j = 0; j < m; ++j) z[std::size_t(j)] += cr.weight * xv[j];
+        }
+        const double* q0 = Q0.data() + std::size_t(f) * m;
+        const double* q1 = Q1.data() + std::size_t(f) * m;
+        double s0 = 0., s1 = 0.;
+        for(int j = 0; j < m; ++j) {
+          s0 += z[std::size_t(j)] * q0[j];
+          s1 += z[std::size_t(j)] * q1[j];
+        }
+        out[2 * f] += scale * s0;
+        out[2 * f + 1] += scale * s1;
       }
-      const double* q0 = Q0.data() + std::size_t(f) * m;
-      const double* q1 = Q1.data() + std::size_t(f) * m;
-      double s0 = 0., s1 = 0.;
-      for(int j = 0; j < m; ++j) {
-        s0 += z[j] * q0[j];
-        s1 += z[j] * q1[j];
-      }
-      out[2 * f] += scale * s0;
-      out[2 * f + 1] += scale * s1;
-    }
+    });
   }
 
   // the weighted power gradients per face and component, |F| x m
   Row_matrix m_Qs_even, m_Qs_odd, m_Qt_even, m_Qt_odd;
-  mutable Row_matrix m_u, m_r; // scratch buffers of apply()
+  mutable Row_matrix m_u, m_r, m_h; // scratch buffers of apply()
   // C and C^T by rows, and the interpolation weights by face, for the products of apply()
   Eigen::SparseMatrix<double, Eigen::RowMajor> m_C_rows, m_Ct_rows;
   std::vector<Corner> m_source_corners, m_target_corners;
+  Incidence m_source_incidence, m_target_incidence; // the same by vertex
   Consistency_shape m_source, m_target;
   Sparse_matrix m_A;
   double m_nu = 0.;
@@ -499,46 +584,31 @@ private:
     return R;
   }
 
-  // The products run over chunks of faces small enough for the cache, on the hardware
-  // threads (at most 8), each thread with its own chunks: h is never stored whole.
-  static const int chunk = 2048;
-  template <class Work>
-  static void for_each_chunk(int n, const Work& work)
-  {
-    const int chunks = (n + chunk - 1) / chunk;
-    const int threads = (std::max)(1, (std::min)({int(std::thread::hardware_concurrency()), 8, chunks}));
-    if(threads == 1) {
-      for(int c = 0; c < chunks; ++c) work(0, c * chunk, (std::min)(n, (c + 1) * chunk));
-      return;
-    }
-    std::vector<std::thread> pool;
-    for(int t = 0; t < threads; ++t)
-      pool.emplace_back([&, t]() {
-        for(int c = t; c < chunks; c += threads) work(t, c * chunk, (std::min)(n, (c + 1) * chunk));
-      });
-    for(std::thread& th : pool) th.join();
-  }
+  // The products run over chunks of faces small enough for the cache, on `threads()`
+  // threads: h is never stored whole, and the partial products of the chunks are added in
+  // chunk order, so that the result does not depend on the number of threads.
+  static constexpr int chunk = 2048;
 
   // Psi^T h, h_f = y_f0 Q0.row(f) + y_f1 Q1.row(f): k x m
-  static Eigen::MatrixXd project(const Eigen::MatrixXd& Psi, const Row_matrix& Q0, const Row_matrix& Q1, const double* y)
+  Eigen::MatrixXd project(const Eigen::MatrixXd& Psi, const Row_matrix& Q0, const Row_matrix& Q1, const double* y) const
   {
     const int n = static_cast<int>(Q0.rows()), m = static_cast<int>(Q0.cols());
-    const int threads = (std::max)(1, (std::min)(int(std::thread::hardware_concurrency()), 8));
-    std::vector<Eigen::MatrixXd> partial(threads, Eigen::MatrixXd::Zero(Psi.cols(), m));
-    for_each_chunk(n, [&](int t, int a, int b) {
+    const int chunks = (n + chunk - 1) / chunk;
+    std::vector<Eigen::MatrixXd> partial(std::size_t((std::max)(chunks, 1)), Eigen::MatrixXd::Zero(Psi.cols(), m));
+    internal::parallel_for(n, internal::thread_count(m_threads), chunk, [&](int a, int b) {
       Row_matrix h(b - a, m);
       for(int f = a; f < b; ++f) h.row(f - a) = y[2 * f] * Q0.row(f) + y[2 * f + 1] * Q1.row(f);
-      partial[t].noalias() += Psi.middleRows(a, b - a).transpose() * h;
+      partial[std::size_t(a / chunk)].noalias() = Psi.middleRows(a, b - a).transpose() * h;
     });
-    for(int t = 1; t < threads; ++t) partial[0] += partial[t];
+    for(std::size_t c = 1; c < partial.size(); ++c) partial[0] += partial[c];
     return partial[0];
   }
 
   // out_f += scale [<z_f, Q0.row(f)>, <z_f, Q1.row(f)>] with z = Psi X (|F| x m)
-  static void adjoint(const Eigen::MatrixXd& Psi, const Eigen::MatrixXd& X, const Row_matrix& Q0, const Row_matrix& Q1,
-                      double scale, double* out)
+  void adjoint(const Eigen::MatrixXd& Psi, const Eigen::MatrixXd& X, const Row_matrix& Q0, const Row_matrix& Q1,
+               double scale, double* out) const
   {
-    for_each_chunk(static_cast<int>(Q0.rows()), [&](int, int a, int b) {
+    internal::parallel_for(static_cast<int>(Q0.rows()), internal::thread_count(m_threads), chunk, [&](int a, int b) {
       const Row_matrix z = Psi.middleRows(a, b - a) * X;
       for(int f = a; f < b; ++f) {
         out[2 * f] += scale * z.row(f - a).dot(Q0.row(f));

@@ -71,6 +71,9 @@ struct Design_options
   /// symmetric designs within 10% of the field as solved (2 leaves more singularities, 4
   /// costs more symmetry)
   double cancellation_distance = 3.;
+  /// the threads the products of the solve may use: 1 for one, 0 (the default) for the
+  /// hardware's. In the full basis the field is the same whatever the count.
+  int threads = 0;
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
 };
@@ -133,6 +136,7 @@ inline void check_alphas(const Design_options& o)
     throw std::invalid_argument("alpha_alignment must lie in [0, 1]");
   if(!(o.edge_length >= 0.) || !std::isfinite(o.edge_length))
     throw std::invalid_argument("edge_length must be 0 or a positive length");
+  if(o.threads < 0) throw std::invalid_argument("threads must be 0 (the hardware's) or positive");
   if(!(o.cancellation_distance >= 0.) || !std::isfinite(o.cancellation_distance))
     throw std::invalid_argument("cancellation_distance must be non-negative");
 }
@@ -313,6 +317,7 @@ std::vector<Cross_field> design(const std::vector<const Cross_field_shape*>& sha
             cs, ct, r.reduced->C, r.reduced->source_basis->eigenfunctions().leftCols(r.reduced->source_size()),
             r.reduced->target_basis->eigenfunctions().leftCols(r.reduced->target_size()), Fr, wr, sr));
       }
+      terms.back()->set_threads(options.threads);
       report.number_of_test_functions = (std::max)(report.number_of_test_functions, terms.back()->number_of_test_functions());
     }
     const double gamma = (1. - al) * ac;
