@@ -289,6 +289,23 @@ static void mesh_arrays(const Mesh& m, std::vector<Eigen::Vector3d>& points, std
   }
 }
 
+/// an nx x ny grid of unit quads in the plane z = 0, from x = 0 (where `on_plane` is set) to
+/// x = nx, facing +z
+static void plane_grid(int nx, int ny, std::vector<Eigen::Vector3d>& points, std::vector<char>& on_plane,
+                       std::vector<std::vector<std::size_t> >& quads)
+{
+  for(int j = 0; j <= ny; ++j)
+    for(int i = 0; i <= nx; ++i) {
+      points.emplace_back(double(i), double(j), 0.);
+      on_plane.push_back(i == 0);
+    }
+  for(int j = 0; j < ny; ++j)
+    for(int i = 0; i < nx; ++i) {
+      const std::size_t a = std::size_t((nx + 1) * j + i);
+      quads.push_back({a, a + 1, a + std::size_t(nx) + 2, a + std::size_t(nx) + 1});
+    }
+}
+
 static void test_quads_mirror_parts()
 {
   // 1. the cut: the ellipsoid across its x plane is two disks of half the area each, whose
@@ -326,17 +343,8 @@ static void test_quads_mirror_parts()
   // is a 6 x 2 grid: shared vertices on the plane, reversed faces, consistent orientation
   std::vector<Eigen::Vector3d> grid;
   std::vector<char> on_plane;
-  for(int j = 0; j <= 2; ++j)
-    for(int i = 0; i <= 3; ++i) {
-      grid.emplace_back(double(i), double(j), 0.);
-      on_plane.push_back(i == 0);
-    }
   std::vector<std::vector<std::size_t> > quads;
-  for(int j = 0; j < 2; ++j)
-    for(int i = 0; i < 3; ++i) {
-      const std::size_t a = std::size_t(4 * j + i);
-      quads.push_back({a, a + 1, a + 5, a + 4});
-    }
+  plane_grid(3, 2, grid, on_plane, quads);
   CCF::Reflection_plane yz;
   yz.normal = Eigen::Vector3d::UnitX();
   std::vector<char> mirrored;
@@ -380,17 +388,8 @@ static void test_quads_mirror_parts()
   // vertex at a time, as quad_mesh() does, the mesh is no longer its own mirror image.
   std::vector<Eigen::Vector3d> half_grid;
   std::vector<char> half_on_plane;
-  for(int j = 0; j <= 4; ++j)
-    for(int i = 0; i <= 4; ++i) {
-      half_grid.emplace_back(double(i), double(j), 0.);
-      half_on_plane.push_back(i == 0);
-    }
   std::vector<std::vector<std::size_t> > half_quads;
-  for(int j = 0; j < 4; ++j)
-    for(int i = 0; i < 4; ++i) {
-      const std::size_t a = std::size_t(5 * j + i);
-      half_quads.push_back({a, a + 1, a + 6, a + 5});
-    }
+  plane_grid(4, 4, half_grid, half_on_plane, half_quads);
   CGAL::Random random(17);
   for(std::size_t v = 0; v < half_grid.size(); ++v) {
     const bool interior = v % 5 != 4 && v / 5 != 0 && v / 5 != 4;
