@@ -9,6 +9,7 @@
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/internal/Border_cycles.h>
 #include <CGAL/Consistent_cross_fields/internal/Normal_under_point.h>
+#include <CGAL/Consistent_cross_fields/internal/Parallel_for.h>
 #include <CGAL/Consistent_cross_fields/internal/Point_grid.h>
 #include <CGAL/Consistent_cross_fields/internal/Scaled_jacobian.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
@@ -128,14 +129,18 @@ inline Angle_error_summary symmetry_angle_error(const Cross_field_shape& shape,
   Reflection_plane np = plane;
   np.point = (plane.point - m.center) * m.scale;
   std::vector<double> error(nf);
-  for(int f = 0; f < nf; ++f) {
-    const Eigen::Vector3d c = (m.corner(f, 0) + m.corner(f, 1) + m.corner(f, 2)) / 3.;
-    const Eigen::Vector3d rc = np.reflect_point(c);
-    const auto hit = tree.closest_point_and_primitive(P(rc));
-    const int g = int(hit.second - tri.begin());
-    const Eigen::Vector3d d = np.reflect_vector(frames.to_vector(f, crosses[f]));
-    error[f] = cross_angle_degrees(frames.to_complex(g, d), crosses[g]);
-  }
+  tree.closest_point(P(Eigen::Vector3d::Zero())); // the tree and its search tree built before the threads query it
+  // every face on its own, on the hardware's threads
+  internal::parallel_for(nf, internal::thread_count(0), 1024, [&](int begin, int end) {
+    for(int f = begin; f < end; ++f) {
+      const Eigen::Vector3d c = (m.corner(f, 0) + m.corner(f, 1) + m.corner(f, 2)) / 3.;
+      const Eigen::Vector3d rc = np.reflect_point(c);
+      const auto hit = tree.closest_point_and_primitive(P(rc));
+      const int g = int(hit.second - tri.begin());
+      const Eigen::Vector3d d = np.reflect_vector(frames.to_vector(f, crosses[f]));
+      error[f] = cross_angle_degrees(frames.to_complex(g, d), crosses[g]);
+    }
+  });
   return summarize_angle_errors(error, frames.areas());
 }
 

@@ -5,6 +5,7 @@
 #define CGAL_CONSISTENT_CROSS_FIELDS_SYMMETRY_MAP_H
 
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
+#include <CGAL/Consistent_cross_fields/internal/Parallel_for.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -61,6 +62,8 @@ public:
   Closest_surface_point(const TriangleMesh& tm, VertexPointMap vpm)
       : m_tm(tm), m_vpm(vpm), m_tree(faces(tm).first, faces(tm).second, tm, vpm)
   {
+    // both trees built now: the queries are const and may run on several threads
+    m_tree.build();
     m_tree.accelerate_distance_queries();
   }
 
@@ -158,21 +161,31 @@ std::pair<std::vector<int>, std::vector<int> > breadth_first_vertices(const Tria
 /// vertex's `parent` where it has one (`breadth_first_vertices()`: its mirror image is an
 /// edge away, so the same closest points are found faster). The images go to `images` (per
 /// vertex index) if it is not null; the mean is summed in the order of the indices.
+/// The queries run on the hardware's threads, in blocks of `order` of a fixed size, each
+/// block in order and starting from the answers of parents in the same block only: the
+/// result does not depend on the number of threads.
 template <class Closest, class VertexIndexMap>
 double mirror_distance(const Closest& closest, const std::vector<Eigen::Vector3d>& p, VertexIndexMap vim,
                        const Reflection_plane& plane, const std::vector<int>& order, const std::vector<int>& parent,
                        std::vector<Surface_point>* images = nullptr)
 {
+  constexpr int block = 1024;
   std::vector<typename Closest::Hint> answer(p.size());
   std::vector<double> distance(p.size(), -1.);
-  for(int v : order) {
-    double d2 = 0.;
-    const int from = parent.empty() ? -1 : parent[v];
-    const Surface_point s =
-        closest.query(plane.reflect_point(p[v]), vim, &d2, nullptr, from >= 0 ? &answer[from] : nullptr, &answer[v]);
-    if(images) (*images)[v] = s;
-    distance[v] = std::sqrt(d2);
-  }
+  std::vector<int> position(p.size(), -1); // of every vertex in `order`
+  for(std::size_t k = 0; k < order.size(); ++k) position[std::size_t(order[k])] = static_cast<int>(k);
+  parallel_for(static_cast<int>(order.size()), thread_count(0), block, [&](int begin, int end) {
+    for(int k = begin; k < end; ++k) {
+      const int v = order[std::size_t(k)];
+      double d2 = 0.;
+      const int from = parent.empty() ? -1 : parent[v];
+      const bool hinted = from >= 0 && position[std::size_t(from)] >= begin && position[std::size_t(from)] < k;
+      const Surface_point s =
+          closest.query(plane.reflect_point(p[v]), vim, &d2, nullptr, hinted ? &answer[from] : nullptr, &answer[v]);
+      if(images) (*images)[v] = s;
+      distance[v] = std::sqrt(d2);
+    }
+  });
   double sum = 0.;
   std::size_t n = 0;
   for(double d : distance)
