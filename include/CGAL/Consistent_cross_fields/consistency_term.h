@@ -173,8 +173,9 @@ public:
 
   /// out += gamma H y, matrix-free (appendix B: products with the low-rank factors only).
   /// With all m test functions at once: the face values \f$ h = \langle y, q_i \rangle \f$
-  /// are scattered to the vertices through the interpolation, mapped by C, weighted by
-  /// the mass, and gathered back; h and \f$ A^T M A h \f$ are never stored per face.
+  /// (one side at a time, in a buffer of |F| x m) are interpolated to the vertices, mapped
+  /// by C, weighted by the mass, and gathered back to the faces; \f$ A^T M A h \f$ is never
+  /// stored per face.
   ///
   /// Every entry of the result is computed by one thread in a fixed order (the vertices
   /// gather their faces instead of the faces scattering to their vertices), so that it is the
