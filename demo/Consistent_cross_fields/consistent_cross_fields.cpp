@@ -34,6 +34,8 @@
 #include <array>
 #include <memory>
 #include <cerrno>
+#include <charconv>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -47,6 +49,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -513,20 +517,6 @@ void check_readable(const std::string& path, const std::string& what)
   if(in.bad()) fail("cannot read " + what + " " + quote(path) + ": " + std::strerror(errno));
 }
 
-std::vector<std::string> read_lines(const std::string& path, const std::string& what)
-{
-  check_readable(path, what);
-  std::ifstream in(path, std::ios::binary);
-  std::vector<std::string> lines;
-  std::string line;
-  while(std::getline(in, line)) {
-    if(!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
-  }
-  if(in.bad()) fail("cannot read " + what + " " + quote(path) + ": " + std::strerror(errno));
-  return lines;
-}
-
 /// An output file given by an option: checked before the computation, written to a
 /// temporary file in the same directory after it, renamed into place at the very end.
 struct Output
@@ -622,21 +612,90 @@ bool read_with_cgal(const std::string& path, Soup& soup)
   }
 }
 
+/// The whole of a file, read at once.
+std::string read_file(const std::string& path, const std::string& what)
+{
+  check_readable(path, what);
+  std::ifstream in(path, std::ios::binary);
+  std::string text;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if(size > 0) {
+    text.resize(std::size_t(size));
+    in.seekg(0, std::ios::beg);
+    in.read(&text[0], size);
+    text.resize(std::size_t(in.gcount()));
+  }
+  if(in.bad()) fail("cannot read " + what + " " + quote(path) + ": " + std::strerror(errno));
+  return text;
+}
+
+/// The lines of `text` as std::getline gives them, each without its trailing '\r'.
+std::vector<std::string_view> text_lines(const std::string& text)
+{
+  std::vector<std::string_view> lines;
+  std::size_t begin = 0;
+  while(begin < text.size()) {
+    const void* nl = std::memchr(text.data() + begin, '\n', text.size() - begin);
+    const std::size_t end = nl ? std::size_t(static_cast<const char*>(nl) - text.data()) : text.size();
+    std::size_t stop = end;
+    if(stop > begin && text[stop - 1] == '\r') --stop;
+    lines.emplace_back(text.data() + begin, stop - begin);
+    begin = end + 1;
+  }
+  return lines;
+}
+
+/// the whitespace-separated fields of `line`, into `out` (cleared first)
+void split_views(std::string_view line, std::vector<std::string_view>& out)
+{
+  out.clear();
+  const char* c = line.data();
+  const char* const end = c + line.size();
+  while(c < end) {
+    while(c < end && std::isspace(static_cast<unsigned char>(*c))) ++c;
+    const char* start = c;
+    while(c < end && !std::isspace(static_cast<unsigned char>(*c))) ++c;
+    if(c == start) break;
+    out.emplace_back(start, std::size_t(c - start));
+  }
+}
+
+/// parse_double() of a field, by std::from_chars where it reads the whole field (the common
+/// case, without a copy), by parse_double() itself otherwise: the same answers
+bool parse_double_field(std::string_view s, double& x)
+{
+  if(s.empty()) return false;
+  const std::from_chars_result r = std::from_chars(s.data(), s.data() + s.size(), x);
+  if(r.ec == std::errc() && r.ptr == s.data() + s.size()) return true;
+  return parse_double(std::string(s), x);
+}
+
+/// parse_integer() of a field, the same way
+bool parse_integer_field(std::string_view s, long long& x)
+{
+  if(s.empty()) return false;
+  const std::from_chars_result r = std::from_chars(s.data(), s.data() + s.size(), x);
+  if(r.ec == std::errc() && r.ptr == s.data() + s.size()) return true;
+  return parse_integer(std::string(s), x);
+}
+
 /// ASCII OFF, read line by line so that every error names its line. A binary OFF goes to
-/// CGAL's reader.
+/// CGAL's reader. The file is read at once and its lines and fields are views into it.
 void read_off(const std::string& path, Soup& soup)
 {
-  std::vector<std::string> raw = read_lines(path, "mesh file");
+  const std::string text = read_file(path, "mesh file");
+  const std::vector<std::string_view> raw = text_lines(text);
   // the fields of the current line, comments removed
   std::size_t line = 0;     // index of the next line to look at
   std::size_t split = ~std::size_t(0); // the line whose fields `fields` holds
-  std::vector<std::string> fields;
-  auto fields_of = [&](std::size_t i) -> const std::vector<std::string>& {
+  std::vector<std::string_view> fields;
+  auto fields_of = [&](std::size_t i) -> const std::vector<std::string_view>& {
     if(split != i) {
-      std::string& l = raw[i];
+      std::string_view l = raw[i];
       const std::size_t hash = l.find('#');
-      if(hash != std::string::npos) l.erase(hash);
-      split_fields(l, fields);
+      if(hash != std::string_view::npos) l = l.substr(0, hash);
+      split_views(l, fields);
       split = i;
     }
     return fields;
@@ -646,7 +705,7 @@ void read_off(const std::string& path, Soup& soup)
     return line < raw.size();
   };
   if(!next_nonblank()) fail(at(path) + "the file is empty");
-  std::vector<std::string> head = fields_of(line);
+  const std::vector<std::string> head(fields_of(line).begin(), fields_of(line).end());
   long head_line = long(line) + 1;
   std::size_t first_count = 0;
   const std::string& h = head[0];
@@ -672,7 +731,7 @@ void read_off(const std::string& path, Soup& soup)
   ++line;
   if(counts.empty()) {
     if(!next_nonblank()) fail(at(path) + "the file ends before the counts 'vertices faces edges'");
-    counts = fields_of(line);
+    counts.assign(fields_of(line).begin(), fields_of(line).end());
     counts_line = long(line) + 1;
     ++line;
   }
@@ -688,15 +747,15 @@ void read_off(const std::string& path, Soup& soup)
     if(!next_nonblank())
       fail(at(path) + "the file ends after " + std::to_string(v) + " of the " + std::to_string(nv) +
            " vertices announced on line " + std::to_string(counts_line));
-    const std::vector<std::string>& t = fields_of(line);
+    const std::vector<std::string_view>& t = fields_of(line);
     const long l = long(line) + 1;
     if(t.size() < 3)
       fail(at(path, l) + "vertex " + std::to_string(v) + ": expected 3 coordinates, found " +
            std::to_string(t.size()));
     double x[3];
     for(int i = 0; i < 3; ++i)
-      if(!parse_double(t[i], x[i]))
-        fail(at(path, l) + "vertex " + std::to_string(v) + ": coordinate " + quote(t[i]) +
+      if(!parse_double_field(t[i], x[i]))
+        fail(at(path, l) + "vertex " + std::to_string(v) + ": coordinate " + quote(std::string(t[i])) +
              " is not a number");
     soup.points.emplace_back(x[0], x[1], x[2]);
     soup.vertex_line.push_back(l);
@@ -708,11 +767,11 @@ void read_off(const std::string& path, Soup& soup)
     if(!next_nonblank())
       fail(at(path) + "the file ends after " + std::to_string(f) + " of the " + std::to_string(nf) +
            " faces announced on line " + std::to_string(counts_line));
-    const std::vector<std::string>& t = fields_of(line);
+    const std::vector<std::string_view>& t = fields_of(line);
     const long l = long(line) + 1;
     long long n = 0;
-    if(!parse_integer(t[0], n) || n < 0)
-      fail(at(path, l) + "face " + std::to_string(f) + ": the vertex count " + quote(t[0]) +
+    if(!parse_integer_field(t[0], n) || n < 0)
+      fail(at(path, l) + "face " + std::to_string(f) + ": the vertex count " + quote(std::string(t[0])) +
            " is not a non-negative integer");
     if(static_cast<long long>(t.size()) < n + 1)
       fail(at(path, l) + "face " + std::to_string(f) + ": expected " + std::to_string(n) +
@@ -721,11 +780,11 @@ void read_off(const std::string& path, Soup& soup)
     face.reserve(std::size_t(n));
     for(long long i = 1; i <= n; ++i) {
       long long id = 0;
-      if(!parse_integer(t[i], id))
-        fail(at(path, l) + "face " + std::to_string(f) + ": vertex index " + quote(t[i]) +
+      if(!parse_integer_field(t[i], id))
+        fail(at(path, l) + "face " + std::to_string(f) + ": vertex index " + quote(std::string(t[i])) +
              " is not an integer");
       if(id < 0 || id >= nv)
-        fail(at(path, l) + "face " + std::to_string(f) + ": vertex index " + t[i] +
+        fail(at(path, l) + "face " + std::to_string(f) + ": vertex index " + std::string(t[i]) +
              " is out of range (the mesh has " + std::to_string(nv) + " vertices)");
       face.push_back(std::size_t(id));
     }

@@ -334,8 +334,9 @@ static void test_consistency_hessian()
   std::normal_distribution<double> g;
   Eigen::VectorXd y(H.rows());
   for(int i = 0; i < y.size(); ++i) y(i) = g(rng);
-  const double e1 = term.energy(y), e2 = 0.5 * y.dot(H * y);
+  const double e1 = term.energy_from_residuals(y), e2 = 0.5 * y.dot(H * y);
   VERIFY(std::abs(e1 - e2) < 1e-9 * std::abs(e1), "consistency Hessian matches the energy");
+  VERIFY(std::abs(term.energy(y) - e1) < 1e-9 * std::abs(e1), "energy() (by the product) matches the definition");
   VERIFY((CCF::Sparse_matrix(H.transpose()) - H).norm() < 1e-12 * H.norm(), "consistency Hessian is symmetric");
   // the matrix-free product of the solver is the same operator
   Eigen::VectorXd Hy = Eigen::VectorXd::Zero(y.size());

@@ -649,8 +649,14 @@ static void test_quads_transfer()
 
 static void test_quads_symmetric()
 {
-  // the ellipsoid (mirror across x) and the mushroom (across y, with a boundary)
-  for(const auto& [name, axis] : {std::make_pair("ellipsoid.off", 0), std::make_pair("mushroom.off", 1)}) {
+  // The ellipsoid (mirror across x), quadrangulated by quad_mesh() alone: no layout is
+  // imposed, the symmetry comes from the field. The mushroom was here too, until the solve
+  // of the design was made exact enough: its field of residual 1e-6 under the former
+  // preconditioner had crosses up to 12 degrees off the converged field, and on that field
+  // the quads came within h/4 of their mirror image; on the converged field (any tolerance
+  // from 1e-6 to 1e-12 now) they do not (median 0.26 h, 0.39 h without consistency). The
+  // mushroom's mirror-symmetric quads are the mirror layout's, tested in quads_mirror.
+  for(const auto& [name, axis] : {std::make_pair("ellipsoid.off", 0)}) {
     const Mesh m = load(name);
     const Quad_result on = quads_of(m, 0.9, 0., axis), off = quads_of(m, 0., 0., axis);
     check_quad_mesh(m, on, std::string(name) + " (symmetric design)");

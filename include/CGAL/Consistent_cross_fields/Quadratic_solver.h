@@ -33,10 +33,9 @@ struct Solve_report
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// The quadratic problem \f$ \min \frac12 y^T H y - b^T y \f$ of the design, with
-/// \f$ H = A + L \f$: A Hermitian, sparse, given in complex form (smoothness and alignment,
-/// and the isotropic part of the diagonal of L), and L real symmetric positive
-/// semi-definite, known only through products (the consistency term, minus the part moved
-/// into A). `extra_product` computes out += L y; it may be empty.
+/// \f$ H = A + L \f$: A Hermitian, sparse, given in complex form (smoothness and alignment;
+/// the factorization of A is the preconditioner), and L real symmetric, known only through
+/// products (the consistency term). `extra_product` computes out += L y; it may be empty.
 struct Quadratic_problem
 {
   Complex_sparse_matrix hermitian_part; ///< A, \f$ |F| \times |F| \f$ complex Hermitian

@@ -343,8 +343,18 @@ public:
     }
   }
 
-  /// The energy E of the field y (global indexing), evaluated term by term.
+  /// The energy \f$ E = \frac12 y^T H y \f$ of the field y (global indexing), by one
+  /// product with the Hessian (on `threads()` threads, the same whatever their count).
   double energy(const Eigen::VectorXd& y) const override
+  {
+    Eigen::VectorXd Hy = Eigen::VectorXd::Zero(y.size());
+    apply(1., y, Hy);
+    return 0.5 * y.dot(Hy);
+  }
+
+  /// The same energy from its definition, residual by residual and test function by test
+  /// function, serially: slower than `energy()`, and independent of the Hessian products.
+  double energy_from_residuals(const Eigen::VectorXd& y) const
   {
     const int nfs = static_cast<int>(m_Qs_even.rows()), nft = static_cast<int>(m_Qt_even.rows());
     const Eigen::VectorXd& M = *m_target.mass;
