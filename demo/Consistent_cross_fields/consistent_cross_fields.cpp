@@ -34,7 +34,6 @@
 #include <array>
 #include <memory>
 #include <cerrno>
-#include <charconv>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -50,7 +49,6 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -115,6 +113,8 @@ std::string at(const std::string& file, long line = 0)
 
 using CCF::IO::internal::parse_double;
 using CCF::IO::internal::parse_integer;
+using CCF::IO::internal::parse_double_field;
+using CCF::IO::internal::parse_integer_field;
 using CCF::IO::internal::split_fields;
 
 std::string format_double(double x, const char* fmt = "%.10g")
@@ -646,40 +646,6 @@ std::vector<std::string_view> text_lines(const std::string& text)
   return lines;
 }
 
-/// the whitespace-separated fields of `line`, into `out` (cleared first)
-void split_views(std::string_view line, std::vector<std::string_view>& out)
-{
-  out.clear();
-  const char* c = line.data();
-  const char* const end = c + line.size();
-  while(c < end) {
-    while(c < end && std::isspace(static_cast<unsigned char>(*c))) ++c;
-    const char* start = c;
-    while(c < end && !std::isspace(static_cast<unsigned char>(*c))) ++c;
-    if(c == start) break;
-    out.emplace_back(start, std::size_t(c - start));
-  }
-}
-
-/// parse_double() of a field, by std::from_chars where it reads the whole field (the common
-/// case, without a copy), by parse_double() itself otherwise: the same answers
-bool parse_double_field(std::string_view s, double& x)
-{
-  if(s.empty()) return false;
-  const std::from_chars_result r = std::from_chars(s.data(), s.data() + s.size(), x);
-  if(r.ec == std::errc() && r.ptr == s.data() + s.size()) return true;
-  return parse_double(std::string(s), x);
-}
-
-/// parse_integer() of a field, the same way
-bool parse_integer_field(std::string_view s, long long& x)
-{
-  if(s.empty()) return false;
-  const std::from_chars_result r = std::from_chars(s.data(), s.data() + s.size(), x);
-  if(r.ec == std::errc() && r.ptr == s.data() + s.size()) return true;
-  return parse_integer(std::string(s), x);
-}
-
 /// ASCII OFF, read line by line so that every error names its line. A binary OFF goes to
 /// CGAL's reader. The file is read at once and its lines and fields are views into it.
 void read_off(const std::string& path, Soup& soup)
@@ -695,7 +661,7 @@ void read_off(const std::string& path, Soup& soup)
       std::string_view l = raw[i];
       const std::size_t hash = l.find('#');
       if(hash != std::string_view::npos) l = l.substr(0, hash);
-      split_views(l, fields);
+      split_fields(l, fields);
       split = i;
     }
     return fields;

@@ -11,10 +11,13 @@
 
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <istream>
 #include <string>
+#include <string_view>
+#include <system_error>
 #include <vector>
 
 namespace CGAL {
@@ -52,11 +55,10 @@ inline bool parse_integer(const std::string& s, long long& x)
   return end == s.c_str() + s.size() && errno == 0;
 }
 
-/// the whitespace-separated fields of `line`, into `out` (cleared first; reusing it avoids
-/// allocations when reading large files line by line)
-inline void split_fields(const std::string& line, std::vector<std::string>& out)
+/// calls `emit(begin, end)` for every whitespace-separated field of `line`, in order
+template <class Emit>
+void for_each_field(std::string_view line, Emit emit)
 {
-  std::size_t n = 0;
   const char* c = line.data();
   const char* const end = c + line.size();
   while(c < end) {
@@ -64,11 +66,47 @@ inline void split_fields(const std::string& line, std::vector<std::string>& out)
     const char* start = c;
     while(c < end && !std::isspace(static_cast<unsigned char>(*c))) ++c;
     if(c == start) break;
-    if(n < out.size()) out[n].assign(start, c);
-    else out.emplace_back(start, c);
-    ++n;
+    emit(start, c);
   }
+}
+
+/// the whitespace-separated fields of `line`, into `out` (cleared first; reusing it avoids
+/// allocations when reading large files line by line)
+inline void split_fields(const std::string& line, std::vector<std::string>& out)
+{
+  std::size_t n = 0;
+  for_each_field(line, [&](const char* start, const char* end) {
+    if(n < out.size()) out[n].assign(start, end);
+    else out.emplace_back(start, end);
+    ++n;
+  });
   out.resize(n);
+}
+
+/// the same fields as views into `line`, which must outlive them
+inline void split_fields(std::string_view line, std::vector<std::string_view>& out)
+{
+  out.clear();
+  for_each_field(line, [&](const char* start, const char* end) { out.emplace_back(start, std::size_t(end - start)); });
+}
+
+/// parse_double() of a field, by std::from_chars where that reads the whole field (the
+/// common case, without a copy), by parse_double() itself otherwise: the same answers
+inline bool parse_double_field(std::string_view s, double& x)
+{
+  if(s.empty()) return false;
+  const std::from_chars_result r = std::from_chars(s.data(), s.data() + s.size(), x);
+  if(r.ec == std::errc() && r.ptr == s.data() + s.size()) return true;
+  return parse_double(std::string(s), x);
+}
+
+/// parse_integer() of a field, the same way
+inline bool parse_integer_field(std::string_view s, long long& x)
+{
+  if(s.empty()) return false;
+  const std::from_chars_result r = std::from_chars(s.data(), s.data() + s.size(), x);
+  if(r.ec == std::errc() && r.ptr == s.data() + s.size()) return true;
+  return parse_integer(std::string(s), x);
 }
 
 inline std::vector<std::string> split_fields(const std::string& line)
