@@ -6,8 +6,9 @@
 // invariance under a change of the face frames (Proposition 1), under rigid motion and
 // scaling, convergence under refinement, known indices on a planar field, the assembled
 // consistency Hessian against the energy evaluated term by term, two FaceGraph models
-// giving the same field, and the gain of consistency on a mirror-symmetric real mesh whose
-// triangulation is not symmetric.
+// giving the same field, the gain of consistency on a mirror-symmetric real mesh whose
+// triangulation is not symmetric, and the field at the solver's default tolerance against
+// the converged one.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
@@ -1072,6 +1073,32 @@ static void test_io_files()
   }
 }
 
+// The solve at the default tolerance against the converged field. On the mushroom, whose
+// quadratic field nearly vanishes in places (where the angle of a cross is most sensitive),
+// every cross is within 1 degree of the field solved to a residual of 1e-11 (0.71 degree at
+// most). The former preconditioner, which held the isotropic diagonal of the consistency
+// Hessian, left crosses 12.5 degrees off at the same residual, in 19 iterations where the
+// preconditioner of smoothness and alignment alone takes 11.
+static void test_solve_accuracy()
+{
+  const Mesh m = load("mushroom.off");
+  const CCF::Cross_field_shape s(m);
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 1));
+  CCF::Design_options o;
+  CCF::Design_report r0, r1;
+  const CCF::Cross_field f0 = CCF::design_symmetric_cross_field(s, phi, o, r0);
+  o.solver_tolerance = 1e-11;
+  const CCF::Cross_field f1 = CCF::design_symmetric_cross_field(s, phi, o, r1);
+  VERIFY(r1.solve.residual <= 1e-11, "the converged solve reaches its residual");
+  double worst = 0.;
+  for(std::size_t f = 0; f < f0.crosses.size(); ++f)
+    worst = (std::max)(worst, CCF::cross_angle_degrees(f0.crosses[f], f1.crosses[f]));
+  std::cout << "mushroom: " << r0.solve.iterations << " iterations to 1e-6, " << r1.solve.iterations
+            << " to 1e-11; largest angle between the two fields " << worst << " degrees" << std::endl;
+  VERIFY(worst < 1., "every cross within 1 degree of the converged field at the default tolerance");
+  VERIFY(r0.solve.iterations < r1.solve.iterations, "the default tolerance stops earlier");
+}
+
 int main(int argc, char** argv)
 {
   const std::map<std::string, std::function<void()> > cases = {
@@ -1088,6 +1115,7 @@ int main(int argc, char** argv)
       {"simplification_symmetric_cow", test_simplification_symmetric_cow},
       {"simplification_frame_invariance", test_simplification_frame_invariance},
       {"simplification_noisy", test_simplification_noisy},
-      {"io_files", test_io_files},                 {"threads", test_threads}};
+      {"io_files", test_io_files},                 {"threads", test_threads},
+      {"solve_accuracy", test_solve_accuracy}};
   return run_test_case(argc, argv, cases);
 }
