@@ -78,120 +78,190 @@ namespace internal {
 /// minutes on a few thousand quads).
 constexpr long long relaxation_trials_per_vertex = 100;
 
-/// One attempt to move vertex `v` to `candidate` (projected onto the surface). It is kept if
-/// the position is admissible (`admissible_position()`), does not add an inverted corner
-/// around `v`, and either raises the worst corner or raises the sum of the corners while
-/// keeping the worst above `min(worst, good_corner)`.
-inline bool try_move(Relaxed_quads& r, int v, const Eigen::Vector3d& candidate, const Surface_projector& surface,
-                     Corners_around& now, double good_corner)
+/// the corners around `v` and, if `w != v`, around `w`, together
+inline void measure_pair(const Relaxed_quads& r, int v, int w, Corners_around& c)
 {
-  std::size_t new_face = 0;
-  std::pair<Eigen::Vector3d, Eigen::Vector3d> proj;
-  if(!admissible_position(r, v, candidate, surface, proj, new_face)) return false;
-  const Eigen::Vector3d old_x = r.x[v], old_n = r.n[v];
-  const std::size_t old_face = r.face[v];
-  r.face[v] = new_face;
-  r.x[v] = proj.first;
-  r.n[v] = proj.second;
-  // the corners whose normal depends on v: its own and its two neighbours' in every quad
-  std::vector<Eigen::Vector3d> saved;
-  update_dependent_normals(r, v, surface, &saved);
+  r.measure_around(v, c.worst, c.sum, c.inverted);
+  if(w == v) return;
+  Corners_around other;
+  r.measure_around(w, other.worst, other.sum, other.inverted);
+  c.worst = (std::min)(c.worst, other.worst);
+  c.sum += other.sum;
+  c.inverted += other.inverted;
+}
+
+/// One attempt to move vertex `v` to `cv` and, if `w != v`, its partner `w` to `cw` (both
+/// projected onto the surface). Both are kept if both positions are admissible
+/// (`admissible_position()`), no corner around them gets inverted, and either the worst of
+/// their corners rises or their sum rises while the worst stays above
+/// `min(worst, good_corner)`. `now` holds the corners before and receives those after.
+inline bool try_move(Relaxed_quads& r, int v, int w, const Eigen::Vector3d& cv, const Eigen::Vector3d& cw,
+                     const Surface_projector& surface, Corners_around& now, double good_corner)
+{
+  struct Saved
+  {
+    int vertex;
+    Eigen::Vector3d x, n;
+    std::size_t face;
+    std::vector<Eigen::Vector3d> normals; // the corners whose normal depends on the vertex
+  };
+  std::vector<Saved> saved;
+  auto restore = [&]() {
+    for(auto it = saved.rbegin(); it != saved.rend(); ++it) {
+      r.x[it->vertex] = it->x;
+      r.n[it->vertex] = it->n;
+      r.face[it->vertex] = it->face;
+      restore_dependent_normals(r, it->vertex, it->normals);
+    }
+  };
+  auto move = [&](int u, const Eigen::Vector3d& candidate) {
+    std::size_t new_face = 0;
+    std::pair<Eigen::Vector3d, Eigen::Vector3d> proj;
+    if(!admissible_position(r, u, candidate, surface, proj, new_face)) return false;
+    saved.push_back(Saved{u, r.x[u], r.n[u], r.face[u], {}});
+    r.x[u] = proj.first;
+    r.n[u] = proj.second;
+    r.face[u] = new_face;
+    // its own corners' normals and its two neighbours' in every quad
+    update_dependent_normals(r, u, surface, &saved.back().normals);
+    return true;
+  };
+  if(!move(v, cv) || (w != v && !move(w, cw))) {
+    restore();
+    return false;
+  }
   Corners_around next;
-  r.measure_around(v, next.worst, next.sum, next.inverted);
+  measure_pair(r, v, w, next);
   const double floor = (std::min)(now.worst, good_corner);
   if(next.inverted <= now.inverted &&
      (next.worst > now.worst + 1e-12 || (next.worst >= floor - 1e-12 && next.sum > now.sum + 1e-9))) {
     now = next;
     return true;
   }
-  r.x[v] = old_x;
-  r.n[v] = old_n;
-  r.face[v] = old_face;
-  restore_dependent_normals(r, v, saved);
+  restore();
   return false;
 }
 
-/// One sweep over the movable vertices in index order (deterministic). A vertex whose
-/// corners around are all at least `settled_corner` stays; another tries the regular-grid
-/// position, then halfway and a quarter of the way to it; a vertex whose worst
-/// corner is below `pattern_threshold` then tries steps in 8 directions of its tangent plane.
-/// A vertex that found no move is `stuck` until a vertex of its quads moves. Returns the
-/// number of vertices moved and the largest move relative to the shortest edge. `trials` counts
-/// the trial moves; the sweep stops where it reaches `max_trials`.
-inline int relaxation_sweep(Relaxed_quads& r, const Surface_projector& surface, std::vector<char>& moved,
-                            std::vector<char>& stuck,
-                            double settled_corner, double good_corner, double pattern_threshold,
-                            double& largest_move, long long& trials, long long max_trials)
+/// How the relaxation moves the vertices: each on its own. A pairing (the other model is
+/// `Mirror_pairing`) names the partner that moves with a vertex (itself here; a negative
+/// partner keeps the vertex where it is), the position a candidate gives the vertex, and
+/// the position that gives its partner.
+struct Single_vertices
+{
+  int partner_of(int v) const { return v; }
+  Eigen::Vector3d own_position(int, const Eigen::Vector3d& c) const { return c; }
+  Eigen::Vector3d partner_position(const Eigen::Vector3d& c) const { return c; }
+};
+
+/// One sweep over the movable vertices in index order (deterministic), each together with
+/// its partner in `pairing` (one vertex of each pair moves, the one of smaller index, and
+/// its partner follows). A vertex whose corners around (and its partner's) are all at least
+/// `settled_corner` stays; another tries the regular-grid position, then halfway and a
+/// quarter of the way to it; a vertex whose worst corner is below `pattern_threshold` then
+/// tries steps in 8 directions of its tangent plane. A vertex that found no move is `stuck`
+/// (and its partner) until a vertex of their quads moves. Returns the number of vertices
+/// (pairs) moved and the largest move relative to the shortest edge. `trials` counts the
+/// trial moves; the sweep stops where it reaches `max_trials`.
+template <class Pairing>
+int relaxation_sweep(Relaxed_quads& r, const Surface_projector& surface, const Pairing& pairing,
+                     std::vector<char>& moved, std::vector<char>& stuck, double settled_corner, double good_corner,
+                     double pattern_threshold, double& largest_move, long long& trials, long long max_trials)
 {
   int count = 0;
   largest_move = 0.;
-  auto attempt = [&](const Eigen::Vector3d& candidate, int v, Corners_around& now, double good) {
-    ++trials;
-    return try_move(r, v, candidate, surface, now, good);
-  };
   for(int v = 0; v < static_cast<int>(r.x.size()) && trials < max_trials; ++v) {
-    if(!r.movable[v]) continue;
-    if(r.around[v].size() > 8 || stuck[v]) continue; // valence > 8, or nothing changed since it failed
+    const int w = pairing.partner_of(v);
+    if(w < v || !r.movable[v] || !r.movable[w]) continue;
+    if(r.around[v].size() > 8 || (stuck[v] && stuck[w])) continue; // valence > 8, or nothing changed since it failed
     const Eigen::Vector3d start = r.x[v];
     Corners_around now;
-    r.measure_around(v, now.worst, now.sum, now.inverted);
+    measure_pair(r, v, w, now);
     if(now.worst >= settled_corner) continue; // the quads around v are good: it stays
+    auto attempt = [&](const Eigen::Vector3d& candidate, double good) {
+      ++trials;
+      const Eigen::Vector3d cv = pairing.own_position(v, candidate);
+      return try_move(r, v, w, cv, pairing.partner_position(cv), surface, now, good);
+    };
     const Eigen::Vector3d t = r.target(v);
     bool ok = false;
     for(double step : {1., 0.5, 0.25})
-      if(attempt(start + step * (t - start), v, now, good_corner)) {
+      if(attempt(start + step * (t - start), good_corner)) {
         ok = true;
         break;
       }
     if(now.worst < pattern_threshold) {
       // pattern search on the worst corner: the regular-grid position does not untangle
       const Eigen::Vector3d nv = r.n[v];
-      Eigen::Vector3d e0 = nv.unitOrthogonal(), e1 = nv.cross(e0);
+      const Eigen::Vector3d e0 = nv.unitOrthogonal(), e1 = nv.cross(e0);
       for(double h : {0.3, 0.1, 0.03}) {
         const double len = h * r.shortest_edge(v);
         if(!(len > 0.)) break;
         for(int d = 0; d < 8; ++d) {
           const double a = 0.25 * M_PI * d;
-          const Eigen::Vector3d c = r.x[v] + len * (std::cos(a) * e0 + std::sin(a) * e1);
-          ok = attempt(c, v, now, now.worst) || ok;
+          ok = attempt(r.x[v] + len * (std::cos(a) * e0 + std::sin(a) * e1), now.worst) || ok;
         }
       }
     }
-    stuck[v] = !ok;
-    if(ok) {
-      // the vertices whose quads changed try again
-      for(const auto& qk : r.around[v])
-        for(int w : r.quads[qk.first]) stuck[w] = 0;
-      ++count;
-      moved[v] = 1;
-      const double l = r.shortest_edge(v);
-      if(l > 0.) largest_move = (std::max)(largest_move, (r.x[v] - start).norm() / l);
+    stuck[v] = stuck[w] = !ok;
+    if(!ok) continue;
+    // the vertices whose quads changed try again
+    for(int u : {v, w}) {
+      moved[u] = 1;
+      for(const auto& qk : r.around[u])
+        for(int y : r.quads[qk.first]) stuck[y] = 0;
     }
+    ++count;
+    const double l = r.shortest_edge(v);
+    if(l > 0.) largest_move = (std::max)(largest_move, (r.x[v] - start).norm() / l);
   }
   return count;
 }
 
-/// At most `sweeps` sweeps of `relaxation_sweep()` over the vertices not `stuck` (and those
-/// whose quads change), until no vertex moves by more than 0.1% of its shortest edge, within
-/// `trials_per_vertex` trial moves per movable vertex.
-inline void relax_vertices(Relaxed_quads& r, const Surface_projector& surface, int sweeps, std::vector<char> stuck,
-                           std::vector<char>& moved, Quad_relaxation_report& report,
-                           long long trials_per_vertex = relaxation_trials_per_vertex)
+/// What `relaxation_sweeps()` did.
+struct Relaxation_sweeps
 {
-  const long long movable = std::count_if(r.movable.begin(), r.movable.end(), [](char c) { return c != 0; });
+  int sweeps = 0;         ///< sweeps that ran
+  long long trials = 0;   ///< trial moves made
+  bool exhausted = false; ///< stopped by the budget of trial moves
+};
+
+/// At most `sweeps` sweeps of `relaxation_sweep()` (corners settled at 0.8, good at 0.5, the
+/// pattern search below 0.5) over the vertices not `stuck` (and those whose quads change),
+/// until no vertex moves by more than 0.1% of its shortest edge, within `trials_per_vertex`
+/// trial moves per movable vertex that has a partner. `moved` marks the vertices moved.
+template <class Pairing>
+Relaxation_sweeps relaxation_sweeps(Relaxed_quads& r, const Surface_projector& surface, const Pairing& pairing,
+                                    int sweeps, std::vector<char> stuck, std::vector<char>& moved,
+                                    long long trials_per_vertex)
+{
+  Relaxation_sweeps result;
+  long long movable = 0;
+  for(int v = 0; v < static_cast<int>(r.x.size()); ++v) movable += r.movable[v] && pairing.partner_of(v) >= 0;
   const long long max_trials = trials_per_vertex * movable;
-  long long trials = 0;
   for(int s = 0; s < sweeps; ++s) {
     double largest = 0.;
-    ++report.sweeps;
-    const int count = relaxation_sweep(r, surface, moved, stuck, 0.8, 0.5, 0.5, largest, trials, max_trials);
-    if(trials >= max_trials) {
-      ++report.budgets_exhausted;
+    ++result.sweeps;
+    const int count =
+        relaxation_sweep(r, surface, pairing, moved, stuck, 0.8, 0.5, 0.5, largest, result.trials, max_trials);
+    if(result.trials >= max_trials) {
+      result.exhausted = true;
       break;
     }
     if(count == 0 || largest < 1e-3) break;
   }
-  report.trial_moves += trials;
+  return result;
+}
+
+/// `relaxation_sweeps()` of every vertex on its own, into `report`.
+inline void relax_vertices(Relaxed_quads& r, const Surface_projector& surface, int sweeps, std::vector<char> stuck,
+                           std::vector<char>& moved, Quad_relaxation_report& report,
+                           long long trials_per_vertex = relaxation_trials_per_vertex)
+{
+  const Relaxation_sweeps done =
+      relaxation_sweeps(r, surface, Single_vertices(), sweeps, std::move(stuck), moved, trials_per_vertex);
+  report.sweeps += done.sweeps;
+  report.budgets_exhausted += done.exhausted ? 1 : 0;
+  report.trial_moves += done.trials;
 }
 
 /// The regions of corners below 0.5 untangled as a whole (`untangle_quad_corners()`), then
