@@ -13,6 +13,7 @@
 #include <CGAL/Consistent_cross_fields/consistency_term.h>
 #include <CGAL/Consistent_cross_fields/singularities.h>
 #include <CGAL/Consistent_cross_fields/singularity_simplification.h>
+#include <CGAL/Consistent_cross_fields/internal/Union_find.h>
 
 #include <CGAL/Real_timer.h>
 
@@ -22,7 +23,6 @@
 #include <map>
 #include <stdexcept>
 #include <string>
-#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -178,21 +178,10 @@ inline void simplify_at_scale(const Cross_field_shape& shape, Cross_field& field
 /// the connected components of the vertices of `m` (an isolated vertex is one)
 inline int number_of_vertex_components(const Triangle_mesh_arrays& m)
 {
-  std::vector<int> parent(std::size_t(m.number_of_vertices()));
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while(parent[std::size_t(x)] != x) x = parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
-    return x;
-  };
+  Union_find components(m.number_of_vertices());
   int count = m.number_of_vertices();
   for(const std::array<int, 3>& t : m.faces)
-    for(int i = 0; i < 2; ++i) {
-      const int a = find(t[i]), b = find(t[i + 1]);
-      if(a != b) {
-        parent[std::size_t(a)] = b;
-        --count;
-      }
-    }
+    for(int i = 0; i < 2; ++i) count -= components.join(t[i], t[i + 1]) ? 1 : 0;
   return count;
 }
 

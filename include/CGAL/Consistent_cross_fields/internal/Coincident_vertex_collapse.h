@@ -14,6 +14,7 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_COINCIDENT_VERTEX_COLLAPSE_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_COINCIDENT_VERTEX_COLLAPSE_H
 
+#include <CGAL/Consistent_cross_fields/internal/Union_find.h>
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
 #include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
 
@@ -40,33 +41,11 @@ struct Coincident_vertex_collapse
   int rejected_groups = 0;                   ///< groups of coincident vertices left as they were (topology)
 };
 
-/// A union-find on the vertices.
-class Vertex_union_find
-{
-public:
-  explicit Vertex_union_find(int n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  int find(int v)
-  {
-    while(parent_[v] != v) v = parent_[v] = parent_[parent_[v]];
-    return v;
-  }
-  // the smaller index becomes the representative: the result does not depend on the order
-  void join(int a, int b)
-  {
-    a = find(a);
-    b = find(b);
-    if(a != b) parent_[(std::max)(a, b)] = (std::min)(a, b);
-  }
-
-private:
-  std::vector<int> parent_;
-};
-
 /// Per vertex, the representative of its group of vertices joined by edges of zero
 /// parameter length (the coordinates are exact dyadic numbers: coincidence is equality).
 inline std::vector<int> coincident_vertex_groups(const Triangle_mesh_arrays& m, const Seamless_parametrization& p)
 {
-  Vertex_union_find groups(m.number_of_vertices());
+  Union_find groups(m.number_of_vertices());
   for(int f = 0; f < m.number_of_faces(); ++f)
     for(int i = 0; i < 3; ++i)
       if(p.uv[f][i] == p.uv[f][(i + 1) % 3]) groups.join(m.faces[f][i], m.faces[f][(i + 1) % 3]);
