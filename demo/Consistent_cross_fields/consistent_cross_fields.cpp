@@ -1209,9 +1209,18 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
   stage.reset();
 
   progress.say("preparing the shape (frames, connection, curvatures)");
-  const CCF::Cross_field_shape shape(mesh);
+  // the library checks the mesh; its message gets the file's name
+  auto make_shape = [](const Mesh& m, const std::string& path) {
+    try {
+      return std::make_unique<CCF::Cross_field_shape>(m);
+    } catch(const CCF::Invalid_input& e) {
+      fail("the mesh " + quote(path) + " cannot be used: " + e.what());
+    }
+  };
+  const std::unique_ptr<CCF::Cross_field_shape> shape_1 = make_shape(mesh, o.mesh);
+  const CCF::Cross_field_shape& shape = *shape_1;
   std::unique_ptr<CCF::Cross_field_shape> shape2;
-  if(pair) shape2 = std::make_unique<CCF::Cross_field_shape>(mesh2);
+  if(pair) shape2 = make_shape(mesh2, o.mesh2);
   stages.emplace_back("shape", stage.time());
   stage.reset();
 

@@ -41,3 +41,9 @@ if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_TESTS)
            COMMAND mirror_quad_mesh ${CMAKE_BINARY_DIR}/test_data/mushroom.off
                    ${CMAKE_BINARY_DIR}/examples/Consistent_cross_fields/mushroom_mirror_quads.obj)
 endif()
+
+add_executable(polyhedron_point_map polyhedron_point_map.cpp)
+target_link_libraries(polyhedron_point_map PRIVATE Consistent_cross_fields)
+if(CGAL_CONSISTENT_CROSS_FIELDS_BUILD_TESTS)
+  add_test(NAME example_polyhedron_point_map COMMAND polyhedron_point_map ${CMAKE_BINARY_DIR}/test_data/knot1.off)
+endif()

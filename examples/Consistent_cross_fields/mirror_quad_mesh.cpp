@@ -23,10 +23,10 @@ int main(int argc, char** argv)
     return 1;
   }
   const CCF::Reflection_plane plane = CCF::best_reflection_plane(mesh);
-  CCF::Mirror_quad_mesh_options options; // the default edge length: 2% of the diagonal
   CCF::Mirror_quad_mesh_report report;
   Mesh quads;
-  CCF::mirror_symmetric_quad_mesh(mesh, plane, quads, options, report);
+  // the half with more vertices, quads of the default edge length (2% of the diagonal)
+  CCF::mirror_symmetric_quad_mesh(mesh, plane, quads, CCF::parameters::mirror_side(0).curvature_sizing(0.5), report);
   if(!report.valid()) {
     std::cerr << "not valid: " << report.message() << std::endl;
     return 1;

@@ -63,7 +63,7 @@ int main(int argc, char** argv)
   // 3. the design in the reduced bases of the functional maps
   CCF::Design_report report;
   const std::array<CCF::Cross_field, 2> fields =
-      CCF::design_consistent_cross_fields(s1, s2, C12, C21, CCF::Design_options(), report);
+      CCF::design_consistent_cross_fields(s1, s2, C12, C21, CCF::parameters::default_values(), report);
 
   // 4. checks: Poincare-Hopf on each mesh (the indices, in quarters, sum to 4 chi)
   bool ok = report.solve.success;

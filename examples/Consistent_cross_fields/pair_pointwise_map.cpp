@@ -59,10 +59,9 @@ int main(int argc, char** argv)
   const CCF::Pointwise_map map21 = CCF::inverse_pointwise_map(s1.mesh(), s2.mesh(), map12);
 
   // 2. the design in the full basis (basis_size = 0, the default)
-  CCF::Design_options options;
   CCF::Design_report report;
-  const std::array<CCF::Cross_field, 2> fields =
-      CCF::design_consistent_cross_fields(s1, s2, map12, map21, options, report);
+  const std::array<CCF::Cross_field, 2> fields = CCF::design_consistent_cross_fields(
+      s1, s2, map12, map21, CCF::parameters::basis_size(0).alpha_consistency(0.9), report);
 
   // 3. checks: Poincare-Hopf on each mesh (the indices, in quarters, sum to 4 chi), and the
   // crosses agree where the surfaces coincide: the cross of mesh 1 at the centroid of every

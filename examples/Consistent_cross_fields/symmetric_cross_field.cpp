@@ -29,7 +29,8 @@ int main(int argc, char** argv)
   auto cross = mesh.add_property_map<Mesh::Face_index, K::Vector_3>("f:cross").first;
   auto index = mesh.add_property_map<Mesh::Vertex_index, double>("v:index").first;
   const CCF::Design_report report = CCF::design_symmetric_cross_field(
-      mesh, self_map, cross, index, CCF::parameters::alpha_consistency(0.9));
+      mesh, self_map, cross, index,
+      CCF::parameters::vertex_point_map(mesh.points()).alpha_consistency(0.9).number_of_threads(0));
 
   // 3. check: on a closed mesh the indices sum to the Euler characteristic (Poincare-Hopf)
   double sum = 0.;

@@ -24,14 +24,16 @@ int main(int argc, char** argv)
   // 1. the shape, its symmetry and the symmetric cross field
   const CCF::Cross_field_shape shape(mesh);
   const CCF::Pointwise_map self_map = CCF::reflection_symmetry_map(mesh, CCF::best_reflection_plane(mesh));
+  // 0 is the default edge length (2% of the bounding-box diagonal)
+  const double h = argc > 3 ? std::stod(argv[3]) : 0.;
   CCF::Design_report design;
-  const CCF::Cross_field field = CCF::design_symmetric_cross_field(shape, self_map, CCF::Design_options(), design);
+  const CCF::Cross_field field = CCF::design_symmetric_cross_field(
+      shape, self_map, CCF::parameters::alpha_consistency(0.9).edge_length(h), design);
 
-  // 2. its quad mesh; 0 is the default edge length (2% of the bounding-box diagonal)
-  CCF::Quad_mesh_options options;
-  options.edge_length = argc > 3 ? std::stod(argv[3]) : 0.;
+  // 2. its quad mesh, with the same chain style
   Mesh quads;
-  const CCF::Quad_mesh_report report = CCF::quad_mesh(shape, field, quads, options);
+  const CCF::Quad_mesh_report report =
+      CCF::quad_mesh(shape, field, quads, CCF::parameters::edge_length(h).refinement_rounds(1));
 
   std::cout << design.singularities << " singularities; " << num_faces(quads) << " quads of edge length "
             << report.edge_length << ", " << report.extraction.irregular_vertices << " irregular vertices; "

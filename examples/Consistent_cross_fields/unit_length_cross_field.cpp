@@ -31,10 +31,10 @@ int main(int argc, char** argv)
   const CCF::Reflection_plane plane = CCF::best_reflection_plane(mesh);
   const CCF::Pointwise_map self_map = CCF::reflection_symmetry_map(mesh, plane);
 
-  CCF::Design_options options;
-  options.unit_length = true; // L-BFGS by default; Unit_length_solver::sparse_least_squares in the full basis
+  // L-BFGS by default; Unit_length_solver::sparse_least_squares in the full basis
   CCF::Design_report report;
-  const CCF::Cross_field field = CCF::design_symmetric_cross_field(shape, self_map, options, report);
+  const CCF::Cross_field field = CCF::design_symmetric_cross_field(
+      shape, self_map, CCF::parameters::unit_length(true).unit_length_iterations(1000), report);
 
   const CCF::Unit_length_report& u = report.unit_length;
   std::cout << "quadratic field: smallest / median |u_f| = " << u.shrink_ratio << "\n"

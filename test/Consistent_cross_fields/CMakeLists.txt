@@ -22,7 +22,7 @@ target_link_libraries(test_cross_fields PRIVATE Consistent_cross_fields)
 foreach(case poincare_hopf known_indices frame_invariance rigid_motion_scaling refinement
              consistency_hessian polyhedron_model symmetric_gain
              simplification_dipole simplification_focus simplification_merge simplification_spread simplification_move_onto_defect symmetry_best_plane simplification_no_op simplification_symmetric_cow simplification_frame_invariance simplification_noisy
-             io_files threads solve_accuracy)
+             io_files threads solve_accuracy named_parameters preconditions)
   add_test(NAME cross_fields_${case} COMMAND test_cross_fields ${case} ${CCF_TEST_DATA})
 endforeach()
 
@@ -43,7 +43,7 @@ endforeach()
 
 add_executable(test_quad_meshes test_quad_meshes.cpp)
 target_link_libraries(test_quad_meshes PRIVATE Consistent_cross_fields)
-foreach(case quads_closed quads_organic quads_boundary quads_symmetric quads_pair quads_invariance quads_bad_input quads_features quads_noisy quads_mirror_parts quads_mirror quads_transfer quads_rerounding quads_refinement quads_small_handles)
+foreach(case quads_closed quads_organic quads_boundary quads_symmetric quads_pair quads_invariance quads_bad_input quads_features quads_noisy quads_mirror_parts quads_mirror quads_transfer quads_rerounding quads_refinement quads_small_handles quads_named_parameters)
   add_test(NAME quads_${case} COMMAND test_quad_meshes ${case} ${CCF_TEST_DATA})
 endforeach()
 

@@ -108,6 +108,9 @@ EOF
 # traversed twice in the same direction
 sed '9s/.*/3 4 2 0/' "$IN/oct.off" > "$IN/flipped.off"
 
+# the octahedron with vertex 2 (line 5) moved onto vertex 0: the edge (0, 2) has zero length
+sed '5s/^0 1 0$/1 0 0/' "$IN/oct.off" > "$IN/coincident.off"
+
 # two tetrahedra that touch at one vertex (0): every edge is fine, vertex 0 has two fans
 cat > "$IN/bowtie.off" <<'EOF'
 OFF
@@ -253,6 +256,7 @@ run_bad "non-triangle face" "quad.off|line 12|face 4" --mesh "$IN/quad.off" --sy
 run_bad "non-manifold mesh" "nonmanifold.off|non-manifold|edge (0, 1)" --mesh "$IN/nonmanifold.off" --symmetry x
 run_bad "inconsistently oriented mesh" "flipped.off|inconsistent orientation" --mesh "$IN/flipped.off" --symmetry x
 run_bad "non-manifold vertex" "bowtie.off|vertex 0 form 2 separate fans" --mesh "$IN/bowtie.off" --symmetry x
+run_bad "coincident vertices joined by an edge" "coincident.off|cannot be used|vertices 0 and 2 of face 0 coincide" --mesh "$IN/coincident.off" --symmetry x
 run_bad "NaN coordinate" "nan.off|line 6|vertex 3" --mesh "$IN/nan.off" --symmetry x
 run_bad "inf coordinate" "inf.off|line 7|vertex 4" --mesh "$IN/inf.off" --symmetry x
 run_bad "unsupported mesh format" "oct.xyz|format" --mesh "$IN/oct.xyz" --symmetry x

@@ -16,8 +16,10 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include "test_support.h"
 
@@ -420,6 +422,193 @@ static void test_polyhedron_model()
   double sum = 0.;
   for(auto v : vertices(p)) sum += get(index_p, v);
   VERIFY(std::abs(sum - 0.) < 1e-9, "Polyhedron_3: genus-1 index sum 0");
+}
+
+// ---- one chain of named parameters (issue 15) ----
+
+// a vertex point map of a Polyhedron_3 that reads its points scaled by 2 and moved
+struct Scaled_point_map
+{
+  typedef CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3> Polyhedron;
+  typedef boost::graph_traits<Polyhedron>::vertex_descriptor key_type;
+  typedef K::Point_3 value_type;
+  typedef value_type reference;
+  typedef boost::readable_property_map_tag category;
+  friend value_type get(const Scaled_point_map&, key_type v)
+  {
+    const K::Point_3& p = v->point();
+    return K::Point_3(2. * p.x() + 1., 2. * p.y() - 3., 2. * p.z() + 0.5);
+  }
+};
+
+static void test_named_parameters()
+{
+  typedef Scaled_point_map::Polyhedron Polyhedron;
+  static_assert(CCF::is_named_parameters<decltype(CGAL::parameters::vertex_point_map(0))>::value, "CGAL's chain");
+  static_assert(CCF::is_named_parameters<decltype(CCF::parameters::alpha_consistency(0.5).geom_traits(K()))>::value,
+                "the package's chain");
+  static_assert(!CCF::is_named_parameters<CCF::Design_options>::value, "an options structure is no chain");
+
+  // every design option read from one chain, in any order, CGAL's parameters among them
+  const std::function<void(const std::string&, double)> progress = [](const std::string&, double) {};
+  const CCF::Design_options o =
+      CCF::design_options(CCF::parameters::number_of_threads(1).alpha_alignment(0.02).geom_traits(K())
+                              .alpha_consistency(0.5).number_of_test_functions(12).basis_size(30)
+                              .solver_tolerance(1e-8).unit_length(true).unit_length_iterations(7)
+                              .unit_length_solver(CCF::Unit_length_solver::lbfgs).edge_length(0.25)
+                              .cancellation_distance(2.5).progress_callback(progress));
+  VERIFY(o.threads == 1 && o.alpha_alignment == 0.02 && o.alpha_consistency == 0.5 &&
+             o.number_of_test_functions == 12 && o.basis_size == 30 && o.solver_tolerance == 1e-8 && o.unit_length &&
+             o.unit_length_iterations == 7 && o.unit_length_solver == CCF::Unit_length_solver::lbfgs &&
+             o.edge_length == 0.25 && o.cancellation_distance == 2.5 && bool(o.progress),
+         "design_options() reads every design parameter of the chain");
+  const CCF::Design_options d = CCF::design_options(CGAL::parameters::default_values());
+  VERIFY(d.alpha_consistency == CCF::Design_options().alpha_consistency && d.threads == 0 && !d.progress,
+         "an empty chain leaves the defaults");
+
+  // a Polyhedron_3 read through a custom vertex point map: the same field in either order of
+  // the chain, and the same as the Surface_mesh of the moved points with the options structure
+  Mesh m = load("knot1.off");
+  Polyhedron p;
+  CGAL::copy_face_graph(m, p);
+  CGAL::set_halfedgeds_items_id(p);
+  const Scaled_point_map vpm;
+  for(auto v : vertices(m)) {
+    const K::Point_3 q = m.point(v);
+    m.point(v) = K::Point_3(2. * q.x() + 1., 2. * q.y() - 3., 2. * q.z() + 0.5);
+  }
+  // the map's barycentric weights follow each model's corner order: one map per model, the
+  // polyhedron's through the chain
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 2));
+  const CCF::Pointwise_map phi_p = CCF::reflection_symmetry_map(
+      p, CCF::axis_reflection_plane(p, 2, CCF::parameters::vertex_point_map(vpm)),
+      CCF::parameters::alpha_alignment(0.5).vertex_point_map(vpm));
+  auto run = [&](const auto& np) {
+    auto cross = boost::make_vector_property_map<K::Vector_3>(get(boost::face_index, p));
+    auto index = boost::make_vector_property_map<double>(get(boost::vertex_index, p));
+    CCF::design_symmetric_cross_field(p, phi_p, cross, index, np);
+    std::vector<K::Vector_3> crosses;
+    for(auto f : faces(p)) crosses.push_back(get(cross, f));
+    return crosses;
+  };
+  const std::vector<K::Vector_3> a =
+      run(CCF::parameters::vertex_point_map(vpm).alpha_consistency(0.5).number_of_threads(1));
+  const std::vector<K::Vector_3> b =
+      run(CCF::parameters::number_of_threads(1).alpha_consistency(0.5).vertex_point_map(vpm));
+  const std::vector<K::Vector_3> c = run(CCF::parameters::alpha_consistency(
+      0.5, CCF::parameters::number_of_threads(1, CGAL::parameters::vertex_point_map(vpm))));
+  VERIFY(a == b && a == c, "the order of the chain, and the nested form, do not change the field");
+  CCF::Cross_field_shape s(m);
+  CCF::Design_options oc;
+  oc.alpha_consistency = 0.5;
+  oc.threads = 1;
+  CCF::Design_report r;
+  const CCF::Cross_field f = CCF::design_symmetric_cross_field(s, phi, oc, r);
+  const std::vector<Eigen::Vector3d> fw = world_crosses(s, f);
+  double worst = 0.;
+  for(std::size_t i = 0; i < a.size(); ++i) {
+    const Eigen::Vector3d w(a[i].x(), a[i].y(), a[i].z());
+    worst = std::max(worst, CCF::cross_angle_degrees(s.frames().to_complex(int(i), w), s.frames().to_complex(int(i), fw[i])));
+  }
+  VERIFY(worst < 1e-4, "the chain's vertex point map and alpha are the ones used (largest difference " +
+                           std::to_string(worst) + " degrees)");
+  const CCF::Cross_field g = CCF::design_symmetric_cross_field(s, phi, CCF::parameters::alpha_consistency(0.5)
+                                                                          .number_of_threads(1), r);
+  VERIFY(g.crosses == f.crosses, "a chain in place of Design_options gives the same field");
+  const CCF::Cross_field_shape sp(p, CGAL::parameters::vertex_point_map(vpm));
+  VERIFY(sp.number_of_faces() == s.number_of_faces() && std::abs(sp.mesh().scale - s.mesh().scale) < 1e-12 * s.mesh().scale,
+         "a plain CGAL chain is taken as it is");
+
+  // CGAL's functions take the package's chain
+  const double area = PMP::area(p, CCF::parameters::alpha_consistency(0.5).vertex_point_map(vpm));
+  VERIFY(std::abs(area - PMP::area(m)) < 1e-9 * area, "CGAL::Polygon_mesh_processing::area() reads the chain's point map");
+
+  // the scale in the chain: the simplification at the scale of the quads runs
+  CCF::Design_report rs;
+  CCF::design_symmetric_cross_field(s, phi, CCF::parameters::edge_length(0.1 * std::sqrt(area)), rs);
+  VERIFY(rs.simplification.size() == 1, "edge_length() in the chain simplifies the singularities at that scale");
+}
+
+// ---- the library checks its input (issue 15) ----
+
+// whether f throws Invalid_input with a message containing `words`
+template <class F>
+static bool refuses(F f, const std::string& words)
+{
+  try {
+    f();
+  } catch(const CCF::Invalid_input& e) {
+    const bool named = std::string(e.what()).find(words) != std::string::npos;
+    if(!named) std::cout << "message: " << e.what() << std::endl;
+    return named;
+  }
+  return false;
+}
+
+static void test_preconditions()
+{
+  const Mesh m = load("sphere966.off");
+  const CCF::Cross_field_shape s(m);
+  const int n = s.number_of_vertices();
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 0));
+  CCF::Design_report r;
+  auto design = [&](const CCF::Pointwise_map& map, const CCF::Design_options& o) {
+    return [&s, map, o, &r] { CCF::design_symmetric_cross_field(s, map, o, r); };
+  };
+  const CCF::Design_options defaults;
+
+  // maps: a vertex index out of range (a crash before), negative and non-summing weights
+  CCF::Pointwise_map bad = phi;
+  bad.images[17].vertices[1] = n + 5;
+  VERIFY(refuses(design(bad, defaults), "image of vertex 17 refers to vertex " + std::to_string(n + 5)),
+         "an image out of range is refused, naming the vertex");
+  bad = phi;
+  bad.images[3].weights = {{1.5, -0.5, 0.}};
+  VERIFY(refuses(design(bad, defaults), "image of vertex 3 has the weight -0.5"), "a negative weight is refused");
+  bad = phi;
+  bad.images[5].weights = {{0.2, 0.2, 0.2}};
+  VERIFY(refuses(design(bad, defaults), "summing to 0.6"), "weights that do not sum to 1 are refused");
+  bad = phi;
+  bad.images.pop_back();
+  VERIFY(refuses(design(bad, defaults), "one per source vertex"), "a map of the wrong size is refused");
+  bad = phi;
+  bad.images[0].weights[0] = std::nan("");
+  VERIFY(refuses([&] { CCF::pull_back_matrix(bad); }, "image of vertex 0 has the weight nan"),
+         "pull_back_matrix() checks its map");
+
+  // parameters out of range
+  CCF::Design_options o;
+  o.number_of_test_functions = 0;
+  VERIFY(refuses(design(phi, o), "number_of_test_functions must be at least 1"), "number_of_test_functions(0) is refused");
+  VERIFY(refuses([&] { CCF::design_symmetric_cross_field(s, phi, CCF::parameters::number_of_test_functions(0), r); },
+                 "number_of_test_functions"),
+         "number_of_test_functions(0) in a chain is refused");
+  o = CCF::Design_options();
+  o.solver_tolerance = 0.;
+  VERIFY(refuses(design(phi, o), "solver_tolerance"), "a zero tolerance is refused");
+  o = CCF::Design_options();
+  o.basis_size = -3;
+  VERIFY(refuses(design(phi, o), "basis_size"), "a negative basis size is refused");
+  VERIFY(refuses([&] { CCF::axis_reflection_plane(m, 7); }, "0 (x), 1 (y) or 2 (z), not 7"), "axis 7 is refused");
+  CCF::Reflection_plane tilted = CCF::axis_reflection_plane(m, 0);
+  tilted.normal *= 3.;
+  VERIFY(refuses([&] { CCF::reflection_symmetry_map(m, tilted); }, "unit normal"), "a plane without a unit normal is refused");
+
+  // two coincident vertices joined by an edge: refused (the index sum came out 3, not 2)
+  Mesh c = m;
+  const Mesh::Halfedge_index h0 = halfedge(*faces(c).begin(), c);
+  c.point(target(h0, c)) = c.point(source(h0, c));
+  VERIFY(refuses([&] { CCF::Cross_field_shape cs(c); }, "coincide"), "coincident vertices joined by an edge are refused");
+
+  // a Surface_mesh with removed elements not collected: said so, not called non-manifold
+  Mesh g = m;
+  CGAL::Euler::remove_face(halfedge(*faces(g).begin(), g), g);
+  VERIFY(g.has_garbage(), "the test mesh has removed elements");
+  VERIFY(refuses([&] { CCF::Cross_field_shape gs(g); }, "collect_garbage()"),
+         "a Surface_mesh with garbage is refused with the advice to collect it");
+  g.collect_garbage();
+  const CCF::Cross_field_shape gs(g);
+  VERIFY(gs.number_of_faces() == s.number_of_faces() - 1, "after collect_garbage() the mesh is taken");
 }
 
 static void test_symmetric_gain()
@@ -1116,6 +1305,8 @@ int main(int argc, char** argv)
       {"simplification_frame_invariance", test_simplification_frame_invariance},
       {"simplification_noisy", test_simplification_noisy},
       {"io_files", test_io_files},                 {"threads", test_threads},
-      {"solve_accuracy", test_solve_accuracy}};
+      {"solve_accuracy", test_solve_accuracy},
+      {"named_parameters", test_named_parameters},
+      {"preconditions", test_preconditions}};
   return run_test_case(argc, argv, cases);
 }

@@ -1056,6 +1056,56 @@ static void test_quads_rerounding()
 // range. On the rotor at 4% of the diagonal, whose flanges are thinner than the quads: without
 // the refinement corners stay inverted; with it the round is kept and the quad mesh is valid
 // with no inverted corner and a 1st percentile of the scaled Jacobian of at least 0.5.
+// one chain of named parameters in place of the options structures (issue 15)
+static void test_quads_named_parameters()
+{
+  const std::vector<int> symmetry = {2, 1, 0};
+  const CCF::Quad_mesh_options q = CCF::quad_mesh_options(
+      CCF::parameters::refinement_rounds(3).edge_length(0.5).stiffening_iterations(2).curvature_sizing(0.7)
+          .vertex_point_map(0).min_size_ratio(0.3).feature_angle(60.).relaxation_sweeps(5).repair_rounds(2)
+          .repair_distance(4.).vertex_symmetry(symmetry).progress_callback([](const std::string&, double) {}));
+  VERIFY(q.refinement_rounds == 3 && q.edge_length == 0.5 && q.stiffening_iterations == 2 && q.curvature_sizing == 0.7 &&
+             q.min_size_ratio == 0.3 && q.feature_angle == 60. && q.relaxation_sweeps == 5 && q.repair_rounds == 2 &&
+             q.repair_distance == 4. && q.vertex_symmetry == symmetry && bool(q.progress),
+         "quad_mesh_options() reads every parameter of the chain");
+  const CCF::Mirror_quad_mesh_options mo = CCF::mirror_quad_mesh_options(
+      CCF::parameters::mirror_side(-1).alpha_alignment(0.05).mirror_snap_distance(0.1).edge_length(0.3)
+          .max_mirror_gap(0.5));
+  VERIFY(mo.side == -1 && mo.snap == 0.1 && mo.max_mirror_gap == 0.5 && mo.design.alpha_alignment == 0.05 &&
+             mo.quads.edge_length == 0.3 && mo.quads.curvature_sizing == CCF::Quad_mesh_options().curvature_sizing,
+         "mirror_quad_mesh_options() reads the design's, the quads' and its own parameters");
+  VERIFY(CCF::quad_transfer_options(CCF::parameters::max_stretch(2.5)).max_stretch == 2.5,
+         "quad_transfer_options() reads max_stretch");
+
+  // the same quads from the chain as from the structure
+  const Mesh m = load("sphere966.off");
+  const CCF::Cross_field_shape shape(m);
+  CCF::Design_report r;
+  const CCF::Pointwise_map phi = CCF::reflection_symmetry_map(m, CCF::axis_reflection_plane(m, 0));
+  const CCF::Cross_field f =
+      CCF::design_symmetric_cross_field(shape, phi, CCF::parameters::alpha_consistency(0.).number_of_threads(1), r);
+  const double h = 0.08 * diagonal(m);
+  CCF::Quad_mesh_options qo;
+  qo.edge_length = h;
+  qo.relaxation_sweeps = 5;
+  Mesh a, b;
+  std::vector<int> sa, sb;
+  const CCF::Quad_mesh_report ra = CCF::quad_mesh(shape, f, a, qo, &sa);
+  const CCF::Quad_mesh_report rb =
+      CCF::quad_mesh(shape, f, b, CCF::parameters::relaxation_sweeps(5).edge_length(h), &sb);
+  bool same = num_vertices(a) == num_vertices(b) && num_faces(a) == num_faces(b) && sa == sb;
+  for(auto v : vertices(a)) same = same && a.point(v) == b.point(v);
+  VERIFY(ra.valid() && same && num_faces(a) > 0, "quad_mesh() with a chain gives the quads of the options structure");
+  CCF::Mirror_quad_mesh_options mso;
+  mso.quads.edge_length = h;
+  CCF::Mirror_quad_mesh_report mr1, mr2;
+  CCF::mirror_symmetric_quad_mesh(m, CCF::axis_reflection_plane(m, 0), a, mso, mr1);
+  CCF::mirror_symmetric_quad_mesh(m, CCF::axis_reflection_plane(m, 0), b, CCF::parameters::edge_length(h), mr2);
+  same = num_vertices(a) == num_vertices(b) && num_faces(a) == num_faces(b);
+  for(auto v : vertices(a)) same = same && a.point(v) == b.point(v);
+  VERIFY(mr1.valid() && same, "mirror_symmetric_quad_mesh() with a chain gives the quads of the options structure");
+}
+
 static void test_quads_refinement()
 {
   const Mesh m = load("rotor.off");
@@ -1127,6 +1177,6 @@ int main(int argc, char** argv)
                         {"quads_mirror", test_quads_mirror},
                         {"quads_transfer", test_quads_transfer},
                         {"quads_rerounding", test_quads_rerounding},
-                        {"quads_refinement", test_quads_refinement},
+                        {"quads_refinement", test_quads_refinement}, {"quads_named_parameters", test_quads_named_parameters},
                         {"quads_small_handles", test_quads_small_handles}});
 }

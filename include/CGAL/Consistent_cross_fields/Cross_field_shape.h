@@ -6,7 +6,7 @@
 
 #include <CGAL/Consistent_cross_fields/Laplace_beltrami_basis.h>
 #include <CGAL/Consistent_cross_fields/energy_terms.h>
-#include <CGAL/Consistent_cross_fields/internal/named_parameters.h>
+#include <CGAL/Consistent_cross_fields/named_parameters.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
@@ -92,8 +92,10 @@ public:
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   ///
-  /// \throws std::invalid_argument on a mesh the package cannot use (not triangles,
-  /// non-manifold edges, zero area).
+  /// \throws Invalid_input on a mesh the package cannot use: faces that are not triangles,
+  /// non-manifold or inconsistently oriented edges, zero total area, two coincident vertices
+  /// joined by an edge (their indices would be undefined), index maps that do not number the
+  /// vertices or faces 0..n-1 (a `Surface_mesh` with removed elements not collected)
   template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Cross_field_shape(const TriangleMesh& tm,
                              const NamedParameters& np = CGAL::parameters::default_values())

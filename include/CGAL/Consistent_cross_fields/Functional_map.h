@@ -4,6 +4,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_FUNCTIONAL_MAP_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_FUNCTIONAL_MAP_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/Laplace_beltrami_basis.h>
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
 
@@ -61,13 +63,13 @@ struct Functional_map
 /// \param source_basis the basis of the source (\f$ k_s \f$ = its size)
 /// \param target_basis the basis of the target (\f$ k_t \f$ = its size)
 /// \return the \f$ k_t \times k_s \f$ functional map, which shares the two bases
-/// \throws std::invalid_argument if the sizes of `full` and of the bases do not agree
+/// \throws Invalid_input if the sizes of `full` and of the bases do not agree
 inline Functional_map reduced_functional_map(const Sparse_matrix& full,
                                              std::shared_ptr<const Laplace_beltrami_basis> source_basis,
                                              std::shared_ptr<const Laplace_beltrami_basis> target_basis)
 {
   if(full.cols() != source_basis->eigenfunctions().rows() || full.rows() != target_basis->eigenfunctions().rows())
-    throw std::invalid_argument("the pull-back matrix does not fit the bases");
+    throw Invalid_input("the pull-back matrix does not fit the bases");
   Functional_map fm;
   const Eigen::MatrixXd CB = full * source_basis->eigenfunctions();
   fm.C = target_basis->eigenfunctions().transpose() * (target_basis->mass().asDiagonal() * CB);

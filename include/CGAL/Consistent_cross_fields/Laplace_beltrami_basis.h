@@ -4,6 +4,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_LAPLACE_BELTRAMI_BASIS_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_LAPLACE_BELTRAMI_BASIS_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/Spectra_eigen_solver_traits.h>
 #include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
 
@@ -72,7 +74,7 @@ public:
   Laplace_beltrami_basis() = default;
 
   /// Computes the basis. Throws `std::runtime_error` if the eigensolver fails and
-  /// `std::invalid_argument` if k is not in [1, |V|-1].
+  /// `Invalid_input` if k is not in [1, |V|-1].
   ///
   /// \tparam EigenSolverTraits a model of `SparseGeneralizedEigenSolverTraits`
   /// \param m the mesh (`Cross_field_shape::mesh()`)
@@ -84,7 +86,7 @@ public:
   {
     const int n = m.number_of_vertices();
     if(k < 1 || k > n - 1)
-      throw std::invalid_argument("the number of eigenfunctions must lie in [1, " +
+      throw Invalid_input("the number of eigenfunctions must lie in [1, " +
                                   std::to_string(n - 1) + "]");
     m_mass = lumped_vertex_mass(m);
     const Sparse_matrix L = cotan_laplacian(m);
@@ -99,7 +101,7 @@ public:
   }
 
   /// A basis given by its eigenvalues, eigenfunctions (|V| x k) and the mass they are
-  /// orthonormal for (e.g. read from a file). Throws `std::invalid_argument` if the sizes
+  /// orthonormal for (e.g. read from a file). Throws `Invalid_input` if the sizes
   /// do not agree.
   ///
   /// \param values the k eigenvalues, ascending
@@ -109,13 +111,13 @@ public:
       : m_values(std::move(values)), m_vectors(std::move(vectors)), m_mass(std::move(mass))
   {
     if(m_vectors.cols() != m_values.size() || m_vectors.rows() != m_mass.size())
-      throw std::invalid_argument("the eigenvalues, eigenfunctions and mass of a basis do not agree in size");
+      throw Invalid_input("the eigenvalues, eigenfunctions and mass of a basis do not agree in size");
   }
 
   /// The first k eigenpairs of this basis.
   Laplace_beltrami_basis first(int k) const
   {
-    if(k < 0 || k > size()) throw std::invalid_argument("the basis has only " + std::to_string(size()) + " functions");
+    if(k < 0 || k > size()) throw Invalid_input("the basis has only " + std::to_string(size()) + " functions");
     return Laplace_beltrami_basis(m_values.head(k), m_vectors.leftCols(k), m_mass);
   }
 

@@ -4,12 +4,16 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_POINTWISE_MAP_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_POINTWISE_MAP_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/Sparse_solver_traits.h>
 
 #include <Eigen/Core>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -40,6 +44,40 @@ struct Pointwise_map
   /// the number of vertices of the target mesh (the range of the indices of `images`)
   int number_of_target_vertices = 0;
 };
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// Checks that `phi` is a map from a mesh of `source_vertices` vertices into a mesh of
+/// `target_vertices` vertices: one image per source vertex, `number_of_target_vertices` equal to
+/// `target_vertices`, and every image a point of the target: vertex indices in
+/// [0, `target_vertices`), weights finite, non-negative (down to -1e-9) and summing to 1 within
+/// 1e-6. `what` names the map in the message.
+/// \throws Invalid_input naming the first vertex whose image is wrong, and why
+inline void check_pointwise_map(const Pointwise_map& phi, int source_vertices, int target_vertices,
+                                const std::string& what = "the map")
+{
+  if(int(phi.images.size()) != source_vertices)
+    throw Invalid_input(what + " has " + std::to_string(phi.images.size()) + " images, one per source vertex (" +
+                        std::to_string(source_vertices) + ") expected");
+  if(phi.number_of_target_vertices != target_vertices)
+    throw Invalid_input(what + " is into a mesh of " + std::to_string(phi.number_of_target_vertices) +
+                        " vertices, its target has " + std::to_string(target_vertices));
+  for(std::size_t v = 0; v < phi.images.size(); ++v) {
+    const Surface_point& x = phi.images[v];
+    const std::string at = what + ": the image of vertex " + std::to_string(v);
+    double sum = 0.;
+    for(int i = 0; i < 3; ++i) {
+      if(x.vertices[i] < 0 || x.vertices[i] >= target_vertices)
+        throw Invalid_input(at + " refers to vertex " + std::to_string(x.vertices[i]) + ", out of [0, " +
+                            std::to_string(target_vertices) + ")");
+      if(!std::isfinite(x.weights[i]) || x.weights[i] < -1e-9)
+        throw Invalid_input(at + " has the weight " + std::to_string(x.weights[i]) +
+                            " (barycentric weights are finite and non-negative)");
+      sum += x.weights[i];
+    }
+    if(std::abs(sum - 1.) > 1e-6)
+      throw Invalid_input(at + " has weights summing to " + std::to_string(sum) + ", not 1");
+  }
+}
 
 namespace internal {
 
@@ -74,8 +112,10 @@ inline std::array<double, 3> clamped_barycentric(const std::array<Eigen::Vector3
 ///
 /// \param phi the pointwise map
 /// \return the \f$ |V_{source}| \times |V_{target}| \f$ pull-back matrix (rows sum to 1)
+/// \throws Invalid_input if an image is not a point of the target (`check_pointwise_map()`)
 inline Sparse_matrix pull_back_matrix(const Pointwise_map& phi)
 {
+  check_pointwise_map(phi, int(phi.images.size()), phi.number_of_target_vertices);
   std::vector<Eigen::Triplet<double> > t;
   t.reserve(3 * phi.images.size());
   for(std::size_t v = 0; v < phi.images.size(); ++v)

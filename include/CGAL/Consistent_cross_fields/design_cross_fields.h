@@ -4,6 +4,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_DESIGN_CROSS_FIELDS_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_DESIGN_CROSS_FIELDS_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/Cross_field.h>
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/Functional_map.h>
@@ -23,6 +25,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -107,6 +110,37 @@ struct Design_report
   }
 };
 
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The design options of a chain of named parameters: the parameters `np` names
+/// (`alpha_consistency`, `alpha_alignment`, `number_of_test_functions`, `basis_size`,
+/// `solver_tolerance`, `unit_length`, `unit_length_solver`, `unit_length_iterations`,
+/// `edge_length`, `cancellation_distance`, `number_of_threads`, `progress_callback`; see
+/// \ref PkgConsistentCrossFieldsNamedParameters), the others as in `defaults`. Every function
+/// that takes `Design_options` takes such a chain in its place.
+template <class NamedParameters>
+Design_options design_options(const NamedParameters& np, Design_options defaults = Design_options())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  namespace np_ = Consistent_cross_fields::internal_np;
+  Design_options& o = defaults;
+  o.alpha_consistency = choose_parameter(get_parameter(np, np_::alpha_consistency), o.alpha_consistency);
+  o.alpha_alignment = choose_parameter(get_parameter(np, np_::alpha_alignment), o.alpha_alignment);
+  o.number_of_test_functions =
+      choose_parameter(get_parameter(np, np_::number_of_test_functions), o.number_of_test_functions);
+  o.basis_size = choose_parameter(get_parameter(np, np_::basis_size), o.basis_size);
+  o.solver_tolerance = choose_parameter(get_parameter(np, np_::solver_tolerance), o.solver_tolerance);
+  o.unit_length = choose_parameter(get_parameter(np, np_::unit_length), o.unit_length);
+  o.unit_length_solver = choose_parameter(get_parameter(np, np_::unit_length_solver), o.unit_length_solver);
+  o.unit_length_iterations =
+      choose_parameter(get_parameter(np, np_::unit_length_iterations), o.unit_length_iterations);
+  o.edge_length = choose_parameter(get_parameter(np, np_::edge_length), o.edge_length);
+  o.cancellation_distance = choose_parameter(get_parameter(np, np_::cancellation_distance), o.cancellation_distance);
+  o.threads = choose_parameter(get_parameter(np, np_::number_of_threads), o.threads);
+  o.progress = choose_parameter(get_parameter(np, np_::progress_callback), o.progress);
+  return o;
+}
+
 namespace internal {
 
 class Stage_clock
@@ -127,19 +161,25 @@ private:
 inline void check_alphas(const Design_options& o)
 {
   if(o.unit_length && o.unit_length_iterations < 1)
-    throw std::invalid_argument("unit_length_iterations must be at least 1");
+    throw Invalid_input("unit_length_iterations must be at least 1");
   if(o.unit_length && !has_unit_length_variant())
-    throw std::invalid_argument("the unit-length variant needs Ceres: the package was built without it "
+    throw Invalid_input("the unit-length variant needs Ceres: the package was built without it "
                                 "(CMake option CGAL_CONSISTENT_CROSS_FIELDS_WITH_CERES)");
   if(!(o.alpha_consistency >= 0. && o.alpha_consistency <= 1.))
-    throw std::invalid_argument("alpha_consistency must lie in [0, 1]");
+    throw Invalid_input("alpha_consistency must lie in [0, 1]");
   if(!(o.alpha_alignment >= 0. && o.alpha_alignment <= 1.))
-    throw std::invalid_argument("alpha_alignment must lie in [0, 1]");
+    throw Invalid_input("alpha_alignment must lie in [0, 1]");
   if(!(o.edge_length >= 0.) || !std::isfinite(o.edge_length))
-    throw std::invalid_argument("edge_length must be 0 or a positive length");
-  if(o.threads < 0) throw std::invalid_argument("threads must be 0 (the hardware's) or positive");
+    throw Invalid_input("edge_length must be 0 or a positive length");
+  if(o.threads < 0) throw Invalid_input("threads must be 0 (the hardware's) or positive");
   if(!(o.cancellation_distance >= 0.) || !std::isfinite(o.cancellation_distance))
-    throw std::invalid_argument("cancellation_distance must be non-negative");
+    throw Invalid_input("cancellation_distance must be non-negative");
+  if(o.number_of_test_functions < 1)
+    throw Invalid_input("number_of_test_functions must be at least 1 (it is " +
+                        std::to_string(o.number_of_test_functions) + ")");
+  if(o.basis_size < 0) throw Invalid_input("basis_size must be 0 (the full basis) or positive");
+  if(!(o.solver_tolerance > 0. && o.solver_tolerance < 1.))
+    throw Invalid_input("solver_tolerance must lie in (0, 1)");
 }
 
 /// The simplification at the scale of the quads (Design_options::edge_length) of the field
@@ -405,8 +445,7 @@ std::vector<Cross_field> design(const std::vector<const Cross_field_shape*>& sha
 inline void check_map(const Pointwise_map& phi, const Cross_field_shape& source, const Cross_field_shape& target,
                       const char* what)
 {
-  if(int(phi.images.size()) != source.number_of_vertices() || phi.number_of_target_vertices != target.number_of_vertices())
-    throw std::invalid_argument(std::string(what) + " must have one image per vertex of its source mesh, in its target mesh");
+  check_pointwise_map(phi, source.number_of_vertices(), target.number_of_vertices(), what);
 }
 
 inline void check_functional_map(const Functional_map& fm, const Cross_field_shape& source,
@@ -416,13 +455,13 @@ inline void check_functional_map(const Functional_map& fm, const Cross_field_sha
      fm.source_basis->eigenfunctions().rows() != source.number_of_vertices() ||
      fm.target_basis->eigenfunctions().rows() != target.number_of_vertices() ||
      fm.source_size() > fm.source_basis->size() || fm.target_size() > fm.target_basis->size())
-    throw std::invalid_argument(std::string(what) + " does not fit the meshes (vertex counts or basis sizes)");
+    throw Invalid_input(std::string(what) + " does not fit the meshes (vertex counts or basis sizes)");
 }
 
 inline std::shared_ptr<const Laplace_beltrami_basis> basis_of(const Cross_field_shape& s, int k)
 {
   if(k < 1 || k > s.number_of_vertices() - 1)
-    throw std::invalid_argument("the basis size must lie in [1, " + std::to_string(s.number_of_vertices() - 1) + "]");
+    throw Invalid_input("the basis size must lie in [1, " + std::to_string(s.number_of_vertices() - 1) + "]");
   return std::make_shared<const Laplace_beltrami_basis>(s.laplace_beltrami_basis(k).first(k));
 }
 
@@ -436,8 +475,10 @@ inline std::shared_ptr<const Laplace_beltrami_basis> basis_of(const Cross_field_
 /// \f$ B^+ C B \f$. Then the unit crosses and the singularities.
 ///
 /// With \f$ \alpha_c = 0 \f$ the self-map is not used (independent design).
-/// Throws `std::invalid_argument` if an alpha lies outside [0, 1], the basis size is out of
-/// range or the map does not fit the mesh, `std::runtime_error` if a solver fails.
+/// Throws `Invalid_input` if an option is out of its range (an alpha outside [0, 1], the basis
+/// size, the number of test functions or the tolerance) or if the map does not fit the mesh
+/// (`check_pointwise_map()`: sizes, indices in range, barycentric weights), `std::runtime_error`
+/// if a solver fails.
 template <class SparseSolverTraits = Default_sparse_solver_traits>
 Cross_field design_symmetric_cross_field(const Cross_field_shape& shape, const Pointwise_map& self_map,
                                          const Design_options& options, Design_report& report)
@@ -574,6 +615,55 @@ std::array<Cross_field, 2> design_consistent_cross_fields(const Cross_field_shap
 }
 
 /// \ingroup PkgConsistentCrossFieldsRef
+/// `design_symmetric_cross_field()` with a chain of named parameters in place of the
+/// options (`design_options(np)`), e.g.
+/// `parameters::alpha_consistency(0.5).edge_length(h).number_of_threads(1)`.
+template <class SparseSolverTraits = Default_sparse_solver_traits, class NamedParameters,
+          class = std::enable_if_t<is_named_parameters<NamedParameters>::value> >
+Cross_field design_symmetric_cross_field(const Cross_field_shape& shape, const Pointwise_map& self_map,
+                                         const NamedParameters& np, Design_report& report)
+{
+  return design_symmetric_cross_field<SparseSolverTraits>(shape, self_map, design_options(np), report);
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// `design_symmetric_cross_field()` of a functional self-map with a chain of named parameters
+/// in place of the options (`design_options(np)`).
+template <class SparseSolverTraits = Default_sparse_solver_traits, class NamedParameters,
+          class = std::enable_if_t<is_named_parameters<NamedParameters>::value> >
+Cross_field design_symmetric_cross_field(const Cross_field_shape& shape, const Functional_map& fm,
+                                         const NamedParameters& np, Design_report& report)
+{
+  return design_symmetric_cross_field<SparseSolverTraits>(shape, fm, design_options(np), report);
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// `design_consistent_cross_fields()` of pointwise maps with a chain of named parameters in
+/// place of the options (`design_options(np)`).
+template <class SparseSolverTraits = Default_sparse_solver_traits, class NamedParameters,
+          class = std::enable_if_t<is_named_parameters<NamedParameters>::value> >
+std::array<Cross_field, 2> design_consistent_cross_fields(const Cross_field_shape& shape1,
+                                                          const Cross_field_shape& shape2,
+                                                          const Pointwise_map& map12, const Pointwise_map& map21,
+                                                          const NamedParameters& np, Design_report& report)
+{
+  return design_consistent_cross_fields<SparseSolverTraits>(shape1, shape2, map12, map21, design_options(np), report);
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// `design_consistent_cross_fields()` of functional maps with a chain of named parameters in
+/// place of the options (`design_options(np)`).
+template <class SparseSolverTraits = Default_sparse_solver_traits, class NamedParameters,
+          class = std::enable_if_t<is_named_parameters<NamedParameters>::value> >
+std::array<Cross_field, 2> design_consistent_cross_fields(const Cross_field_shape& shape1,
+                                                          const Cross_field_shape& shape2, const Functional_map& C12,
+                                                          const Functional_map& C21, const NamedParameters& np,
+                                                          Design_report& report)
+{
+  return design_consistent_cross_fields<SparseSolverTraits>(shape1, shape2, C12, C21, design_options(np), report);
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
 /// The one-call entry point on a FaceGraph: designs the symmetric cross field (see the
 /// overload on `Cross_field_shape`) and writes one unit vector of the cross of every face
 /// (world coordinates) into `cross_map` and the index of every vertex (a multiple of 1/4)
@@ -581,7 +671,8 @@ std::array<Cross_field, 2> design_consistent_cross_fields(const Cross_field_shap
 ///
 /// \tparam TriangleMesh a model of `FaceGraph`, a triangle mesh
 /// \tparam FaceVectorMap a writable property map face -> `Vector_3`
-/// \tparam VertexIndexValueMap a writable property map vertex -> `double`
+/// \tparam VertexIndexValueMap a writable property map vertex -> a floating-point type (checked
+///         at compile time: an integer map would receive the quarters rounded to 0)
 /// \param tm the mesh
 /// \param self_map the self-map (e.g. from `reflection_symmetry_map()`)
 /// \param cross_map receives one unit vector of the cross of every face
@@ -619,24 +710,27 @@ std::array<Cross_field, 2> design_consistent_cross_fields(const Cross_field_shap
 ///     \cgalParamType{a callable `void(const std::string&, double)`}
 ///     \cgalParamDefault{none}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{solver_tolerance, unit_length_solver, unit_length_iterations, edge_length, cancellation_distance, number_of_threads}
+///     \cgalParamDescription{the other design options (`design_options()`, \ref PkgConsistentCrossFieldsNamedParameters)}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
+///
+/// The parameters may come in one chain, in any order, with \cgal's:
+/// `parameters::vertex_point_map(vpm).alpha_consistency(0.5).number_of_threads(1)`.
 template <class TriangleMesh, class FaceVectorMap, class VertexIndexValueMap,
-          class NamedParameters = CGAL::parameters::Default_named_parameters>
+          class NamedParameters = CGAL::parameters::Default_named_parameters,
+          class = std::enable_if_t<!std::is_same<TriangleMesh, Cross_field_shape>::value> >
 Design_report design_symmetric_cross_field(const TriangleMesh& tm, const Pointwise_map& self_map,
                                            FaceVectorMap cross_map, VertexIndexValueMap index_map,
                                            const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  namespace np_ = Consistent_cross_fields::internal_np;
-  Design_options o;
-  o.alpha_consistency = choose_parameter(get_parameter(np, np_::alpha_consistency), o.alpha_consistency);
-  o.alpha_alignment = choose_parameter(get_parameter(np, np_::alpha_alignment), o.alpha_alignment);
-  o.number_of_test_functions =
-      choose_parameter(get_parameter(np, np_::number_of_test_functions), o.number_of_test_functions);
-  o.basis_size = choose_parameter(get_parameter(np, np_::basis_size), o.basis_size);
-  o.unit_length = choose_parameter(get_parameter(np, np_::unit_length), o.unit_length);
-  o.progress = choose_parameter(get_parameter(np, np_::progress_callback), o.progress);
+  typedef typename boost::property_traits<VertexIndexValueMap>::value_type Index_value;
+  static_assert(std::is_floating_point<Index_value>::value,
+                "the index map must hold a floating-point type: the indices are multiples of 1/4");
+  typedef typename boost::property_traits<FaceVectorMap>::value_type Cross_value;
+  static_assert(std::is_constructible<Cross_value, double, double, double>::value,
+                "the cross map must hold a 3D vector type constructible from its three coordinates");
+  const Design_options o = design_options(np);
   const Cross_field_shape shape(tm, np);
   Design_report report;
   const Cross_field field = design_symmetric_cross_field(shape, self_map, o, report);

@@ -4,6 +4,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTEGER_GRID_PARAMETRIZATION_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTEGER_GRID_PARAMETRIZATION_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/Cross_field.h>
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
@@ -199,7 +201,7 @@ struct Parametrization_report
 ///        kept instead of the nearest rotations of step 1
 /// \return the parametrization, one chart per face
 ///
-/// Throws `std::invalid_argument` on a non-positive edge length, a feature angle out of
+/// Throws `Invalid_input` on a non-positive edge length, a feature angle out of
 /// [0, 180), a feature alignment out of [0, 45], a negative feature release radius or a
 /// negative `max_rerounding_trials`,
 /// `std::runtime_error` if a factorization fails.
@@ -215,22 +217,22 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   const Face_frames& frames = shape.frames();
   const int nf = m.number_of_faces(), nv = m.number_of_vertices();
   if(!(options.edge_length > 0.) || !std::isfinite(options.edge_length))
-    throw std::invalid_argument("the edge length must be positive");
-  if(int(crosses.size()) != nf) throw std::invalid_argument("one cross per face is needed");
+    throw Invalid_input("the edge length must be positive");
+  if(int(crosses.size()) != nf) throw Invalid_input("one cross per face is needed");
   if(!period_jumps.empty() && int(period_jumps.size()) != nf)
-    throw std::invalid_argument("the period jumps need one entry per face");
+    throw Invalid_input("the period jumps need one entry per face");
   if(!(options.feature_angle >= 0. && options.feature_angle < 180.))
-    throw std::invalid_argument("the feature angle must be in [0, 180) degrees");
+    throw Invalid_input("the feature angle must be in [0, 180) degrees");
   if(!(options.feature_alignment >= 0. && options.feature_alignment <= 45.))
-    throw std::invalid_argument("the feature alignment must be in [0, 45] degrees");
+    throw Invalid_input("the feature alignment must be in [0, 45] degrees");
   if(!options.face_sizes.empty()) {
-    if(int(options.face_sizes.size()) != nf) throw std::invalid_argument("the face sizes must have one entry per face");
+    if(int(options.face_sizes.size()) != nf) throw Invalid_input("the face sizes must have one entry per face");
     for(double factor : options.face_sizes)
-      if(!(factor > 0. && factor <= 1.)) throw std::invalid_argument("the face sizes must lie in (0, 1]");
+      if(!(factor > 0. && factor <= 1.)) throw Invalid_input("the face sizes must lie in (0, 1]");
   }
   if(!(options.feature_release_radius >= 0.) || !std::isfinite(options.feature_release_radius))
-    throw std::invalid_argument("the feature release radius must be finite and at least 0");
-  if(options.max_rerounding_trials < 0) throw std::invalid_argument("the re-rounding trials must be non-negative");
+    throw Invalid_input("the feature release radius must be finite and at least 0");
+  if(options.max_rerounding_trials < 0) throw Invalid_input("the re-rounding trials must be non-negative");
   report = Parametrization_report();
   CGAL::Real_timer timer;
   timer.start();
@@ -261,7 +263,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
     size = internal::curvature_sizing(m, frames, h, options.curvature_sizing, options.min_size_ratio);
     if(!options.vertex_symmetry.empty()) {
       if(int(options.vertex_symmetry.size()) != nv)
-        throw std::invalid_argument("the vertex symmetry must have one entry per vertex");
+        throw Invalid_input("the vertex symmetry must have one entry per vertex");
       internal::symmetrize_face_sizes(m, frames, options.vertex_symmetry, size);
     }
   }

@@ -4,6 +4,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INVERSE_POINTWISE_MAP_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INVERSE_POINTWISE_MAP_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
 
@@ -34,7 +36,7 @@ namespace Consistent_cross_fields {
 /// \param target the mesh of its target
 /// \param phi the map to invert, one image per vertex of `source`
 /// \return \f$ \phi^{-1} \f$, one image (a face of `source` and barycentric weights) per vertex of `target`
-/// \throws std::invalid_argument if `phi` collapses every face
+/// \throws Invalid_input if `phi` collapses every face
 inline Pointwise_map inverse_pointwise_map(const internal::Triangle_mesh_arrays& source,
                                            const internal::Triangle_mesh_arrays& target, const Pointwise_map& phi)
 {
@@ -62,7 +64,7 @@ inline Pointwise_map inverse_pointwise_map(const internal::Triangle_mesh_arrays&
   Pointwise_map inv;
   inv.number_of_target_vertices = source.number_of_vertices();
   inv.images.resize(target.number_of_vertices());
-  if(soup.empty()) throw std::invalid_argument("the map collapses every face: it cannot be inverted");
+  if(soup.empty()) throw Invalid_input("the map collapses every face: it cannot be inverted");
   Tree tree(soup.begin(), soup.end());
   tree.accelerate_distance_queries();
   auto E = [](const K::Point_3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); };

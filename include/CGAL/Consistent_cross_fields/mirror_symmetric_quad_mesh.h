@@ -12,6 +12,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_MIRROR_SYMMETRIC_QUAD_MESH_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_MIRROR_SYMMETRIC_QUAD_MESH_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/internal/Mirror_halves.h>
@@ -35,6 +37,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -64,6 +67,27 @@ struct Mirror_quad_mesh_options
   /// is not `Mirror_quad_mesh_report::valid()` (the plane is not a symmetry of the mesh)
   double max_mirror_gap = 1.;
 };
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The options of `mirror_symmetric_quad_mesh()` of a chain of named parameters: the design's
+/// (`design_options()`), the quads' (`quad_mesh_options()`), and `mirror_side`,
+/// `mirror_snap_distance` and `max_mirror_gap` (\ref PkgConsistentCrossFieldsNamedParameters);
+/// the others as in `defaults`.
+template <class NamedParameters>
+Mirror_quad_mesh_options mirror_quad_mesh_options(const NamedParameters& np,
+                                                  Mirror_quad_mesh_options defaults = Mirror_quad_mesh_options())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  namespace np_ = Consistent_cross_fields::internal_np;
+  Mirror_quad_mesh_options& o = defaults;
+  o.design = design_options(np, o.design);
+  o.quads = quad_mesh_options(np, o.quads);
+  o.side = choose_parameter(get_parameter(np, np_::mirror_side), o.side);
+  o.snap = choose_parameter(get_parameter(np, np_::mirror_snap_distance), o.snap);
+  o.max_mirror_gap = choose_parameter(get_parameter(np, np_::max_mirror_gap), o.max_mirror_gap);
+  return o;
+}
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// What `mirror_symmetric_quad_mesh()` did.
@@ -220,7 +244,7 @@ struct Mirror_input
         if(i < 3) t[i] = static_cast<int>(get(vim, v));
         ++i;
       }
-      if(i != 3) throw std::invalid_argument("mirror_symmetric_quad_mesh: the mesh has a face that is not a triangle");
+      if(i != 3) throw Invalid_input("mirror_symmetric_quad_mesh: the mesh has a face that is not a triangle");
       for(int k = 0; k < 3; ++k) edge_sum += (points[t[k]] - points[t[(k + 1) % 3]]).norm();
       triangles.push_back(t);
     }
@@ -488,7 +512,7 @@ inline bool better_mirror_result(const Mirror_quad_mesh_report& a, const Mirror_
 /// \param quads receives the quad mesh (cleared first), the half's vertices first
 /// \param options the design and the quads of the half, the side and the snapping
 /// \param report receives what was done, the half's quad mesh report and the times
-/// \throws std::invalid_argument if `tm` is empty, or if `plane` has no unit normal
+/// \throws Invalid_input if `tm` is empty, or if `plane` has no unit normal
 /// \throws std::runtime_error if a stage fails other than for the half (a half that is empty
 ///         or not a manifold surface is reported in `Mirror_quad_mesh_report::half_error`,
 ///         and the other half is tried)
@@ -498,9 +522,9 @@ void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& 
 {
   typedef CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> Half;
   report = Mirror_quad_mesh_report();
-  if(num_faces(tm) == 0) throw std::invalid_argument("mirror_symmetric_quad_mesh: the mesh has no face");
+  if(num_faces(tm) == 0) throw Invalid_input("mirror_symmetric_quad_mesh: the mesh has no face");
   if(!(std::abs(plane.normal.norm() - 1.) < 1e-6))
-    throw std::invalid_argument("mirror_symmetric_quad_mesh: the plane's normal must be a unit vector");
+    throw Invalid_input("mirror_symmetric_quad_mesh: the plane's normal must be a unit vector");
   CGAL::Real_timer timer;
   timer.start();
   const internal::Mirror_input in(tm);
@@ -508,7 +532,7 @@ void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& 
                                  ? options.quads.edge_length
                                  : Quad_mesh_options::default_edge_length_fraction * in.diagonal();
   if(!(edge_length > 0.) || !std::isfinite(edge_length))
-    throw std::invalid_argument("mirror_symmetric_quad_mesh: the edge length must be positive");
+    throw Invalid_input("mirror_symmetric_quad_mesh: the edge length must be positive");
   const internal::Quality_input_surface<TriangleMesh> input(tm);
   clear(quads);
   // is the plane a symmetry at this scale?
@@ -557,6 +581,17 @@ void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& 
       report.sides_tried = r.sides_tried;
     }
   }
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// `mirror_symmetric_quad_mesh()` with a chain of named parameters in place of the options
+/// (`mirror_quad_mesh_options(np)`), e.g. `parameters::edge_length(h).mirror_side(1)`.
+template <class TriangleMesh, class PolygonMesh, class NamedParameters,
+          class = std::enable_if_t<is_named_parameters<NamedParameters>::value> >
+void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& plane, PolygonMesh& quads,
+                                const NamedParameters& np, Mirror_quad_mesh_report& report)
+{
+  mirror_symmetric_quad_mesh(tm, plane, quads, mirror_quad_mesh_options(np), report);
 }
 
 } // namespace Consistent_cross_fields

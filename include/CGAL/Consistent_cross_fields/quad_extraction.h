@@ -9,6 +9,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_QUAD_EXTRACTION_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_QUAD_EXTRACTION_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -103,7 +105,7 @@ public:
   {
     if(p.number_of_faces() != m.number_of_faces() ||
        static_cast<int>(p.edge_rotation.size()) != m.number_of_faces())
-      throw std::invalid_argument("extract_quad_mesh: the parametrization does not match the mesh");
+      throw Invalid_input("extract_quad_mesh: the parametrization does not match the mesh");
     nf_ = m.number_of_faces();
     trace_cap_ = static_cast<int>(std::min(3. * nf_ + 16., 4096. + 64. * std::sqrt(double(nf_))));
   }
@@ -873,7 +875,7 @@ int count_irregular_vertices(const PolygonMesh& quads)
 /// \param quads receives the quad mesh
 /// \param source_vertex if not null, receives the input vertex under every output vertex, or -1
 ///
-/// \throws std::invalid_argument if `p` does not have as many faces as `m`
+/// \throws Invalid_input if `p` does not have as many faces as `m`
 template <class PolygonMesh>
 Quad_extraction_report extract_quad_mesh(const internal::Triangle_mesh_arrays& m,
                                          const Seamless_parametrization& p,

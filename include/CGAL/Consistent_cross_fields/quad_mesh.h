@@ -4,6 +4,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_QUAD_MESH_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_QUAD_MESH_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/integer_grid_parametrization.h>
 #include <CGAL/Consistent_cross_fields/internal/Coincident_vertex_collapse.h>
@@ -17,6 +19,7 @@
 
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -83,6 +86,33 @@ struct Quad_mesh_options
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
 };
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The options of `quad_mesh()` of a chain of named parameters: the parameters `np` names
+/// (`edge_length`, `stiffening_iterations`, `curvature_sizing`, `min_size_ratio`,
+/// `feature_angle`, `relaxation_sweeps`, `repair_rounds`, `repair_distance`,
+/// `refinement_rounds`, `vertex_symmetry`, `progress_callback`; see
+/// \ref PkgConsistentCrossFieldsNamedParameters), the others as in `defaults`.
+template <class NamedParameters>
+Quad_mesh_options quad_mesh_options(const NamedParameters& np, Quad_mesh_options defaults = Quad_mesh_options())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  namespace np_ = Consistent_cross_fields::internal_np;
+  Quad_mesh_options& o = defaults;
+  o.edge_length = choose_parameter(get_parameter(np, np_::edge_length), o.edge_length);
+  o.stiffening_iterations = choose_parameter(get_parameter(np, np_::stiffening_iterations), o.stiffening_iterations);
+  o.curvature_sizing = choose_parameter(get_parameter(np, np_::curvature_sizing), o.curvature_sizing);
+  o.min_size_ratio = choose_parameter(get_parameter(np, np_::min_size_ratio), o.min_size_ratio);
+  o.feature_angle = choose_parameter(get_parameter(np, np_::feature_angle), o.feature_angle);
+  o.relaxation_sweeps = choose_parameter(get_parameter(np, np_::relaxation_sweeps), o.relaxation_sweeps);
+  o.repair_rounds = choose_parameter(get_parameter(np, np_::repair_rounds), o.repair_rounds);
+  o.repair_distance = choose_parameter(get_parameter(np, np_::repair_distance), o.repair_distance);
+  o.refinement_rounds = choose_parameter(get_parameter(np, np_::refinement_rounds), o.refinement_rounds);
+  o.vertex_symmetry = choose_parameter(get_parameter(np, np_::vertex_symmetry), o.vertex_symmetry);
+  o.progress = choose_parameter(get_parameter(np, np_::progress_callback), o.progress);
+  return o;
+}
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// What `quad_mesh()` did: the parametrization's and the extraction's reports, and how the
@@ -411,7 +441,7 @@ inline bool better_quads(const Quad_mesh_report& a, const Quad_mesh_report& b)
 /// \param quads receives the quad mesh
 /// \param options the target edge length and the stiffening rounds
 /// \param source_vertex if not null, receives the input vertex under every quad vertex, or -1
-/// \throws std::invalid_argument on a non-positive edge length or a feature angle out of [0, 180)
+/// \throws Invalid_input on a non-positive edge length or a feature angle out of [0, 180)
 /// \throws std::runtime_error if a factorization fails
 template <class PolygonMesh, class EigenSolver = Default_parametrization_solver>
 Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& field, PolygonMesh& quads,
@@ -432,7 +462,7 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
     edge_length = Quad_mesh_options::default_edge_length_fraction * (hi - lo).norm() / m.scale;
   }
   if(!(edge_length > 0.) || !std::isfinite(edge_length))
-    throw std::invalid_argument("the edge length must be positive");
+    throw Invalid_input("the edge length must be positive");
   report.edge_length = edge_length;
   std::vector<Small_handle> handles = internal::small_handles_of_arrays(m, edge_length);
   const double handle_seconds = timer.time();
@@ -473,6 +503,17 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
   report.small_handles.swap(handles);
   report.stage_seconds.insert(report.stage_seconds.begin(), std::make_pair(std::string("small handles"), handle_seconds));
   return report;
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// `quad_mesh()` with a chain of named parameters in place of the options
+/// (`quad_mesh_options(np)`), e.g. `parameters::edge_length(h).refinement_rounds(2)`.
+template <class PolygonMesh, class EigenSolver = Default_parametrization_solver, class NamedParameters,
+          class = std::enable_if_t<is_named_parameters<NamedParameters>::value> >
+Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& field, PolygonMesh& quads,
+                           const NamedParameters& np, std::vector<int>* source_vertex = nullptr)
+{
+  return quad_mesh<PolygonMesh, EigenSolver>(shape, field, quads, quad_mesh_options(np), source_vertex);
 }
 
 } // namespace Consistent_cross_fields

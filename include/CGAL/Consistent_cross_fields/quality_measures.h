@@ -6,6 +6,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_QUALITY_MEASURES_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_QUALITY_MEASURES_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/internal/Border_cycles.h>
 #include <CGAL/Consistent_cross_fields/internal/Normal_under_point.h>
@@ -321,7 +323,7 @@ std::vector<Eigen::Vector3d> quality_points(const PolygonMesh& m, VertexIndexMap
   for(auto v : vertices(m)) {
     const std::size_t i = get(vim, v);
     if(i >= out.size())
-      throw std::invalid_argument("quad_mesh_quality: vertex indices are not contiguous (call collect_garbage())");
+      throw Invalid_input("quad_mesh_quality: vertex indices are not contiguous (call collect_garbage())");
     out[i] = quality_vector(get(vpm, v));
   }
   return out;
@@ -648,12 +650,12 @@ void check_quality_singularity_arguments(const QuadMesh& quads, const TriangleMe
                                          const std::vector<int>& source_vertex, const std::vector<char>& singular)
 {
   if(source_vertex.size() != num_vertices(quads))
-    throw std::invalid_argument("quad_mesh_quality: source_vertex needs one entry per quad vertex");
+    throw Invalid_input("quad_mesh_quality: source_vertex needs one entry per quad vertex");
   if(singular.size() != num_vertices(input))
-    throw std::invalid_argument("quad_mesh_quality: input_vertex_is_singular needs one entry per input vertex");
+    throw Invalid_input("quad_mesh_quality: input_vertex_is_singular needs one entry per input vertex");
   for(int s : source_vertex)
     if(s < -1 || s >= int(singular.size()))
-      throw std::invalid_argument("quad_mesh_quality: source_vertex holds an index that is not an input vertex");
+      throw Invalid_input("quad_mesh_quality: source_vertex holds an index that is not an input vertex");
 }
 
 } // namespace internal
@@ -696,7 +698,7 @@ void check_quality_singularity_arguments(const QuadMesh& quads, const TriangleMe
 ///        is a singularity of the field (non-zero); empty if unknown
 /// \param tolerance how far from the input surface and boundary a point of `quads` may lie, as a
 ///        fraction of the diagonal of the input's bounding box
-/// \throws std::invalid_argument if `input` has no face, if the indices of a mesh are not
+/// \throws Invalid_input if `input` has no face, if the indices of a mesh are not
 ///         contiguous, or if the singularity arguments are given with the wrong sizes or hold
 ///         indices that are not input vertices
 template <class QuadMesh, class TriangleMesh>
@@ -705,7 +707,7 @@ Quad_mesh_quality quad_mesh_quality(const QuadMesh& quads, const TriangleMesh& i
                                     const std::vector<char>& input_vertex_is_singular = std::vector<char>(),
                                     double tolerance = Quad_mesh_quality::default_tolerance)
 {
-  if(num_faces(input) == 0) throw std::invalid_argument("quad_mesh_quality: the input mesh has no face");
+  if(num_faces(input) == 0) throw Invalid_input("quad_mesh_quality: the input mesh has no face");
   const bool with_singularities = !source_vertex.empty() && !input_vertex_is_singular.empty();
   if(with_singularities)
     internal::check_quality_singularity_arguments(quads, input, source_vertex, input_vertex_is_singular);
@@ -786,12 +788,12 @@ std::vector<double> mean_edge_length_at_vertices(const PolygonMesh& m, VertexInd
 /// \tparam QuadMeshB the same
 /// \tparam PointMap a callable taking an `Eigen::Vector3d` (a point of `a`) and returning an
 ///         `Eigen::Vector3d` (its image, in the coordinates of `b`)
-/// \throws std::invalid_argument if `a` or `b` has no vertex
+/// \throws Invalid_input if `a` or `b` has no vertex
 template <class QuadMeshA, class QuadMeshB, class PointMap>
 Quad_mesh_consistency quad_mesh_consistency(const QuadMeshA& a, const QuadMeshB& b, const PointMap& f)
 {
   if(num_vertices(a) == 0 || num_vertices(b) == 0)
-    throw std::invalid_argument("quad_mesh_consistency: a quad mesh has no vertex");
+    throw Invalid_input("quad_mesh_consistency: a quad mesh has no vertex");
   const auto avim = CGAL::get_initialized_vertex_index_map(a);
   const auto bvim = CGAL::get_initialized_vertex_index_map(b);
   const std::vector<Eigen::Vector3d> pa = internal::quality_points(a, avim), pb = internal::quality_points(b, bvim);

@@ -4,6 +4,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_SINGULARITY_SIMPLIFICATION_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_SINGULARITY_SIMPLIFICATION_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/Cross_field.h>
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
@@ -811,16 +813,16 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
   const Triangle_mesh_arrays& m = shape.mesh();
   const int nv = m.number_of_vertices(), nf = m.number_of_faces();
   if(!(options.edge_length > 0.) || !std::isfinite(options.edge_length))
-    throw std::invalid_argument("simplify_singularities(): the edge length must be positive");
-  if(int(crosses.size()) != nf) throw std::invalid_argument("simplify_singularities(): one cross per face is needed");
+    throw Invalid_input("simplify_singularities(): the edge length must be positive");
+  if(int(crosses.size()) != nf) throw Invalid_input("simplify_singularities(): one cross per face is needed");
   if(!options.vertex_symmetry.empty()) {
     if(int(options.vertex_symmetry.size()) != nv)
-      throw std::invalid_argument("simplify_singularities(): the symmetry needs one image per vertex");
+      throw Invalid_input("simplify_singularities(): the symmetry needs one image per vertex");
     for(int v : options.vertex_symmetry)
-      if(v < 0 || v >= nv) throw std::invalid_argument("simplify_singularities(): a symmetry image is out of range");
+      if(v < 0 || v >= nv) throw Invalid_input("simplify_singularities(): a symmetry image is out of range");
   }
   for(int v : options.focus_vertices)
-    if(v < 0 || v >= nv) throw std::invalid_argument("simplify_singularities(): a focus vertex is out of range");
+    if(v < 0 || v >= nv) throw Invalid_input("simplify_singularities(): a focus vertex is out of range");
   report = Singularity_simplification_report();
   CGAL::Real_timer timer;
   timer.start();
@@ -924,7 +926,7 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
 /// \param report receives the counts before and after
 /// \return the simplified field: unit crosses in the face frames, their period jumps and
 ///         indices, and power vectors of the lengths of `field.power` (if it has one per face)
-/// \throws std::invalid_argument on a non-positive edge length, a wrong number of crosses
+/// \throws Invalid_input on a non-positive edge length, a wrong number of crosses
 ///         or period jumps, or a symmetry map of the wrong size or range
 inline Cross_field simplify_singularities(const Cross_field_shape& shape, const Cross_field& field,
                                           const Singularity_simplification_options& options,

@@ -4,6 +4,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_SMALL_HANDLES_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_SMALL_HANDLES_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/internal/Small_handles.h>
 #include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
 
@@ -89,14 +91,14 @@ inline std::vector<Small_handle> small_handles_of_arrays(const Triangle_mesh_arr
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
-/// \throws std::invalid_argument if `radius` is not positive and finite, if a face is not a
+/// \throws Invalid_input if `radius` is not positive and finite, if a face is not a
 ///         triangle or if the mesh has no area
 template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<Small_handle> small_handles(const TriangleMesh& tm, double radius,
                                         const NamedParameters& np = CGAL::parameters::default_values())
 {
   if(!(radius > 0.) || !std::isfinite(radius))
-    throw std::invalid_argument("small_handles: the radius must be positive and finite");
+    throw Invalid_input("small_handles: the radius must be positive and finite");
   if(num_faces(tm) == 0) return std::vector<Small_handle>();
   return internal::small_handles_of_arrays(internal::make_triangle_mesh_arrays(tm, np), radius);
 }

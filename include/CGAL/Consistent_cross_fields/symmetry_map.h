@@ -6,6 +6,7 @@
 
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/internal/Parallel_for.h>
+#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -20,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -205,11 +207,13 @@ std::vector<Eigen::Vector3d> vertex_positions(const TriangleMesh& tm, const Name
                               get_const_property_map(CGAL::vertex_point, tm));
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   std::vector<Eigen::Vector3d> out(num_vertices(tm));
+  Index_range_check vertex_index(out.size(), "vertex");
   for(auto v : vertices(tm)) {
     const auto& p = get(vpm, v);
-    out[get(vim, v)] = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()),
+    out[vertex_index(get(vim, v))] = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()),
                                        CGAL::to_double(p.z()));
   }
+  vertex_index.check_complete();
   return out;
 }
 
@@ -229,6 +233,7 @@ std::vector<Eigen::Vector3d> vertex_positions(const TriangleMesh& tm, const Name
 /// \param np an optional sequence of named parameters among the ones listed below
 /// \param mean_distance if not null, receives the mean distance of the mirror images to the surface
 /// \return the self-map, one image per vertex (a face of `tm` and barycentric weights)
+/// \throws Invalid_input if the plane has no unit normal
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
@@ -250,6 +255,8 @@ Pointwise_map reflection_symmetry_map(const TriangleMesh& tm, const Reflection_p
                                       const NamedParameters& np = CGAL::parameters::default_values(),
                                       double* mean_distance = nullptr)
 {
+  if(!plane.point.allFinite() || !plane.normal.allFinite() || std::abs(plane.normal.norm() - 1.) > 1e-6)
+    throw Invalid_input("the reflection plane must have a finite point and a unit normal");
   const auto closest = internal::closest_surface_point(tm, np);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const std::vector<Eigen::Vector3d> p = internal::vertex_positions(tm, np);
@@ -269,7 +276,7 @@ Pointwise_map reflection_symmetry_map(const TriangleMesh& tm, const Reflection_p
 /// \tparam TriangleMesh a model of `FaceListGraph`, triangles only
 /// \tparam NamedParameters a sequence of named parameters
 /// \param tm the mesh
-/// \param axis 0, 1 or 2
+/// \param axis 0, 1 or 2 (x, y, z); any other value throws `Invalid_input`
 /// \param np an optional sequence of named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
@@ -291,6 +298,7 @@ template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_
 Reflection_plane axis_reflection_plane(const TriangleMesh& tm, int axis,
                                        const NamedParameters& np = CGAL::parameters::default_values())
 {
+  if(axis < 0 || axis > 2) throw Invalid_input("the axis of the reflection plane must be 0 (x), 1 (y) or 2 (z), not " + std::to_string(axis));
   const std::vector<Eigen::Vector3d> p = internal::vertex_positions(tm, np);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   Eigen::Vector3d c = Eigen::Vector3d::Zero();

@@ -11,7 +11,10 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_TRANSFERRED_QUAD_MESH_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_TRANSFERRED_QUAD_MESH_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
+#include <CGAL/Consistent_cross_fields/named_parameters.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
@@ -27,6 +30,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -50,22 +54,22 @@ class Extended_pointwise_map
 
 public:
   /// the extension of `map` (one image per vertex of `source`, into `target`); both meshes
-  /// are referenced, not copied. Throws `std::invalid_argument` if the map does not fit them.
+  /// are referenced, not copied. Throws `Invalid_input` if the map does not fit them.
   Extended_pointwise_map(const SourceMesh& source_mesh, const TargetMesh& target_mesh, const Pointwise_map& map)
       : m_source(source_mesh, get(CGAL::vertex_point, source_mesh)), m_target(target_mesh),
         m_source_vim(CGAL::get_initialized_vertex_index_map(source_mesh))
   {
     if(map.images.size() != num_vertices(source_mesh))
-      throw std::invalid_argument("Extended_pointwise_map: the map needs one image per source vertex");
+      throw Invalid_input("Extended_pointwise_map: the map needs one image per source vertex");
     if(map.number_of_target_vertices != static_cast<int>(num_vertices(target_mesh)))
-      throw std::invalid_argument("Extended_pointwise_map: the map is for a target with another number of vertices");
+      throw Invalid_input("Extended_pointwise_map: the map is for a target with another number of vertices");
     const std::vector<Eigen::Vector3d> t = internal::vertex_positions(target_mesh, CGAL::parameters::default_values());
     m_images.reserve(map.images.size());
     for(const Surface_point& s : map.images) {
       Eigen::Vector3d x = Eigen::Vector3d::Zero();
       for(int k = 0; k < 3; ++k) {
         if(s.vertices[k] < 0 || s.vertices[k] >= static_cast<int>(t.size()))
-          throw std::invalid_argument("Extended_pointwise_map: an image refers to a vertex the target does not have");
+          throw Invalid_input("Extended_pointwise_map: an image refers to a vertex the target does not have");
         x += s.weights[k] * t[std::size_t(s.vertices[k])];
       }
       m_images.push_back(x);
@@ -163,6 +167,20 @@ struct Quad_transfer_options
 };
 
 /// \ingroup PkgConsistentCrossFieldsRef
+/// The options of `transfer_quad_mesh()` of a chain of named parameters (`max_stretch`, see
+/// \ref PkgConsistentCrossFieldsNamedParameters), the others as in `defaults`.
+template <class NamedParameters>
+Quad_transfer_options quad_transfer_options(const NamedParameters& np,
+                                            Quad_transfer_options defaults = Quad_transfer_options())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  defaults.max_stretch =
+      choose_parameter(get_parameter(np, Consistent_cross_fields::internal_np::max_stretch), defaults.max_stretch);
+  return defaults;
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
 /// The quad mesh `target_quads` of `target_mesh` that corresponds to the quad mesh
 /// `source_quads` of `source_mesh` under the map `map` (`Extended_pointwise_map`): the same connectivity, every
 /// vertex the image of the source's. The quad meshes are then consistent with the map by
@@ -183,7 +201,7 @@ struct Quad_transfer_options
 /// \param target_quads receives the quad mesh of `target_mesh` (cleared first)
 /// \param options the tolerance for tears
 /// \param report receives the counts, the quality of `target_quads` and the times
-/// \throws std::invalid_argument if the map does not fit the meshes or a mesh is empty
+/// \throws Invalid_input if the map does not fit the meshes or a mesh is empty
 template <class QuadMesh, class SourceMesh, class TargetMesh, class OutputMesh>
 void transfer_quad_mesh(const QuadMesh& source_quads, const SourceMesh& source_mesh, const TargetMesh& target_mesh,
                         const Pointwise_map& map, OutputMesh& target_quads, const Quad_transfer_options& options,
@@ -191,7 +209,7 @@ void transfer_quad_mesh(const QuadMesh& source_quads, const SourceMesh& source_m
 {
   report = Quad_transfer_report();
   if(num_faces(source_mesh) == 0 || num_faces(target_mesh) == 0 || num_vertices(source_quads) == 0)
-    throw std::invalid_argument("transfer_quad_mesh: a mesh is empty");
+    throw Invalid_input("transfer_quad_mesh: a mesh is empty");
   CGAL::Real_timer timer;
   timer.start();
   const Extended_pointwise_map<SourceMesh, TargetMesh> phi(source_mesh, target_mesh, map);
@@ -212,6 +230,18 @@ void transfer_quad_mesh(const QuadMesh& source_quads, const SourceMesh& source_m
   timer.reset();
   report.quality = quad_mesh_quality(target_quads, target_mesh);
   report.stage_seconds.emplace_back("quad transfer quality", timer.time());
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// `transfer_quad_mesh()` with a chain of named parameters in place of the options
+/// (`quad_transfer_options(np)`).
+template <class QuadMesh, class SourceMesh, class TargetMesh, class OutputMesh, class NamedParameters,
+          class = std::enable_if_t<is_named_parameters<NamedParameters>::value> >
+void transfer_quad_mesh(const QuadMesh& source_quads, const SourceMesh& source_mesh, const TargetMesh& target_mesh,
+                        const Pointwise_map& map, OutputMesh& target_quads, const NamedParameters& np,
+                        Quad_transfer_report& report)
+{
+  transfer_quad_mesh(source_quads, source_mesh, target_mesh, map, target_quads, quad_transfer_options(np), report);
 }
 
 } // namespace Consistent_cross_fields

@@ -4,6 +4,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_UNIT_LENGTH_REFINEMENT_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_UNIT_LENGTH_REFINEMENT_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/Quadratic_solver.h>
 #include <CGAL/Consistent_cross_fields/consistency_term.h>
 
@@ -282,14 +284,14 @@ inline std::vector<double> starting_angles(const Quadratic_problem& p, const Eig
   return phi;
 }
 
-/// Throws `std::invalid_argument` if `solver` is the sparse least squares and a term has no
+/// Throws `Invalid_input` if `solver` is the sparse least squares and a term has no
 /// sparse residuals (a reduced basis): the design calls it before the quadratic solve.
 inline void check_unit_length_solver(const std::vector<const Consistency_term*>& terms, Unit_length_solver solver)
 {
   if(solver != Unit_length_solver::sparse_least_squares) return;
   for(const Consistency_term* t : terms)
     if(!t->has_sparse_residuals())
-      throw std::invalid_argument("the sparse least-squares unit-length solver needs consistency terms with sparse "
+      throw Invalid_input("the sparse least-squares unit-length solver needs consistency terms with sparse "
                                   "rows (the full basis); use L-BFGS for a reduced basis");
 }
 
@@ -393,7 +395,7 @@ inline Eigen::VectorXd unit_length_refinement(const Quadratic_problem& p,
   (void)max_iterations;
   (void)progress;
   (void)report;
-  throw std::invalid_argument("the unit-length variant needs Ceres: the package was built without it "
+  throw Invalid_input("the unit-length variant needs Ceres: the package was built without it "
                               "(CMake option CGAL_CONSISTENT_CROSS_FIELDS_WITH_CERES)");
 #endif
 }

@@ -4,6 +4,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_IO_MAP_FILES_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_IO_MAP_FILES_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/Functional_map.h>
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/IO/Read_error.h>
@@ -49,10 +51,10 @@ std::vector<std::array<std::size_t, 3> > face_triples(const TriangleMesh& tm)
     std::array<std::size_t, 3>& t = faces[std::size_t(get(fim, f))];
     int k = 0;
     for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm)) {
-      if(k == 3) throw std::invalid_argument("the target mesh has a face that is not a triangle");
+      if(k == 3) throw Invalid_input("the target mesh has a face that is not a triangle");
       t[k++] = std::size_t(get(vim, v));
     }
-    if(k != 3) throw std::invalid_argument("the target mesh has a face that is not a triangle");
+    if(k != 3) throw Invalid_input("the target mesh has a face that is not a triangle");
   }
   return faces;
 }
@@ -212,7 +214,7 @@ Pointwise_map read_pointwise_map(std::istream& in, const std::string& file_name,
 /// \param out the stream to write to
 /// \param phi the map
 /// \param target_faces the faces of the target mesh
-/// \throws std::invalid_argument when the three vertices of an image are not those of a face
+/// \throws Invalid_input when the three vertices of an image are not those of a face
 template <typename PolygonRange>
 void write_pointwise_map(std::ostream& out, const Pointwise_map& phi, const PolygonRange& target_faces)
 {
@@ -242,7 +244,7 @@ void write_pointwise_map(std::ostream& out, const Pointwise_map& phi, const Poly
     std::sort(key.begin(), key.end());
     const auto it = face_of.find(key);
     if(it == face_of.end())
-      throw std::invalid_argument("the image of source vertex " + std::to_string(i) +
+      throw Invalid_input("the image of source vertex " + std::to_string(i) +
                                   " lies on three vertices that are not a face of the target");
     out << it->second;
     for(auto v : *(std::begin(target_faces) + it->second))

@@ -4,6 +4,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_BORDER_CYCLES_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_BORDER_CYCLES_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -17,7 +19,7 @@ namespace internal {
 
 /// One border halfedge of every cycle of border halfedges of `m` (its boundary loops and
 /// holes). The halfedge indices must be contiguous; `caller` names the function in the
-/// message of the `std::invalid_argument` thrown otherwise.
+/// message of the `Invalid_input` thrown otherwise.
 template <class PolygonMesh>
 std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> border_cycles(const PolygonMesh& m,
                                                                                          const char* caller)
@@ -28,7 +30,7 @@ std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> bord
   auto index = [&](halfedge_descriptor h) {
     const std::size_t i = get(him, h);
     if(i >= seen.size())
-      throw std::invalid_argument(std::string(caller) +
+      throw Invalid_input(std::string(caller) +
                                   ": halfedge indices are not contiguous (call collect_garbage())");
     return i;
   };

@@ -4,6 +4,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_COMBED_CROSS_FIELD_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_COMBED_CROSS_FIELD_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/Consistent_cross_fields/Face_frames.h>
 #include <CGAL/Consistent_cross_fields/connection.h>
 #include <CGAL/Consistent_cross_fields/singularities.h>
@@ -92,12 +94,12 @@ inline Combed_cross_field comb_cross_field(const Triangle_mesh_arrays& m, const 
   const int nf = m.number_of_faces();
   const bool given = !jumps.empty();
   if(given) {
-    if(int(jumps.size()) != nf) throw std::invalid_argument("the period jumps need one entry per face");
+    if(int(jumps.size()) != nf) throw Invalid_input("the period jumps need one entry per face");
     for(int f = 0; f < nf; ++f)
       for(int i = 0; i < 3; ++i) {
         const int g = m.neighbor[f][i];
         if(g >= 0 && (jumps[f][i] + jumps[g][m.neighbor_edge[f][i]]) % 4 != 0)
-          throw std::invalid_argument("the period jumps of the two sides of an edge must be opposite");
+          throw Invalid_input("the period jumps of the two sides of an edge must be opposite");
       }
   }
   Combed_cross_field c;

@@ -13,6 +13,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_QUAD_DOUBLETS_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_QUAD_DOUBLETS_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -97,7 +99,7 @@ int remove_quad_mesh_doublets(PolygonMesh& quads, std::vector<int>& source, cons
   typedef typename boost::property_traits<VPM>::value_type Point;
   const auto vim = CGAL::get_initialized_vertex_index_map(quads);
   const int nv = static_cast<int>(num_vertices(quads));
-  if(static_cast<int>(source.size()) != nv) throw std::invalid_argument("remove_quad_mesh_doublets: one source per vertex");
+  if(static_cast<int>(source.size()) != nv) throw Invalid_input("remove_quad_mesh_doublets: one source per vertex");
   std::vector<Point> points(nv);
   std::vector<char> on_boundary(nv, 0);
   for(vertex_descriptor v : vertices(quads)) {

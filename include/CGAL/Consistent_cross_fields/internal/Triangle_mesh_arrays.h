@@ -8,6 +8,8 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_TRIANGLE_MESH_ARRAYS_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_TRIANGLE_MESH_ARRAYS_H
 
+#include <CGAL/Consistent_cross_fields/exceptions.h>
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -17,6 +19,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -51,7 +54,7 @@ struct Triangle_mesh_arrays
 };
 
 /// Computes `neighbor`, `neighbor_edge` and `vertex_on_boundary` from `faces`. Throws
-/// `std::invalid_argument` if an oriented edge is used twice (non-manifold or inconsistently
+/// `Invalid_input` if an oriented edge is used twice (non-manifold or inconsistently
 /// oriented faces). Vertices that no face uses are allowed (and not on the boundary).
 inline void compute_adjacency(Triangle_mesh_arrays& m)
 {
@@ -78,7 +81,7 @@ inline void compute_adjacency(Triangle_mesh_arrays& m)
       for(int k = first[a]; k < first[a + 1]; ++k) {
         const int g = out_face[k], j = out_edge[k];
         if(g != f && m.faces[g][(j + 1) % 3] == b)
-          throw std::invalid_argument("edge (" + std::to_string(a) + ", " + std::to_string(b) +
+          throw Invalid_input("edge (" + std::to_string(a) + ", " + std::to_string(b) +
                                       ") is used twice in the same direction: the mesh is "
                                       "non-manifold or not consistently oriented");
       }
@@ -86,7 +89,7 @@ inline void compute_adjacency(Triangle_mesh_arrays& m)
         const int g = out_face[k], j = out_edge[k];
         if(m.faces[g][(j + 1) % 3] == a) {
           if(++found > 1)
-            throw std::invalid_argument("edge (" + std::to_string(a) + ", " + std::to_string(b) +
+            throw Invalid_input("edge (" + std::to_string(a) + ", " + std::to_string(b) +
                                         ") has more than two incident faces: the mesh is "
                                         "non-manifold");
           m.neighbor[f][i] = g;
@@ -103,8 +106,31 @@ inline void compute_adjacency(Triangle_mesh_arrays& m)
       }
 }
 
+/// Refuses edges of zero length (coincident vertices joined by an edge) on the mesh scaled to
+/// unit area: the direction of such an edge is undefined, and so are the angles of its faces
+/// at its ends, the transport of the connection across it and the indices of its vertices
+/// (the index sum of a sphere with one such edge came out 3). Zero-area triangles with three
+/// distinct vertices (needles, caps) keep defined angles and are taken.
+inline void check_edge_lengths(const Triangle_mesh_arrays& m)
+{
+  const int nf = m.number_of_faces();
+  double mean = 0.;
+  for(int f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i) mean += (m.corner(f, (i + 1) % 3) - m.corner(f, i)).norm();
+  mean /= std::max(1, 3 * nf);
+  for(int f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i) {
+      const int a = m.faces[f][i], b = m.faces[f][(i + 1) % 3];
+      if(a == b || !((m.points[a] - m.points[b]).norm() > 1e-12 * mean))
+        throw Invalid_input("vertices " + std::to_string(a) + " and " + std::to_string(b) + " of face " +
+                            std::to_string(f) + " coincide: an edge of zero length has no direction, so the "
+                            "indices of its vertices are undefined; merge such vertices first (for instance "
+                            "with CGAL::Polygon_mesh_processing::remove_degenerate_edges())");
+    }
+}
+
 /// Fills the arrays from plain coordinates and faces (0-based), then computes adjacency and
-/// the normalization. Throws `std::invalid_argument` if an oriented edge is used twice
+/// the normalization. Throws `Invalid_input` if an oriented edge is used twice
 /// (non-manifold or inconsistently oriented input).
 inline void finish_triangle_mesh_arrays(Triangle_mesh_arrays& m)
 {
@@ -121,42 +147,84 @@ inline void finish_triangle_mesh_arrays(Triangle_mesh_arrays& m)
     c += af * (a + b + d) / 3.;
   }
   if(!(area > 0.) || !std::isfinite(area))
-    throw std::invalid_argument("the mesh has zero or non-finite total area");
+    throw Invalid_input("the mesh has zero or non-finite total area");
   c /= area;
   m.center = c;
   m.scale = 1. / std::sqrt(area);
   for(Eigen::Vector3d& p : m.points) p = (p - c) * m.scale;
+  check_edge_lengths(m);
   compute_adjacency(m);
 }
+
+/// Checks that an index map numbers n elements 0..n-1, each once (a `CGAL::Surface_mesh` with
+/// removed elements not yet collected numbers them with gaps, past the end of any array of n).
+class Index_range_check
+{
+public:
+  Index_range_check(std::size_t n, const char* what) : m_seen(n, 0), m_what(what) {}
+  /// `index`, if it is in range and new; throws `Invalid_input` otherwise
+  template <class Index>
+  std::size_t operator()(Index index)
+  {
+    const std::size_t i = static_cast<std::size_t>(index);
+    if(i >= m_seen.size() || m_seen[i])
+      throw Invalid_input("the " + m_what + " index map does not number the " + m_what + "s 0.." +
+                          std::to_string(m_seen.size()) + "-1, each once (index " + std::to_string(i) +
+                          "); a CGAL::Surface_mesh with removed elements needs collect_garbage() first");
+    m_seen[i] = 1;
+    ++m_count;
+    return i;
+  }
+  /// throws `Invalid_input` if some index in 0..n-1 was not given (BGL's `num_faces()` of a
+  /// `Surface_mesh` counts its removed faces)
+  void check_complete() const
+  {
+    if(m_count != m_seen.size())
+      throw Invalid_input("the " + m_what + " index map numbers " + std::to_string(m_count) + " " + m_what +
+                          "s, but the mesh says it has " + std::to_string(m_seen.size()) +
+                          "; a CGAL::Surface_mesh with removed elements needs collect_garbage() first");
+  }
+
+private:
+  std::vector<char> m_seen;
+  std::size_t m_count = 0;
+  std::string m_what;
+};
 
 /// Reads a FaceGraph through its vertex point map and index maps.
 template <class TriangleMesh, class NamedParameters>
 Triangle_mesh_arrays make_triangle_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np)
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
   typedef boost::graph_traits<TriangleMesh> GT;
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, tm));
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   auto fim = CGAL::get_initialized_face_index_map(tm, np);
 
+  const std::size_t nv = num_vertices(tm), nf = num_faces(tm);
   Triangle_mesh_arrays m;
-  m.points.resize(num_vertices(tm));
+  m.points.resize(nv);
+  Index_range_check vertex_index(nv, "vertex");
   for(typename GT::vertex_descriptor v : vertices(tm)) {
     const auto& p = get(vpm, v);
-    m.points[get(vim, v)] = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()),
-                                            CGAL::to_double(p.z()));
+    m.points[vertex_index(get(vim, v))] =
+        Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   }
-  m.faces.resize(num_faces(tm));
+  vertex_index.check_complete();
+  Index_range_check face_index(nf, "face");
+  for(typename GT::face_descriptor f : faces(tm)) face_index(get(fim, f));
+  face_index.check_complete();
+  m.faces.resize(nf);
   for(typename GT::face_descriptor f : faces(tm)) {
     std::array<int, 3> t;
     int i = 0;
     for(typename GT::vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm), tm)) {
-      if(i == 3) throw std::invalid_argument("the mesh has a face that is not a triangle");
+      if(i == 3) throw Invalid_input("the mesh has a face that is not a triangle");
       t[i++] = static_cast<int>(get(vim, v));
     }
-    if(i != 3) throw std::invalid_argument("the mesh has a face that is not a triangle");
+    if(i != 3) throw Invalid_input("the mesh has a face that is not a triangle");
     m.faces[get(fim, f)] = t;
   }
   finish_triangle_mesh_arrays(m);
