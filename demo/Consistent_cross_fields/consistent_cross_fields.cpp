@@ -79,6 +79,10 @@ struct Cli_error : std::runtime_error
 [[noreturn]] void fail(const std::string& message) { throw Cli_error(message, 1); }
 [[noreturn]] void usage_error(const std::string& message) { throw Cli_error(message, 2); }
 
+// the mean distance of the mirror images of the vertices to the surface, as a fraction of the
+// bounding-box diagonal, above which --symmetry warns that the mesh is not symmetric
+constexpr double poor_mirror_distance = 0.02;
+
 /// the program's --curvature-sizing and --feature-angle: the library's
 const double default_curvature_sizing = CCF::Quad_mesh_options().curvature_sizing;
 const double default_feature_angle = CCF::Quad_mesh_options().feature_angle;
@@ -1259,7 +1263,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
   CCF::Functional_map functional_self, functional12, functional21; // C_12: functions on A -> on B
   bool functional = false;
   CCF::Reflection_plane plane;
-  double mirror_distance = 0.;
+  double mirror_distance = 0., relative_mirror_distance = 0.;
+  bool poor_symmetry = false;
   std::string map_description = "none";
   auto check_not_full = [&](const std::string& path) {
     if(o.basis_given && o.basis_k == 0)
@@ -1289,6 +1294,20 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     else plane = CCF::axis_reflection_plane(mesh, o.symmetry == "x" ? 0 : o.symmetry == "y" ? 1 : 2);
     self_map = CCF::reflection_symmetry_map(mesh, plane, CGAL::parameters::default_values(), &mirror_distance);
     map_description = "symmetry " + o.symmetry;
+    // a plane the mesh is not symmetric across: the mirror images of the vertices land far from
+    // the surface. On libcgal-demo's meshes the exact symmetries give below 0.03% of the
+    // diagonal, nearly symmetric characters (armadillo, femur, man) 0.8 to 1.3%, wrong axes and
+    // asymmetric shapes 2.5 to 12% (benchmark README, "Poor symmetry maps")
+    relative_mirror_distance = mirror_distance / bounding_box_diagonal(mesh);
+    poor_symmetry = relative_mirror_distance > poor_mirror_distance && consistency;
+    if(poor_symmetry)
+      std::fprintf(stderr,
+                   "%s: warning: %s is far from symmetric across the plane of --symmetry %s: the mirror images of "
+                   "its vertices lie on average %.3g from the surface (%.2g%% of the bounding-box diagonal, more "
+                   "than %g%%); the consistency will pull the field toward a symmetry the mesh does not have "
+                   "(--symmetry auto chooses the best plane; --alpha-c 0 designs without the map)\n",
+                   program, quote(o.mesh).c_str(), o.symmetry.c_str(), mirror_distance,
+                   100. * relative_mirror_distance, 100. * poor_mirror_distance);
   } else if(pair && consistency) {
     const bool f12 = !o.map12.empty() && is_functional_map_file(o.map12);
     const bool f21 = !o.map21.empty() && is_functional_map_file(o.map21);
@@ -1721,7 +1740,9 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     if(!o.symmetry.empty())
       j << "  \"symmetry_plane\": {\"point\": " << json_vector(plane.point)
         << ", \"normal\": " << json_vector(plane.normal)
-        << ", \"mean_mirror_distance\": " << json_number(mirror_distance) << "},\n";
+        << ", \"mean_mirror_distance\": " << json_number(mirror_distance)
+        << ", \"relative_mirror_distance\": " << json_number(relative_mirror_distance)
+        << ", \"poor\": " << (poor_symmetry ? "true" : "false") << "},\n";
     j << "  \"stages\": {";
     for(std::size_t i = 0; i < stages.size(); ++i)
       j << (i ? ", " : "") << json_string(stages[i].first) << ": " << json_number(stages[i].second, "%.6g");

@@ -32,19 +32,22 @@
 // Several inputs are laid out side by side, each fitted in its own panel, for comparing the
 // two meshes of a pair. The rendering is a z-buffer software rasterizer with orthographic
 // projection, flat two-sided Lambert shading with a headlight, and edges drawn with a depth
-// test and a small depth bias. The PNG encoder is self-contained (LZ77 with the fixed Huffman
-// codes of deflate, CRC-32 and Adler-32 computed here). Exit status 0 on success, 1 on any
+// test and a small depth bias. The PNG is written with libpng. Exit status 0 on success, 1 on any
 // error (unreadable input, bad options, output not writable).
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Simple_cartesian.h>
+
+#include <png.h>
 
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <csetjmp>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -76,239 +79,32 @@ struct Rgb
 };
 
 // ---------------------------------------------------------------------------------------
-// PNG encoder
+// PNG writer (libpng)
 // ---------------------------------------------------------------------------------------
 
-class Crc32
-{
-public:
-  Crc32()
-  {
-    for(std::uint32_t n = 0; n < 256; ++n) {
-      std::uint32_t c = n;
-      for(int k = 0; k < 8; ++k)
-        c = (c & 1u) ? (0xEDB88320u ^ (c >> 1)) : (c >> 1);
-      table_[n] = c;
-    }
-  }
-  std::uint32_t operator()(const std::uint8_t* data, std::size_t n, std::uint32_t crc = 0) const
-  {
-    crc = ~crc;
-    for(std::size_t i = 0; i < n; ++i)
-      crc = table_[(crc ^ data[i]) & 0xFFu] ^ (crc >> 8);
-    return ~crc;
-  }
-
-private:
-  std::uint32_t table_[256];
-};
-
-std::uint32_t adler32(const std::vector<std::uint8_t>& data)
-{
-  const std::uint32_t mod = 65521u;
-  std::uint32_t a = 1, b = 0;
-  std::size_t i = 0, n = data.size();
-  while(i < n) {
-    // 5552 bytes is the largest block for which the sums cannot overflow.
-    std::size_t end = std::min(n, i + 5552);
-    for(; i < end; ++i) {
-      a += data[i];
-      b += a;
-    }
-    a %= mod;
-    b %= mod;
-  }
-  return (b << 16) | a;
-}
-
-class Bit_writer
-{
-public:
-  explicit Bit_writer(std::vector<std::uint8_t>& out) : out_(out) {}
-  // Writes the `count` low bits of `bits`, least significant first (deflate bit order).
-  void put(std::uint32_t bits, int count)
-  {
-    acc_ |= std::uint64_t(bits) << n_;
-    n_ += count;
-    while(n_ >= 8) {
-      out_.push_back(std::uint8_t(acc_ & 0xFFu));
-      acc_ >>= 8;
-      n_ -= 8;
-    }
-  }
-  // Writes a Huffman code, which deflate stores most significant bit first.
-  void put_code(std::uint32_t code, int length)
-  {
-    std::uint32_t reversed = 0;
-    for(int i = 0; i < length; ++i)
-      reversed |= ((code >> i) & 1u) << (length - 1 - i);
-    put(reversed, length);
-  }
-  void flush()
-  {
-    if(n_ > 0)
-      out_.push_back(std::uint8_t(acc_ & 0xFFu));
-    acc_ = 0;
-    n_ = 0;
-  }
-
-private:
-  std::vector<std::uint8_t>& out_;
-  std::uint64_t acc_ = 0;
-  int n_ = 0;
-};
-
-const int length_base[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
-                             31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-const int length_extra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
-                              2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-const int dist_base[30] = {1,    2,    3,    4,    5,    7,     9,     13,    17,  25,
-                           33,   49,   65,   97,   129,  193,   257,   385,   513, 769,
-                           1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
-const int dist_extra[30] = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
-                            6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
-
-void put_literal_length(Bit_writer& bw, int symbol)
-{
-  if(symbol < 144)
-    bw.put_code(0x30 + symbol, 8);
-  else if(symbol < 256)
-    bw.put_code(0x190 + symbol - 144, 9);
-  else if(symbol < 280)
-    bw.put_code(symbol - 256, 7);
-  else
-    bw.put_code(0xC0 + symbol - 280, 8);
-}
-
-// Deflate (RFC 1951) in one block with the fixed Huffman codes; the matches are found by a
-// hash chain over 3-byte prefixes, greedy, which suits rendered images with large flat areas.
-std::vector<std::uint8_t> deflate_fixed(const std::vector<std::uint8_t>& data)
-{
-  std::vector<std::uint8_t> out;
-  out.reserve(data.size() / 8 + 64);
-  Bit_writer bw(out);
-  bw.put(1, 1); // BFINAL
-  bw.put(1, 2); // BTYPE = 01, fixed Huffman codes
-
-  const int window = 32768, mask = window - 1, hash_bits = 15, max_chain = 24;
-  const std::size_t n = data.size();
-  std::vector<std::int64_t> head(std::size_t(1) << hash_bits, -1);
-  std::vector<std::int64_t> prev(window, -1);
-  auto hash = [&](std::size_t i) {
-    std::uint32_t v = std::uint32_t(data[i]) | (std::uint32_t(data[i + 1]) << 8) |
-                      (std::uint32_t(data[i + 2]) << 16);
-    return (v * 2654435761u) >> (32 - hash_bits);
-  };
-  auto insert = [&](std::size_t i) {
-    if(i + 3 > n)
-      return;
-    std::uint32_t h = hash(i);
-    prev[i & mask] = head[h];
-    head[h] = std::int64_t(i);
-  };
-
-  std::size_t i = 0;
-  while(i < n) {
-    std::size_t best_len = 0, best_dist = 0;
-    if(i + 3 <= n) {
-      const std::size_t max_len = std::min<std::size_t>(258, n - i);
-      std::int64_t cand = head[hash(i)];
-      int chain = max_chain;
-      while(cand >= 0 && std::int64_t(i) - cand <= window && chain-- > 0) {
-        const std::size_t c = std::size_t(cand);
-        if(best_len < max_len && data[c + best_len] == data[i + best_len]) {
-          std::size_t len = 0;
-          while(len < max_len && data[c + len] == data[i + len])
-            ++len;
-          if(len > best_len) {
-            best_len = len;
-            best_dist = i - c;
-            if(len == max_len)
-              break;
-          }
-        }
-        const std::int64_t next = prev[c & mask];
-        if(next >= cand) // the slot was overwritten by a newer position
-          break;
-        cand = next;
-      }
-    }
-    if(best_len >= 3) {
-      int li = int(std::upper_bound(length_base, length_base + 29, int(best_len)) - length_base) - 1;
-      put_literal_length(bw, 257 + li);
-      if(length_extra[li] > 0)
-        bw.put(std::uint32_t(best_len - length_base[li]), length_extra[li]);
-      int di = int(std::upper_bound(dist_base, dist_base + 30, int(best_dist)) - dist_base) - 1;
-      bw.put_code(std::uint32_t(di), 5);
-      if(dist_extra[di] > 0)
-        bw.put(std::uint32_t(best_dist - dist_base[di]), dist_extra[di]);
-      for(std::size_t k = 0; k < best_len; ++k)
-        insert(i + k);
-      i += best_len;
-    } else {
-      put_literal_length(bw, data[i]);
-      insert(i);
-      ++i;
-    }
-  }
-  put_literal_length(bw, 256); // end of block
-  bw.flush();
-  return out;
-}
-
-void put_be32(std::vector<std::uint8_t>& v, std::uint32_t x)
-{
-  v.push_back(std::uint8_t(x >> 24));
-  v.push_back(std::uint8_t(x >> 16));
-  v.push_back(std::uint8_t(x >> 8));
-  v.push_back(std::uint8_t(x));
-}
-
-void put_chunk(std::vector<std::uint8_t>& png, const Crc32& crc, const char* type,
-               const std::vector<std::uint8_t>& payload)
-{
-  put_be32(png, std::uint32_t(payload.size()));
-  std::size_t start = png.size();
-  png.insert(png.end(), type, type + 4);
-  png.insert(png.end(), payload.begin(), payload.end());
-  put_be32(png, crc(png.data() + start, png.size() - start));
-}
-
+// Writes the RGB image, row by row from the top, as an 8-bit PNG. False if the file cannot
+// be opened or libpng reports an error (which it does through longjmp, caught here).
 bool write_png(const std::string& filename, int width, int height, const std::vector<Rgb>& pixels)
 {
-  // Raw scanlines, each with the filter byte 0 (None).
-  std::vector<std::uint8_t> raw;
-  raw.reserve(std::size_t(height) * (std::size_t(width) * 3 + 1));
-  for(int y = 0; y < height; ++y) {
-    raw.push_back(0);
-    for(int x = 0; x < width; ++x) {
-      const Rgb& p = pixels[std::size_t(y) * width + x];
-      raw.push_back(p.r);
-      raw.push_back(p.g);
-      raw.push_back(p.b);
-    }
+  std::FILE* file = std::fopen(filename.c_str(), "wb");
+  if(!file) return false;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  bool ok = png && info;
+  if(ok && setjmp(png_jmpbuf(png)) == 0) {
+    png_init_io(png, file);
+    png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    static_assert(sizeof(Rgb) == 3, "one pixel is three bytes");
+    for(int y = 0; y < height; ++y)
+      png_write_row(png, reinterpret_cast<png_const_bytep>(pixels.data() + std::size_t(y) * std::size_t(width)));
+    png_write_end(png, nullptr);
+  } else {
+    ok = false;
   }
-  std::vector<std::uint8_t> zlib = {0x78, 0x01}; // deflate, 32K window, check bits
-  std::vector<std::uint8_t> deflated = deflate_fixed(raw);
-  zlib.insert(zlib.end(), deflated.begin(), deflated.end());
-  put_be32(zlib, adler32(raw));
-
-  Crc32 crc;
-  std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-  std::vector<std::uint8_t> ihdr;
-  put_be32(ihdr, std::uint32_t(width));
-  put_be32(ihdr, std::uint32_t(height));
-  ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0}); // 8 bits, RGB, deflate, filter 0, no interlace
-  put_chunk(png, crc, "IHDR", ihdr);
-  put_chunk(png, crc, "IDAT", zlib);
-  put_chunk(png, crc, "IEND", {});
-
-  std::ofstream os(filename, std::ios::binary);
-  if(!os)
-    return false;
-  os.write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
-  os.close();
-  return bool(os);
+  png_destroy_write_struct(png ? &png : nullptr, info ? &info : nullptr);
+  return std::fclose(file) == 0 && ok;
 }
 
 // ---------------------------------------------------------------------------------------

@@ -582,6 +582,28 @@ run_bad "--quad-layout mirror without --symmetry" "--quad-layout mirror|--symmet
   --quads "$OUT/q.obj" --quad-layout mirror
 run_bad "--quad-layout without --quads" "--quad-layout|--quads" --mesh "$ICO" --symmetry x --quad-layout mirror
 
+# a poor symmetry map: the octahedron with one tip pulled out along x is not symmetric across
+# the x plane; the run goes on (exit 0) with a warning that says how far, and the stats say so
+sed '3s/^1 0 0$/2.5 0 0/' "$OCT" > "$IN/lopsided.off"
+reset_outputs
+"$EXE" --mesh "$IN/lopsided.off" --symmetry x --stats "$OUT/p.json" --quiet > "$W/stdout" 2> "$W/stderr"
+status=$?
+if [ $status -eq 0 ] && grep -qF "warning: '$IN/lopsided.off' is far from symmetric across the plane of --symmetry x" "$W/stderr" &&
+  python3 -c 'import json,sys; p=json.load(open(sys.argv[1]))["symmetry_plane"]; assert p["poor"] is True and p["relative_mirror_distance"] > 0.02' \
+    "$OUT/p.json" 2> /dev/null; then
+  pass "poor symmetry map: a warning, poor in the stats, exit 0"
+else
+  fail "poor symmetry map: a warning, poor in the stats, exit 0" "exit status $status" "stderr: $(cat "$W/stderr")"
+fi
+"$EXE" --mesh "$OCT" --symmetry x --stats "$OUT/s.json" --quiet > "$W/stdout" 2> "$W/stderr"
+if ! grep -q "warning" "$W/stderr" &&
+  python3 -c 'import json,sys; p=json.load(open(sys.argv[1]))["symmetry_plane"]; assert p["poor"] is False' "$OUT/s.json" 2> /dev/null; then
+  pass "exact symmetry: no warning, not poor"
+else
+  fail "exact symmetry: no warning, not poor" "stderr: $(cat "$W/stderr")"
+fi
+rm -f "$OUT/p.json" "$OUT/s.json"
+
 # a quad mesh that is not valid (here empty: quads larger than the mesh) is not a result:
 # exit status 3 and nothing written, or everything written with --keep-invalid, still 3
 run_bad "quad mesh not valid (edge length larger than the mesh)" "ico2.off|not valid|no quad|--keep-invalid" \

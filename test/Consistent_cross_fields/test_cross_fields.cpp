@@ -801,7 +801,7 @@ struct Meshed_cube
 {
   const Mesh m = load("cube-meshed.off");
   const CCF::Cross_field_shape s{m};
-  const CCF::internal::Triangle_mesh_arrays& tm = s.mesh();
+  const CCF::Triangle_mesh_arrays& tm = s.mesh();
   const int nv = s.number_of_vertices();
   const CCF::internal::Vertex_graph graph{tm};
   const CCF::internal::Admissible_indices admissible{tm};
@@ -822,7 +822,7 @@ struct Meshed_cube
 static void test_simplification_merge()
 {
   const Meshed_cube cube;
-  const CCF::internal::Triangle_mesh_arrays& tm = cube.tm;
+  const CCF::Triangle_mesh_arrays& tm = cube.tm;
   const int nv = cube.nv;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   for(const Eigen::Vector3d& p : tm.points) center += p / double(nv);
@@ -864,7 +864,7 @@ static void test_simplification_merge()
 static void test_simplification_spread()
 {
   const Meshed_cube cube;
-  const CCF::internal::Triangle_mesh_arrays& tm = cube.tm;
+  const CCF::Triangle_mesh_arrays& tm = cube.tm;
   const int nv = cube.nv;
   const CCF::internal::Vertex_graph& graph = cube.graph;
   const CCF::internal::Admissible_indices& admissible = cube.admissible;

@@ -9,6 +9,9 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/Polyhedron_items_with_id_3.h>
+#include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -442,6 +445,73 @@ static void test_reduced_term()
         "alpha_l = 0: Poincare-Hopf on both meshes (genus 2)");
 }
 
+/// The FaceGraph entry point of a pair (issue 15): a Surface_mesh and a Polyhedron_3, crosses
+/// as Vector_3 per face and indices per vertex, the same field as the entry on shapes; an
+/// empty map from 2 to 1 is derived by inverse_pointwise_map().
+static void test_face_graph_pair()
+{
+  typedef CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3> Polyhedron;
+  const Mesh m1 = load("knot1.off");
+  const Pair p = make_pair_of(m1, remeshed(m1, 1.));
+  Polyhedron q;
+  CGAL::copy_face_graph(p.m2, q);
+  CGAL::set_halfedgeds_items_id(q);
+  // the map into q: closest points on r, whose vertices q has in the same order
+  const CCF::Cross_field_shape s1(p.m1), sq(q);
+  const CCF::Pointwise_map& map1q = p.map12;
+  Mesh m1d = p.m1;
+  auto c1 = m1d.add_property_map<Mesh::Face_index, K::Vector_3>("f:c").first;
+  auto i1 = m1d.add_property_map<Mesh::Vertex_index, double>("v:i").first;
+  auto c2 = boost::make_vector_property_map<K::Vector_3>(get(boost::face_index, q));
+  auto i2 = boost::make_vector_property_map<double>(get(boost::vertex_index, q));
+  Mesh m1c = p.m1;
+  auto c1c = m1c.add_property_map<Mesh::Face_index, K::Vector_3>("f:c").first;
+  auto i1c = m1c.add_property_map<Mesh::Vertex_index, double>("v:i").first;
+  // 1. explicit maps, both directions, against the entry on shapes
+  const CCF::Pointwise_map mapq1 = CCF::inverse_pointwise_map(s1.mesh(), sq.mesh(), map1q);
+  const CCF::Design_report r = CCF::design_consistent_cross_fields(
+      m1c, q, map1q, mapq1, c1c, i1c, c2, i2, CCF::parameters::number_of_threads(1).alpha_consistency(0.9));
+  CCF::Design_report rs;
+  const auto f = CCF::design_consistent_cross_fields(s1, sq, map1q, mapq1,
+                                                     CCF::parameters::number_of_threads(1).alpha_consistency(0.9), rs);
+  double worst = 0., sum1 = 0., sum2 = 0.;
+  int fi = 0;
+  for(auto fd : faces(m1c)) {
+    const K::Vector_3 a = c1c[fd];
+    const Eigen::Vector3d b = s1.frames().to_vector(fi, f[0].crosses[fi]);
+    worst = std::max(worst, CCF::cross_angle_degrees(s1.frames().to_complex(fi, E(CGAL::ORIGIN + a)),
+                                                     s1.frames().to_complex(fi, b)));
+    ++fi;
+  }
+  fi = 0;
+  for(auto fd : faces(q)) {
+    const K::Vector_3 a = get(c2, fd);
+    const Eigen::Vector3d b = sq.frames().to_vector(fi, f[1].crosses[fi]);
+    worst = std::max(worst, CCF::cross_angle_degrees(sq.frames().to_complex(fi, E(CGAL::ORIGIN + a)),
+                                                     sq.frames().to_complex(fi, b)));
+    ++fi;
+  }
+  for(auto v : vertices(m1c)) sum1 += i1c[v];
+  for(auto v : vertices(q)) sum2 += get(i2, v);
+  VERIFY(worst < 1e-9, "the FaceGraph pair entry writes the field of the entry on shapes (largest difference " +
+                           std::to_string(worst) + " degrees)");
+  VERIFY(std::abs(sum1) < 1e-12 && std::abs(sum2) < 1e-12, "Poincare-Hopf on both meshes (genus 1: index sums 0)");
+  VERIFY(r.solve.iterations == rs.solve.iterations, "the same solve");
+  // 2. no map from 2 to 1: derived from the map from 1 to 2, the same field
+  const CCF::Design_report r2 = CCF::design_consistent_cross_fields(
+      m1d, q, map1q, CCF::Pointwise_map(), c1, i1, c2, i2, CCF::parameters::alpha_consistency(0.9).number_of_threads(1));
+  bool same = true;
+  for(auto fd : faces(m1d)) same = same && c1[fd] == c1c[fd];
+  VERIFY(same && r2.solve.iterations == r.solve.iterations, "an empty map from 2 to 1 is derived by inverse_pointwise_map()");
+  // 3. the kernel's Plane_3 at the interface of the reflection plane
+  const CCF::Reflection_plane plane(K::Plane_3(K::Point_3(1., 2., 3.), K::Vector_3(0., 0., 2.)));
+  VERIFY((plane.normal - Eigen::Vector3d::UnitZ()).norm() < 1e-15 && std::abs(plane.point.z() - 3.) < 1e-15,
+         "a Reflection_plane from a Plane_3");
+  const K::Plane_3 back = plane.plane_3<K>();
+  VERIFY(back.has_on(K::Point_3(5., -7., 3.)) && back.orthogonal_vector() == K::Vector_3(0., 0., 1.),
+         "a Reflection_plane as a Plane_3");
+}
+
 int main(int argc, char** argv)
 {
   const std::map<std::string, std::function<void()> > cases = {
@@ -451,6 +521,7 @@ int main(int argc, char** argv)
       {"reduced_basis_convergence", test_reduced_basis_convergence},
       {"noisy_maps", test_noisy_maps},
       {"functional_maps", test_functional_maps},
-      {"reduced_term", test_reduced_term}};
+      {"reduced_term", test_reduced_term},
+      {"face_graph_pair", test_face_graph_pair}};
   return run_test_case(argc, argv, cases);
 }

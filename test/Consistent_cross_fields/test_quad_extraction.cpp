@@ -98,7 +98,7 @@ static double dyadic(double x) { return std::ldexp(std::round(std::ldexp(x, 24))
 
 struct Input
 {
-  CCF::internal::Triangle_mesh_arrays m;
+  CCF::Triangle_mesh_arrays m;
   CCF::Seamless_parametrization p;
 };
 
@@ -189,7 +189,7 @@ static void check_output(const Result& res)
 }
 
 // the input of an extraction as a Surface_mesh, in world coordinates
-static Mesh to_surface_mesh(const CCF::internal::Triangle_mesh_arrays& m)
+static Mesh to_surface_mesh(const CCF::Triangle_mesh_arrays& m)
 {
   Mesh out;
   for(const Eigen::Vector3d& p : m.points) {
@@ -1419,9 +1419,9 @@ static int case_untangle()
 // doublets (internal/Quad_doublets.h)
 
 // a Surface_mesh triangle mesh as the arrays the relaxation projects onto
-static CCF::internal::Triangle_mesh_arrays arrays_of(const Mesh& tm)
+static CCF::Triangle_mesh_arrays arrays_of(const Mesh& tm)
 {
-  CCF::internal::Triangle_mesh_arrays m;
+  CCF::Triangle_mesh_arrays m;
   for(auto v : vertices(tm)) m.points.emplace_back(tm.point(v).x(), tm.point(v).y(), tm.point(v).z());
   for(auto f : faces(tm)) {
     std::array<int, 3> t;
@@ -1461,7 +1461,7 @@ static int case_relax()
   Grid_options tri;
   tri.triangles = true;
   const Mesh input = grid_mesh(3 * n, 3 * n, tri);
-  const CCF::internal::Triangle_mesh_arrays m = arrays_of(input);
+  const CCF::Triangle_mesh_arrays m = arrays_of(input);
   const double h = 1. / n;
   for(unsigned seed = 1; seed <= 5; ++seed) {
     // interior vertices moved at random by up to 0.45 h: sheared and inverted corners
@@ -1537,7 +1537,7 @@ static int case_relax()
     // they are within an edge, nothing gets worse
     Mesh q = cube_mesh(4, false);
     const Mesh input_cube = cube_mesh(12, true);
-    const CCF::internal::Triangle_mesh_arrays mc = arrays_of(input_cube);
+    const CCF::Triangle_mesh_arrays mc = arrays_of(input_cube);
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> d(-0.08, 0.08);
     std::vector<char> anchored(num_vertices(q), 0);
@@ -1599,7 +1599,7 @@ static int case_normal_under_point()
     // for points whose closest point lies well inside its box; faster on large meshes
     Grid_options tri;
     tri.triangles = true;
-    const CCF::internal::Triangle_mesh_arrays grid = arrays_of(grid_mesh(20, 20, tri));
+    const CCF::Triangle_mesh_arrays grid = arrays_of(grid_mesh(20, 20, tri));
     const CCF::internal::Surface_projector whole(grid);
     const CCF::internal::Surface_projector part(whole, CGAL::Bbox_3(0.2, 0.2, -1., 0.6, 0.5, 1.));
     VERIFY(!part.empty());
@@ -1645,7 +1645,7 @@ static int case_corner_untangling()
   Grid_options tri;
   tri.triangles = true;
   const Mesh input = grid_mesh(3 * n, 3 * n, tri);
-  const CCF::internal::Triangle_mesh_arrays m = arrays_of(input);
+  const CCF::Triangle_mesh_arrays m = arrays_of(input);
   const double h = 1. / n;
   int fully_untangled = 0;
   for(unsigned seed = 1; seed <= 6; ++seed) {

@@ -907,7 +907,7 @@ static void test_quads_small_handles()
 {
   const double R = 1., a = 0.3;
   const Mesh t = torus(R, a, 60, 20);
-  const CCF::internal::Triangle_mesh_arrays arrays = CCF::internal::make_triangle_mesh_arrays(t, CGAL::parameters::default_values());
+  const CCF::Triangle_mesh_arrays arrays = CCF::internal::make_triangle_mesh_arrays(t, CGAL::parameters::default_values());
   CCF::internal::Region_genus genus(arrays);
   std::vector<int> all(arrays.number_of_faces()), band, pinch;
   std::iota(all.begin(), all.end(), 0);
@@ -1110,7 +1110,7 @@ static void test_quads_refinement()
 {
   const Mesh m = load("rotor.off");
   const CCF::Cross_field_shape shape(m);
-  const CCF::internal::Triangle_mesh_arrays& a = shape.mesh();
+  const CCF::Triangle_mesh_arrays& a = shape.mesh();
   const double h = 0.04 * diagonal(m) * a.scale;
   std::vector<double> sizes;
   CCF::internal::refine_face_sizes(a, shape.frames(), {0}, h, 0.5, {}, sizes);

@@ -89,7 +89,7 @@ int euler_characteristic(const Mesh& m)
 void add_display_geometry(Designed_field& d)
 {
   const Cross_field_shape& s = *d.shape;
-  const internal::Triangle_mesh_arrays& m = s.mesh();
+  const Triangle_mesh_arrays& m = s.mesh();
   const int nf = s.number_of_faces();
   d.cross_segments.clear();
   d.cross_segments.reserve(std::size_t(12) * nf);

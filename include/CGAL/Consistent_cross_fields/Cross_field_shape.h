@@ -161,7 +161,7 @@ public:
   /// of the input's vertex and face index maps: every vertex and face index of the package
   /// refers to this order. Pass it to `inverse_pointwise_map()`, `extract_quad_mesh()` and
   /// the discretization functions.
-  const internal::Triangle_mesh_arrays& mesh() const { return m_mesh; }
+  const Triangle_mesh_arrays& mesh() const { return m_mesh; }
   /// the face frames in which power vectors and crosses are expressed
   const Face_frames& frames() const { return m_frames; }
   /// the connection across every interior edge (`power_connection()`)
@@ -207,7 +207,7 @@ private:
     return Eigen::Vector3d(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
   }
 
-  internal::Triangle_mesh_arrays m_mesh;
+  Triangle_mesh_arrays m_mesh;
   Face_frames m_frames;
   std::vector<Edge_transport> m_transports;
   Complex_sparse_matrix m_smoothness;

@@ -4,7 +4,7 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_FACE_FRAMES_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_FACE_FRAMES_H
 
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -21,7 +21,7 @@ typedef std::complex<double> Complex;
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// Per-face orthonormal tangent frames \f$ (b_f, n_f \times b_f) \f$, unit normals and
-/// areas of a triangle mesh given as `internal::Triangle_mesh_arrays` (unit total area).
+/// areas of a triangle mesh given as `Triangle_mesh_arrays` (unit total area).
 ///
 /// The frames are arbitrary (SPEC 2): by default \f$ b_f \f$ is the first edge of the face,
 /// or the projection of a user-given reference direction. Every quantity of the package
@@ -36,7 +36,7 @@ public:
   Face_frames() = default;
 
   /// Frames from the first edge of every face of `m` (`Cross_field_shape::mesh()`).
-  explicit Face_frames(const internal::Triangle_mesh_arrays& m)
+  explicit Face_frames(const Triangle_mesh_arrays& m)
   {
     std::vector<Eigen::Vector3d> none;
     build(m, none);
@@ -46,7 +46,7 @@ public:
   /// parallel to the normal falls back to the first edge).
   /// \param m the mesh (`Cross_field_shape::mesh()`)
   /// \param reference_directions one world direction per face
-  Face_frames(const internal::Triangle_mesh_arrays& m,
+  Face_frames(const Triangle_mesh_arrays& m,
               const std::vector<Eigen::Vector3d>& reference_directions)
   {
     build(m, reference_directions);
@@ -77,7 +77,7 @@ public:
   }
 
 private:
-  void build(const internal::Triangle_mesh_arrays& m, const std::vector<Eigen::Vector3d>& ref)
+  void build(const Triangle_mesh_arrays& m, const std::vector<Eigen::Vector3d>& ref)
   {
     const int nf = m.number_of_faces();
     m_area.resize(nf);

@@ -7,7 +7,7 @@
 #include <CGAL/Consistent_cross_fields/exceptions.h>
 
 #include <CGAL/Consistent_cross_fields/Spectra_eigen_solver_traits.h>
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <Eigen/Core>
 #include <Eigen/Sparse>
@@ -27,7 +27,7 @@ namespace Consistent_cross_fields {
 ///
 /// \param m the mesh (`Cross_field_shape::mesh()`, unit total area)
 /// \return the \f$ |V| \times |V| \f$ symmetric matrix
-inline Sparse_matrix cotan_laplacian(const internal::Triangle_mesh_arrays& m)
+inline Sparse_matrix cotan_laplacian(const Triangle_mesh_arrays& m)
 {
   std::vector<Eigen::Triplet<double> > t;
   t.reserve(12 * m.number_of_faces());
@@ -55,7 +55,7 @@ inline Sparse_matrix cotan_laplacian(const internal::Triangle_mesh_arrays& m)
 ///
 /// \param m the mesh (`Cross_field_shape::mesh()`)
 /// \return one mass per vertex, summing to 1
-inline Eigen::VectorXd lumped_vertex_mass(const internal::Triangle_mesh_arrays& m)
+inline Eigen::VectorXd lumped_vertex_mass(const Triangle_mesh_arrays& m)
 {
   Eigen::VectorXd M = Eigen::VectorXd::Zero(m.number_of_vertices());
   for(int f = 0; f < m.number_of_faces(); ++f) {
@@ -81,7 +81,7 @@ public:
   /// \param k the number of eigenpairs, the constant functions included (one per connected component)
   /// \param solver the eigensolver
   template <class EigenSolverTraits = Spectra_eigen_solver_traits<> >
-  Laplace_beltrami_basis(const internal::Triangle_mesh_arrays& m, int k,
+  Laplace_beltrami_basis(const Triangle_mesh_arrays& m, int k,
                          EigenSolverTraits solver = EigenSolverTraits())
   {
     const int n = m.number_of_vertices();

@@ -16,7 +16,7 @@ namespace Consistent_cross_fields {
 ///
 /// Every face has its own chart: `uv[f][i]` is the parameter of corner `i` of face `f`.
 /// Across edge `i` of `f` (from corner `i` to corner `i+1`; the neighbor and its edge index
-/// are those of `internal::Triangle_mesh_arrays`) the chart of the neighbor g is
+/// are those of `Triangle_mesh_arrays`) the chart of the neighbor g is
 /// \f$ x_g = R^{r} x_f + t \f$, with \f$ R(u, v) = (-v, u) \f$ the rotation by 90 degrees,
 /// \f$ r = \f$ `edge_rotation[f][i]` in {0, 1, 2, 3} and t an integer translation: a grid
 /// automorphism. One unit of the parameter is one target edge length.

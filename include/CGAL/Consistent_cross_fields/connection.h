@@ -65,7 +65,7 @@ struct Edge_transport
 ///
 /// \param m the mesh (`Cross_field_shape::mesh()`)
 /// \param frames its face frames
-inline std::vector<Edge_transport> power_connection(const internal::Triangle_mesh_arrays& m,
+inline std::vector<Edge_transport> power_connection(const Triangle_mesh_arrays& m,
                                                     const Face_frames& frames)
 {
   std::vector<Edge_transport> out;

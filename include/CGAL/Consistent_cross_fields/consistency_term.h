@@ -24,7 +24,7 @@ namespace Consistent_cross_fields {
 /// interpolation and lumped vertex mass.
 struct Consistency_shape
 {
-  const internal::Triangle_mesh_arrays* mesh; ///< the mesh scaled to unit area (`Cross_field_shape::mesh()`)
+  const Triangle_mesh_arrays* mesh; ///< the mesh scaled to unit area (`Cross_field_shape::mesh()`)
   const Face_frames* frames;                  ///< its face frames
   const Sparse_matrix* interpolation; ///< \f$ I_V^F \f$
   const Eigen::VectorXd* mass;        ///< lumped vertex mass

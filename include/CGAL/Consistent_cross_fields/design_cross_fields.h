@@ -10,6 +10,7 @@
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
 #include <CGAL/Consistent_cross_fields/Functional_map.h>
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
+#include <CGAL/Consistent_cross_fields/inverse_pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/Quadratic_solver.h>
 #include <CGAL/Consistent_cross_fields/unit_length_refinement.h>
 #include <CGAL/Consistent_cross_fields/consistency_term.h>
@@ -614,6 +615,33 @@ std::array<Cross_field, 2> design_consistent_cross_fields(const Cross_field_shap
   return {{f[0], f[1]}};
 }
 
+namespace internal {
+
+/// Writes the field of `shape` (made from `tm` with `np`) into FaceGraph property maps: one
+/// unit vector of the cross of every face, in world coordinates, and the index of every
+/// vertex as a multiple of 1/4. The value types are checked at compile time.
+template <class TriangleMesh, class FaceVectorMap, class VertexIndexValueMap, class NamedParameters>
+void write_cross_field(const TriangleMesh& tm, const Cross_field_shape& shape, const Cross_field& field,
+                       FaceVectorMap cross_map, VertexIndexValueMap index_map, const NamedParameters& np)
+{
+  typedef typename boost::property_traits<VertexIndexValueMap>::value_type Index_value;
+  static_assert(std::is_floating_point<Index_value>::value,
+                "the index map must hold a floating-point type: the indices are multiples of 1/4");
+  typedef typename boost::property_traits<FaceVectorMap>::value_type Vector;
+  static_assert(std::is_constructible<Vector, double, double, double>::value,
+                "the cross map must hold a 3D vector type constructible from its three coordinates");
+  auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  for(auto f : faces(tm)) {
+    const int i = static_cast<int>(get(fim, f));
+    const Eigen::Vector3d d = shape.frames().to_vector(i, field.crosses[i]);
+    put(cross_map, f, Vector(d.x(), d.y(), d.z()));
+  }
+  for(auto v : vertices(tm)) put(index_map, v, Index_value(field.indices[get(vim, v)]) / Index_value(4));
+}
+
+} // namespace internal
+
 /// \ingroup PkgConsistentCrossFieldsRef
 /// `design_symmetric_cross_field()` with a chain of named parameters in place of the
 /// options (`design_options(np)`), e.g.
@@ -724,25 +752,57 @@ Design_report design_symmetric_cross_field(const TriangleMesh& tm, const Pointwi
                                            FaceVectorMap cross_map, VertexIndexValueMap index_map,
                                            const NamedParameters& np = CGAL::parameters::default_values())
 {
-  typedef typename boost::property_traits<VertexIndexValueMap>::value_type Index_value;
-  static_assert(std::is_floating_point<Index_value>::value,
-                "the index map must hold a floating-point type: the indices are multiples of 1/4");
-  typedef typename boost::property_traits<FaceVectorMap>::value_type Cross_value;
-  static_assert(std::is_constructible<Cross_value, double, double, double>::value,
-                "the cross map must hold a 3D vector type constructible from its three coordinates");
   const Design_options o = design_options(np);
   const Cross_field_shape shape(tm, np);
   Design_report report;
   const Cross_field field = design_symmetric_cross_field(shape, self_map, o, report);
-  typedef typename boost::property_traits<FaceVectorMap>::value_type Vector;
-  auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  for(auto f : faces(tm)) {
-    const int i = static_cast<int>(get(fim, f));
-    const Eigen::Vector3d d = shape.frames().to_vector(i, field.crosses[i]);
-    put(cross_map, f, Vector(d.x(), d.y(), d.z()));
-  }
-  for(auto v : vertices(tm)) put(index_map, v, field.indices[get(vim, v)] / 4.);
+  internal::write_cross_field(tm, shape, field, cross_map, index_map, np);
+  return report;
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The one-call entry point for two meshes given as FaceGraphs: designs their consistent
+/// cross fields (see the overload on `Cross_field_shape`s) and writes one unit vector of the
+/// cross of every face (world coordinates) and the index of every vertex (a multiple of 1/4)
+/// of each mesh into its property maps. The meshes may differ in connectivity, vertex count
+/// and genus.
+///
+/// \tparam TriangleMesh1, TriangleMesh2 models of `FaceGraph`, triangle meshes
+/// \tparam FaceVectorMap1, FaceVectorMap2 writable property maps face -> `Vector_3`
+/// \tparam VertexIndexValueMap1, VertexIndexValueMap2 writable property maps vertex -> a
+///         floating-point type (checked at compile time)
+/// \param tm1, tm2 the meshes
+/// \param map12 the pointwise map from `tm1` into `tm2` (one image per vertex of `tm1`)
+/// \param map21 the map from `tm2` into `tm1`; if it has no images, it is derived from
+///        `map12` (`inverse_pointwise_map()`)
+/// \param cross_map1, index_map1 receive the crosses and indices of `tm1`
+/// \param cross_map2, index_map2 receive those of `tm2`
+/// \param np1 the named parameters of `tm1` (its point and index maps, those of
+///        `Cross_field_shape`) and of the design (`design_options()`)
+/// \param np2 the named parameters of `tm2` (those of `Cross_field_shape`)
+/// \return what the design computed (`Design_report`)
+/// \throws Invalid_input on a mesh or a map the design cannot use, or options out of range
+template <class TriangleMesh1, class TriangleMesh2, class FaceVectorMap1, class VertexIndexValueMap1,
+          class FaceVectorMap2, class VertexIndexValueMap2,
+          class NamedParameters1 = CGAL::parameters::Default_named_parameters,
+          class NamedParameters2 = CGAL::parameters::Default_named_parameters,
+          class = std::enable_if_t<!std::is_same<TriangleMesh1, Cross_field_shape>::value> >
+Design_report design_consistent_cross_fields(const TriangleMesh1& tm1, const TriangleMesh2& tm2,
+                                             const Pointwise_map& map12, const Pointwise_map& map21,
+                                             FaceVectorMap1 cross_map1, VertexIndexValueMap1 index_map1,
+                                             FaceVectorMap2 cross_map2, VertexIndexValueMap2 index_map2,
+                                             const NamedParameters1& np1 = CGAL::parameters::default_values(),
+                                             const NamedParameters2& np2 = CGAL::parameters::default_values())
+{
+  const Design_options o = design_options(np1);
+  const Cross_field_shape shape1(tm1, np1), shape2(tm2, np2);
+  const Pointwise_map derived =
+      map21.images.empty() ? inverse_pointwise_map(shape1.mesh(), shape2.mesh(), map12) : Pointwise_map();
+  Design_report report;
+  const std::array<Cross_field, 2> fields =
+      design_consistent_cross_fields(shape1, shape2, map12, map21.images.empty() ? derived : map21, o, report);
+  internal::write_cross_field(tm1, shape1, fields[0], cross_map1, index_map1, np1);
+  internal::write_cross_field(tm2, shape2, fields[1], cross_map2, index_map2, np2);
   return report;
 }
 

@@ -132,7 +132,7 @@ inline Alignment_term alignment_term(const Face_frames& frames, const std::vecto
 ///
 /// \param m the mesh (`Cross_field_shape::mesh()`)
 /// \param frames its face frames (for the areas)
-inline Sparse_matrix face_to_vertex_interpolation(const internal::Triangle_mesh_arrays& m,
+inline Sparse_matrix face_to_vertex_interpolation(const Triangle_mesh_arrays& m,
                                                   const Face_frames& frames)
 {
   std::vector<double> total(m.number_of_vertices(), 0.);
@@ -179,7 +179,7 @@ inline std::vector<std::array<Complex, 3> > gradient_coefficients(const Triangle
 /// \param m the mesh (`Cross_field_shape::mesh()`)
 /// \param frames its face frames
 /// \param f the values of the function at the vertices
-inline std::vector<Complex> face_gradients(const internal::Triangle_mesh_arrays& m,
+inline std::vector<Complex> face_gradients(const Triangle_mesh_arrays& m,
                                            const Face_frames& frames, const Eigen::VectorXd& f)
 {
   const std::vector<std::array<Complex, 3> > w = internal::gradient_coefficients(m, frames);
@@ -198,7 +198,7 @@ inline std::vector<Complex> face_gradients(const internal::Triangle_mesh_arrays&
 /// \param frames its face frames
 /// \param interpolation \f$ I_V^F \f$ (`face_to_vertex_interpolation()`)
 /// \param f the values of the function at the vertices
-inline Sparse_matrix directional_derivative_operator(const internal::Triangle_mesh_arrays& m,
+inline Sparse_matrix directional_derivative_operator(const Triangle_mesh_arrays& m,
                                                      const Face_frames& frames,
                                                      const Sparse_matrix& interpolation,
                                                      const Eigen::VectorXd& f)

@@ -213,7 +213,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
                                                       Parametrization_report& report,
                                                       const std::vector<std::array<int, 3> >& period_jumps = {})
 {
-  const internal::Triangle_mesh_arrays& m = shape.mesh();
+  const Triangle_mesh_arrays& m = shape.mesh();
   const Face_frames& frames = shape.frames();
   const int nf = m.number_of_faces(), nv = m.number_of_vertices();
   if(!(options.edge_length > 0.) || !std::isfinite(options.edge_length))

@@ -7,7 +7,7 @@
 #include <CGAL/Consistent_cross_fields/exceptions.h>
 
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -37,8 +37,8 @@ namespace Consistent_cross_fields {
 /// \param phi the map to invert, one image per vertex of `source`
 /// \return \f$ \phi^{-1} \f$, one image (a face of `source` and barycentric weights) per vertex of `target`
 /// \throws Invalid_input if `phi` collapses every face
-inline Pointwise_map inverse_pointwise_map(const internal::Triangle_mesh_arrays& source,
-                                           const internal::Triangle_mesh_arrays& target, const Pointwise_map& phi)
+inline Pointwise_map inverse_pointwise_map(const Triangle_mesh_arrays& source,
+                                           const Triangle_mesh_arrays& target, const Pointwise_map& phi)
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
   typedef K::Triangle_3 Triangle;

@@ -34,7 +34,7 @@ struct Face_curvature
 /// \param m the mesh (`Cross_field_shape::mesh()`, unit total area)
 /// \param frames its face frames, in which the directions are expressed
 inline std::vector<Face_curvature>
-principal_curvatures(const internal::Triangle_mesh_arrays& m, const Face_frames& frames)
+principal_curvatures(const Triangle_mesh_arrays& m, const Face_frames& frames)
 {
   const int nf = m.number_of_faces(), nv = m.number_of_vertices();
   // angle-weighted vertex normals

@@ -17,7 +17,7 @@
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
 #include <CGAL/Consistent_cross_fields/internal/Boundary_ears.h>
 #include <CGAL/Consistent_cross_fields/internal/Quad_hole_filling.h>
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -877,7 +877,7 @@ int count_irregular_vertices(const PolygonMesh& quads)
 ///
 /// \throws Invalid_input if `p` does not have as many faces as `m`
 template <class PolygonMesh>
-Quad_extraction_report extract_quad_mesh(const internal::Triangle_mesh_arrays& m,
+Quad_extraction_report extract_quad_mesh(const Triangle_mesh_arrays& m,
                                          const Seamless_parametrization& p,
                                          PolygonMesh& quads,
                                          std::vector<int>* source_vertex = nullptr)

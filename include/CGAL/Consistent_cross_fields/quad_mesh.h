@@ -451,7 +451,7 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
   Quad_mesh_report report;
   CGAL::Real_timer timer;
   timer.start();
-  const internal::Triangle_mesh_arrays& m = shape.mesh();
+  const Triangle_mesh_arrays& m = shape.mesh();
   double edge_length = options.edge_length;
   if(edge_length == 0.) {
     Eigen::Vector3d lo = m.points.front(), hi = m.points.front();

@@ -119,7 +119,7 @@ inline Angle_error_summary symmetry_angle_error(const Cross_field_shape& shape,
   typedef std::vector<K::Triangle_3>::const_iterator Iterator;
   typedef CGAL::AABB_triangle_primitive<K, Iterator> Primitive;
   typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
-  const internal::Triangle_mesh_arrays& m = shape.mesh();
+  const Triangle_mesh_arrays& m = shape.mesh();
   const Face_frames& frames = shape.frames();
   const int nf = m.number_of_faces();
   auto P = [](const Eigen::Vector3d& p) { return K::Point_3(p.x(), p.y(), p.z()); };

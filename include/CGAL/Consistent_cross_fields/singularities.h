@@ -45,7 +45,7 @@ inline std::vector<Complex> unit_crosses(const std::vector<Complex>& u)
 /// \param m the mesh (`Cross_field_shape::mesh()`)
 /// \param transports its connection (`Cross_field_shape::transports()`)
 inline std::vector<std::array<Complex, 3> >
-face_edge_transports(const internal::Triangle_mesh_arrays& m, const std::vector<Edge_transport>& transports)
+face_edge_transports(const Triangle_mesh_arrays& m, const std::vector<Edge_transport>& transports)
 {
   std::vector<std::array<Complex, 3> > r(m.number_of_faces(), {{Complex(1.), Complex(1.), Complex(1.)}});
   for(const Edge_transport& e : transports) {
@@ -119,7 +119,7 @@ std::vector<int> quarter_indices_from_turns(const Triangle_mesh_arrays& m, const
 /// \param transports its connection (`Cross_field_shape::transports()`)
 /// \param u the power vectors of the field, one per face
 /// \return four times the index of every vertex
-inline std::vector<int> singularity_indices(const internal::Triangle_mesh_arrays& m,
+inline std::vector<int> singularity_indices(const Triangle_mesh_arrays& m,
                                             const std::vector<Edge_transport>& transports,
                                             const std::vector<Complex>& u)
 {

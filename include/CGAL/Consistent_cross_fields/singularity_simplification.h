@@ -932,7 +932,7 @@ inline Cross_field simplify_singularities(const Cross_field_shape& shape, const 
                                           const Singularity_simplification_options& options,
                                           Singularity_simplification_report& report)
 {
-  const internal::Triangle_mesh_arrays& m = shape.mesh();
+  const Triangle_mesh_arrays& m = shape.mesh();
   Cross_field result;
   result.period_jumps = field.period_jumps;
   result.crosses = internal::simplify_singularities(shape, field.crosses, options, report, &result.period_jumps);

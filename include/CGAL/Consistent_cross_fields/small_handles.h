@@ -7,7 +7,7 @@
 #include <CGAL/Consistent_cross_fields/exceptions.h>
 
 #include <CGAL/Consistent_cross_fields/internal/Small_handles.h>
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>

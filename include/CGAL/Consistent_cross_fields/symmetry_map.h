@@ -6,7 +6,7 @@
 
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/internal/Parallel_for.h>
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -34,6 +34,29 @@ struct Reflection_plane
 {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< a point of the plane
   Eigen::Vector3d normal = Eigen::Vector3d::UnitX(); ///< the unit normal of the plane
+
+  /// the plane x = 0
+  Reflection_plane() = default;
+  /// the plane of a kernel's `Plane_3` (its point and its normalized orthogonal vector)
+  /// \throws Invalid_input if the plane is degenerate (a zero orthogonal vector)
+  template <class Plane_3, class = decltype(std::declval<const Plane_3&>().orthogonal_vector())>
+  explicit Reflection_plane(const Plane_3& plane)
+  {
+    const auto p = plane.point();
+    const auto n = plane.orthogonal_vector();
+    point = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    normal = Eigen::Vector3d(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
+    if(!(normal.norm() > 0.) || !normal.allFinite() || !point.allFinite())
+      throw Invalid_input("the reflection plane is degenerate (no orthogonal vector)");
+    normal.normalize();
+  }
+  /// the plane as the kernel's `Plane_3` (through `point`, orthogonal to `normal`)
+  template <class Kernel>
+  typename Kernel::Plane_3 plane_3() const
+  {
+    return typename Kernel::Plane_3(typename Kernel::Point_3(point.x(), point.y(), point.z()),
+                                    typename Kernel::Vector_3(normal.x(), normal.y(), normal.z()));
+  }
 
   /// the mirror image of the point `p`
   Eigen::Vector3d reflect_point(const Eigen::Vector3d& p) const

@@ -10,7 +10,7 @@
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_BOUNDARY_EARS_H
 
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <array>
 

@@ -16,7 +16,7 @@
 
 #include <CGAL/Consistent_cross_fields/internal/Union_find.h>
 #include <CGAL/Consistent_cross_fields/Seamless_parametrization.h>
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <algorithm>
 #include <array>

@@ -9,7 +9,7 @@
 #include <CGAL/Consistent_cross_fields/Face_frames.h>
 #include <CGAL/Consistent_cross_fields/connection.h>
 #include <CGAL/Consistent_cross_fields/singularities.h>
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <array>
 #include <cmath>

@@ -12,7 +12,7 @@
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_FEATURE_LINES_H
 
 #include <CGAL/Consistent_cross_fields/Face_frames.h>
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <Eigen/Dense>
 

@@ -13,7 +13,7 @@
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_GRID_SIZING_H
 
 #include <CGAL/Consistent_cross_fields/Face_frames.h>
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 #include <CGAL/Consistent_cross_fields/principal_curvature_directions.h>
 
 #include <algorithm>

@@ -14,7 +14,7 @@
 #include <CGAL/Consistent_cross_fields/internal/Integer_grid_system.h>
 #include <CGAL/Consistent_cross_fields/internal/Integer_last_cholesky.h>
 #include <CGAL/Consistent_cross_fields/internal/Parametrization_untangler.h>
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Sparse>

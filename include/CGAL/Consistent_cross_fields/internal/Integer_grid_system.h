@@ -14,7 +14,7 @@
 #include <CGAL/Consistent_cross_fields/connection.h>
 #include <CGAL/Consistent_cross_fields/internal/Combed_cross_field.h>
 #include <CGAL/Consistent_cross_fields/internal/Linear_constraint_eliminator.h>
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <Eigen/Sparse>
 

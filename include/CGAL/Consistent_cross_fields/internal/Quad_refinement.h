@@ -16,7 +16,7 @@
 
 #include <CGAL/Consistent_cross_fields/Face_frames.h>
 #include <CGAL/Consistent_cross_fields/internal/Grid_sizing.h>
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <Eigen/Core>
 

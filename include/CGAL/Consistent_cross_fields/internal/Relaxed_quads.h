@@ -11,7 +11,7 @@
 
 #include <CGAL/Consistent_cross_fields/internal/Normal_under_point.h>
 #include <CGAL/Consistent_cross_fields/internal/Scaled_jacobian.h>
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>

@@ -13,7 +13,7 @@
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_SMALL_HANDLES_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_SMALL_HANDLES_H
 
-#include <CGAL/Consistent_cross_fields/internal/Triangle_mesh_arrays.h>
+#include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <algorithm>
 #include <functional>

@@ -5,8 +5,8 @@
 // works on these plain arrays (as in Directional), indexed by the vertex and face index
 // maps of the input, so that a FaceGraph model is traversed once.
 
-#ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_TRIANGLE_MESH_ARRAYS_H
-#define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_TRIANGLE_MESH_ARRAYS_H
+#ifndef CGAL_CONSISTENT_CROSS_FIELDS_TRIANGLE_MESH_ARRAYS_H
+#define CGAL_CONSISTENT_CROSS_FIELDS_TRIANGLE_MESH_ARRAYS_H
 
 #include <CGAL/Consistent_cross_fields/exceptions.h>
 
@@ -28,30 +28,39 @@
 
 namespace CGAL {
 namespace Consistent_cross_fields {
-namespace internal {
-
-/// Plain-array view of a triangle mesh, with coordinates normalized to unit total area.
+/// \ingroup PkgConsistentCrossFieldsRef
+/// A triangle mesh as plain arrays, with coordinates normalized to unit total area: the form
+/// in which every numerical stage of the package reads a mesh (`Cross_field_shape::mesh()`),
+/// indexed by the vertex and face index maps of the input.
 ///
 /// Corner `i` of face `f` is `faces[f][i]`; edge `i` of `f` goes from corner `i` to corner
 /// `(i+1)%3`. `neighbor[f][i]` is the face across edge `i` (or -1 on the boundary) and
 /// `neighbor_edge[f][i]` the index of the same edge in that face.
 struct Triangle_mesh_arrays
 {
-  std::vector<Eigen::Vector3d> points;          // normalized: (world - center) * scale
-  std::vector<std::array<int, 3> > faces;
-  std::vector<std::array<int, 3> > neighbor;
-  std::vector<std::array<int, 3> > neighbor_edge;
-  std::vector<char> vertex_on_boundary;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();
-  double scale = 1.;                            // world lengths times scale = normalized
+  std::vector<Eigen::Vector3d> points;              ///< normalized: (world - `center`) * `scale`
+  std::vector<std::array<int, 3> > faces;           ///< the three vertices of every face
+  std::vector<std::array<int, 3> > neighbor;        ///< the face across every edge, or -1
+  std::vector<std::array<int, 3> > neighbor_edge;   ///< the index of every edge in its neighbor
+  std::vector<char> vertex_on_boundary;             ///< 1 for the vertices on the boundary
+  Eigen::Vector3d center = Eigen::Vector3d::Zero(); ///< the area-weighted centroid of the input
+  double scale = 1.;                                ///< world lengths times `scale` = normalized
 
+  /// the number of vertices
   int number_of_vertices() const { return static_cast<int>(points.size()); }
+  /// the number of faces
   int number_of_faces() const { return static_cast<int>(faces.size()); }
+  /// the normalized position of corner `i` of face `f`
   const Eigen::Vector3d& corner(int f, int i) const { return points[faces[f][i]]; }
-  // edge vector from corner i to corner i+1
+  /// the edge vector from corner `i` to corner `i+1` of face `f`
   Eigen::Vector3d edge(int f, int i) const { return corner(f, (i + 1) % 3) - corner(f, i); }
+  /// the world position of the normalized point `p`
   Eigen::Vector3d to_world(const Eigen::Vector3d& p) const { return center + p / scale; }
 };
+
+namespace internal {
+
+typedef Consistent_cross_fields::Triangle_mesh_arrays Triangle_mesh_arrays;
 
 /// Computes `neighbor`, `neighbor_edge` and `vertex_on_boundary` from `faces`. Throws
 /// `Invalid_input` if an oriented edge is used twice (non-manifold or inconsistently
