@@ -168,6 +168,7 @@ struct Options
   double feature_angle = -1.;    // -1: default_feature_angle
   int repair_rounds = CCF::Quad_mesh_options().repair_rounds;
   int refinement_rounds = CCF::Quad_mesh_options().refinement_rounds;
+  double handle_sizing = CCF::Quad_mesh_options().handle_sizing;
   double cancellation_distance = CCF::Design_options().cancellation_distance; // in edge lengths
   std::string quad_layout;    // "", "mirror", "independent"; "": mirror with --symmetry and alpha_c > 0
   bool quiet = false;
@@ -283,6 +284,10 @@ void print_help(std::ostream& out)
       << "                      of the quads within an edge length of them and compute the quads\n"
       << "                      again, at most N times, keeping the better quads (default "
       << CCF::Quad_mesh_options().refinement_rounds << "; 0: no refinement)\n"
+      << "  --handle-sizing F   around the handles of the input smaller than the quads (scan\n"
+      << "                      tunnels of a few triangles), quads of F times the radius of the\n"
+      << "                      ball that holds each, so that the quad mesh keeps the genus\n"
+      << "                      (default 1/3; 0: none)\n"
       << "\n"
       << "Other:\n"
       << "  --keep-invalid      if a quad mesh is not valid, write every output anyway (the\n"
@@ -321,7 +326,7 @@ Options parse_options(int argc, char** argv)
                                             "--mesh2", "--map12", "--map21", "--field2",
                                             "--singularities2", "--quads", "--quads2",
                                             "--edge-length", "--cancellation-distance", "--curvature-sizing",
-                                            "--repair-rounds", "--refinement-rounds", "--feature-angle",
+                                            "--repair-rounds", "--refinement-rounds", "--handle-sizing", "--feature-angle",
                                             "--quad-layout",
                                             "--unit-length-solver",
                                             "--unit-length-iterations", "--threads"};
@@ -398,6 +403,8 @@ Options parse_options(int argc, char** argv)
       if(!parse_integer(value, n) || n < 0 || n > 100)
         usage_error("--repair-rounds: " + quote(value) + " must be an integer from 0 to 100");
       o.repair_rounds = static_cast<int>(n);
+    } else if(name == "--handle-sizing") {
+      o.handle_sizing = non_negative(name, value, "a factor of the radius of a handle", "0: none");
     } else if(name == "--refinement-rounds") {
       long long n = 0;
       if(!parse_integer(value, n) || n < 0 || n > 10)
@@ -473,6 +480,8 @@ Options parse_options(int argc, char** argv)
     usage_error("--feature-angle makes feature lines of the quad meshes: give --quads (or --quads2) too");
   if(seen.count("--repair-rounds") && o.quads.empty() && o.quads2.empty())
     usage_error("--repair-rounds repairs the quad meshes: give --quads (or --quads2) too");
+  if(seen.count("--handle-sizing") && o.quads.empty() && o.quads2.empty())
+    usage_error("--handle-sizing sizes the quad meshes: give --quads (or --quads2) too");
   if(seen.count("--refinement-rounds") && o.quads.empty() && o.quads2.empty())
     usage_error("--refinement-rounds refines the quad meshes: give --quads (or --quads2) too");
   if(!o.quad_layout.empty() && o.quads.empty())
@@ -1419,6 +1428,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     qo.feature_angle = o.feature_angle >= 0. ? o.feature_angle : default_feature_angle;
     qo.repair_rounds = o.repair_rounds;
     qo.refinement_rounds = o.refinement_rounds;
+    qo.handle_sizing = o.handle_sizing;
     // a symmetric design is repaired in mirror couples and sized symmetrically
     if(k == 0 && !pair && o.alpha_c > 0. && !self_map.images.empty())
       qo.vertex_symmetry = CCF::symmetry_vertex_map(self_map);
@@ -1639,6 +1649,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"untangling_budgets_exhausted\": " << r.relaxation.untangling_budgets_exhausted << "}"
         << ", \"refinement\": {\"rounds\": " << r.refinement_rounds
         << ", \"kept\": " << r.refinement_rounds_kept << "}"
+        << ", \"refined_handles\": " << r.refined_handles
         << ", \"failed_traces\": " << r.extraction.failed_traces
         << ", \"dropped_faces\": " << r.extraction.dropped_faces
         << ", \"singularities\": " << r.parametrization.singularities

@@ -623,12 +623,12 @@ else
   fail "--keep-invalid: every output written, valid false, exit status 3" "exit status $status" \
     "stderr: $(cat "$W/stderr")" "stats: $(cat "$OUT/q.json" 2>&1)"
 fi
-# a scan whose two handles are a few triangles each: the quads lose its genus, and the
-# message says where and why
+# a scan whose two handles are a few triangles each: without the quads made smaller around
+# them (--handle-sizing 0) the quads lose its genus, and the message says where and why
 if [ -n "$DATA" ]; then
-  run_bad "quad mesh without the input's small handles (femur)" \
+  run_bad "quad mesh without the input's small handles (femur, --handle-sizing 0)" \
     "femur.off|not valid|Euler characteristic 2 (input -2)|2 handle(s) of the input|around vertex|cannot keep them" \
-    --mesh "$DATA/femur.off" --alpha-c 0 --quads "$OUT/pre_quads.obj"
+    --mesh "$DATA/femur.off" --alpha-c 0 --quads "$OUT/pre_quads.obj" --handle-sizing 0
   if [ "$BAD_STATUS" -eq 3 ]; then pass "small handles lost: exit status 3"
   else fail "small handles lost: exit status 3" "exit status $BAD_STATUS"; fi
 fi

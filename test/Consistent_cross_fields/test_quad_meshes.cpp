@@ -952,6 +952,24 @@ static void test_quads_small_handles()
     VERIFY(f[0].genus == 1 && f[1].genus == 1 && d > f[0].radius + f[1].radius, "two distinct handles of genus 1");
     VERIFY(f[0].radius < 0.5 * h && f[1].radius < 0.5 * h, "each a few triangles: well within half the radius");
   }
+  // the quads go around the femur's handles when they are smaller there (handle_sizing), and
+  // lose them when they are not
+  if(f.size() == 2) {
+    const CCF::Cross_field_shape shape(femur);
+    CCF::Design_report dr;
+    const CCF::Pointwise_map none = CCF::reflection_symmetry_map(femur, CCF::axis_reflection_plane(femur, 0));
+    const CCF::Cross_field field = CCF::design_symmetric_cross_field(
+        shape, none, CCF::parameters::alpha_consistency(0.).edge_length(h), dr);
+    auto euler = [](const Mesh& q) { return int(num_vertices(q)) - int(num_edges(q)) + int(num_faces(q)); };
+    Mesh kept, lost;
+    const CCF::Quad_mesh_report rk = CCF::quad_mesh(shape, field, kept, CCF::parameters::edge_length(h));
+    const CCF::Quad_mesh_report rl = CCF::quad_mesh(shape, field, lost, CCF::parameters::edge_length(h).handle_sizing(0.));
+    std::cout << "femur at 2%: Euler characteristic " << euler(kept) << " with the handle sizing (" << rk.refined_handles
+              << " handles refined), " << euler(lost) << " without; input " << euler(femur) << std::endl;
+    VERIFY(rk.refined_handles == 2 && rl.refined_handles == 0, "both handles refined, none with handle_sizing(0)");
+    VERIFY(euler(kept) == euler(femur) && CGAL::is_closed(kept), "with the handle sizing the quads keep the femur's genus");
+    VERIFY(euler(lost) != euler(femur), "without it they lose it (the check can fail)");
+  }
   bool thrown = false;
   try {
     CCF::small_handles(t, -1.);
@@ -1063,10 +1081,11 @@ static void test_quads_named_parameters()
   const CCF::Quad_mesh_options q = CCF::quad_mesh_options(
       CCF::parameters::refinement_rounds(3).edge_length(0.5).stiffening_iterations(2).curvature_sizing(0.7)
           .vertex_point_map(0).min_size_ratio(0.3).feature_angle(60.).relaxation_sweeps(5).repair_rounds(2)
-          .repair_distance(4.).vertex_symmetry(symmetry).progress_callback([](const std::string&, double) {}));
+          .repair_distance(4.).vertex_symmetry(symmetry).handle_sizing(0.25)
+          .progress_callback([](const std::string&, double) {}));
   VERIFY(q.refinement_rounds == 3 && q.edge_length == 0.5 && q.stiffening_iterations == 2 && q.curvature_sizing == 0.7 &&
              q.min_size_ratio == 0.3 && q.feature_angle == 60. && q.relaxation_sweeps == 5 && q.repair_rounds == 2 &&
-             q.repair_distance == 4. && q.vertex_symmetry == symmetry && bool(q.progress),
+             q.repair_distance == 4. && q.vertex_symmetry == symmetry && q.handle_sizing == 0.25 && bool(q.progress),
          "quad_mesh_options() reads every parameter of the chain");
   const CCF::Mirror_quad_mesh_options mo = CCF::mirror_quad_mesh_options(
       CCF::parameters::mirror_side(-1).alpha_alignment(0.05).mirror_snap_distance(0.1).edge_length(0.3)

@@ -51,6 +51,7 @@
   X(repair_rounds_t, repair_rounds)                   \
   X(repair_distance_t, repair_distance)               \
   X(refinement_rounds_t, refinement_rounds)           \
+  X(handle_sizing_t, handle_sizing)                   \
   X(vertex_symmetry_t, vertex_symmetry)               \
   X(mirror_side_t, mirror_side)                       \
   X(mirror_snap_distance_t, mirror_snap_distance)     \
@@ -305,6 +306,11 @@ Named_parameters<K, unspecified_type> refinement_rounds(const K& value);
 /// (`Quad_mesh_options::vertex_symmetry`). Default: empty.
 template <class K>
 Named_parameters<K, unspecified_type> vertex_symmetry(const K& value);
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// A `double`: the quads around the handles smaller than them get this fraction of the radius
+/// of the ball that holds each (`Quad_mesh_options::handle_sizing`). Default: 1/3; 0: none.
+template <class K>
+Named_parameters<K, unspecified_type> handle_sizing(const K& value);
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
 /// An `int`: the half that `mirror_symmetric_quad_mesh()` quadrangulates, +1, -1 or 0 for
 /// the finer one (`Mirror_quad_mesh_options::side`). Default: 0.

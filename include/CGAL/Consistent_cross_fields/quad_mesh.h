@@ -79,6 +79,12 @@ struct Quad_mesh_options
   /// parametrization on. A round is kept if its quads are better: valid before not, then
   /// fewer inverted corners, then a smaller share of corners below 0.5. 0: no refinement
   int refinement_rounds = 1;
+  /// the handles of the input that fit in a ball of radius r smaller than the edge length
+  /// (`small_handles()`: the tunnels and bridges of a few triangles that scans leave) get quads
+  /// of edge `handle_sizing` times r (at least 0.05, at most 0.5 edge lengths) within one edge
+  /// length of the ball's center, so that the quad mesh can go around them and keep the genus
+  /// of the input (`Quad_mesh_report::refined_handles`). 0: none
+  double handle_sizing = 1. / 3.;
   /// empty, or the map of the vertices onto themselves that the field respects (a mirror
   /// symmetry, `symmetry_vertex_map()`): the repairs are then made in mirror couples, and
   /// the sizes of the curvature sizing are made symmetric
@@ -91,7 +97,7 @@ struct Quad_mesh_options
 /// The options of `quad_mesh()` of a chain of named parameters: the parameters `np` names
 /// (`edge_length`, `stiffening_iterations`, `curvature_sizing`, `min_size_ratio`,
 /// `feature_angle`, `relaxation_sweeps`, `repair_rounds`, `repair_distance`,
-/// `refinement_rounds`, `vertex_symmetry`, `progress_callback`; see
+/// `refinement_rounds`, `handle_sizing`, `vertex_symmetry`, `progress_callback`; see
 /// \ref PkgConsistentCrossFieldsNamedParameters), the others as in `defaults`.
 template <class NamedParameters>
 Quad_mesh_options quad_mesh_options(const NamedParameters& np, Quad_mesh_options defaults = Quad_mesh_options())
@@ -109,6 +115,7 @@ Quad_mesh_options quad_mesh_options(const NamedParameters& np, Quad_mesh_options
   o.repair_rounds = choose_parameter(get_parameter(np, np_::repair_rounds), o.repair_rounds);
   o.repair_distance = choose_parameter(get_parameter(np, np_::repair_distance), o.repair_distance);
   o.refinement_rounds = choose_parameter(get_parameter(np, np_::refinement_rounds), o.refinement_rounds);
+  o.handle_sizing = choose_parameter(get_parameter(np, np_::handle_sizing), o.handle_sizing);
   o.vertex_symmetry = choose_parameter(get_parameter(np, np_::vertex_symmetry), o.vertex_symmetry);
   o.progress = choose_parameter(get_parameter(np, np_::progress_callback), o.progress);
   return o;
@@ -156,9 +163,13 @@ struct Quad_mesh_report
   /// must have its irregular vertices
   std::vector<char> singular_vertices;
   /// the handles of the input that fit in a ball of radius one edge length (`small_handles()`):
-  /// quads of this size cannot keep them, and where the quad mesh has lost the input's genus
+  /// quads of this size cannot keep them without the refinement around them
+  /// (`Quad_mesh_options::handle_sizing`), and where the quad mesh has lost the input's genus
   /// these are the handles it lost. Empty on a mesh of genus 0.
   std::vector<Small_handle> small_handles;
+  /// the small handles around which the size of the quads was reduced
+  /// (`Quad_mesh_options::handle_sizing`)
+  int refined_handles = 0;
   std::vector<std::pair<std::string, double> > stage_seconds; ///< in the order they ran
 
   /// an all-quad mesh of the whole surface, with irregular vertices at the singularities
@@ -475,6 +486,12 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
   po.vertex_symmetry = options.vertex_symmetry;
   po.feature_angle = options.feature_angle;
   po.progress = options.progress;
+  if(!(options.handle_sizing >= 0.) || !std::isfinite(options.handle_sizing))
+    throw Invalid_input("handle_sizing must be 0 (none) or positive");
+  std::vector<internal::Handle_ball> balls;
+  for(const Small_handle& hd : handles) balls.push_back({int(hd.vertex), hd.radius * m.scale});
+  const int refined_handles = internal::refine_face_sizes_at_handles(
+      m, shape.frames(), balls, edge_length * m.scale, options.handle_sizing, options.vertex_symmetry, po.face_sizes);
   std::vector<int> source;
   internal::quads_of_parametrization<EigenSolver>(shape, field, po, options, quads, report, source);
   for(int round = 0; round < options.refinement_rounds && internal::quads_are_poor(report); ++round) {
@@ -501,6 +518,7 @@ Quad_mesh_report quad_mesh(const Cross_field_shape& shape, const Cross_field& fi
   }
   if(source_vertex) source_vertex->swap(source);
   report.small_handles.swap(handles);
+  report.refined_handles = refined_handles;
   report.stage_seconds.insert(report.stage_seconds.begin(), std::make_pair(std::string("small handles"), handle_seconds));
   return report;
 }

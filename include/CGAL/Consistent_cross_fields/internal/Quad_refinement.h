@@ -9,7 +9,9 @@
 // quads themselves say where they are too large: within one edge length of the input faces
 // under the poor corners, the size is halved, going back to the size asked for over about
 // half an edge length beyond, and the map is computed again (`quad_mesh()`,
-// `Quad_mesh_options::refinement_rounds`).
+// `Quad_mesh_options::refinement_rounds`). The same refinement, asked for before the first
+// parametrization, lets the quads go around the handles of the input that are smaller than
+// them (`Quad_mesh_options::handle_sizing`).
 
 #ifndef CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_QUAD_REFINEMENT_H
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTERNAL_QUAD_REFINEMENT_H
@@ -93,6 +95,38 @@ inline void refine_face_sizes(const Triangle_mesh_arrays& m, const Face_frames& 
   for(int f = 0; f < nf; ++f) refined[f] = std::exp(log_factor[f]);
   if(!vertex_symmetry.empty()) symmetrize_face_sizes(m, frames, vertex_symmetry, refined);
   for(int f = 0; f < nf; ++f) sizes[f] = std::max(1e-3, std::min(1., sizes[f] * refined[f]));
+}
+
+/// A handle of the input smaller than the quads: the center vertex and the radius of the
+/// ball that holds it (`small_handles()`), in the units of `Triangle_mesh_arrays::points`.
+struct Handle_ball
+{
+  int vertex = 0;
+  double radius = 0.;
+};
+
+/// Multiplies `sizes` by the refinement that lets the quads go around the handles smaller
+/// than them: a handle in a ball of radius r has a loop of length about 2 r or less, which
+/// quads of edge h > r cannot follow (the quad mesh loses the genus, and the map folds where
+/// it tries). Within `h` of the center of each ball the size becomes `fraction` r / h (at
+/// least 0.05, at most 0.5), going back to 1 over about h/2 beyond, as in
+/// `refine_face_sizes()`. Returns the number of handles refined.
+inline int refine_face_sizes_at_handles(const Triangle_mesh_arrays& m, const Face_frames& frames,
+                                        const std::vector<Handle_ball>& handles, double h, double fraction,
+                                        const std::vector<int>& vertex_symmetry, std::vector<double>& sizes)
+{
+  if(!(fraction > 0.) || !(h > 0.)) return 0;
+  int refined = 0;
+  for(const Handle_ball& b : handles) {
+    std::vector<int> seeds;
+    for(int f = 0; f < m.number_of_faces(); ++f)
+      if(m.faces[f][0] == b.vertex || m.faces[f][1] == b.vertex || m.faces[f][2] == b.vertex) seeds.push_back(f);
+    const double factor = std::max(0.05, std::min(0.5, fraction * b.radius / h));
+    if(seeds.empty() || !(b.radius < h)) continue;
+    refine_face_sizes(m, frames, seeds, h, factor, vertex_symmetry, sizes);
+    ++refined;
+  }
+  return refined;
 }
 
 } // namespace internal
