@@ -47,6 +47,14 @@ foreach(case quads_closed quads_organic quads_boundary quads_symmetric quads_pai
   add_test(NAME quads_${case} COMMAND test_quad_meshes ${case} ${CCF_TEST_DATA})
 endforeach()
 
+# an int-valued index map does not compile: the build of this target must fail, and say why
+add_executable(int_index_map_rejected EXCLUDE_FROM_ALL int_index_map_rejected.cpp)
+target_link_libraries(int_index_map_rejected PRIVATE Consistent_cross_fields)
+add_test(NAME compile_int_index_map_rejected
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target int_index_map_rejected)
+set_tests_properties(compile_int_index_map_rejected PROPERTIES
+                     PASS_REGULAR_EXPRESSION "the index map must hold a floating-point type")
+
 add_test(NAME cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh
                  $<TARGET_FILE:consistent_cross_fields> ${CMAKE_CURRENT_BINARY_DIR}/cli_scratch ${CCF_TEST_DATA})
