@@ -15,6 +15,7 @@
 #include <CGAL/Consistent_cross_fields/Functional_map.h>
 #include <CGAL/Consistent_cross_fields/Pointwise_map.h>
 #include <CGAL/Consistent_cross_fields/inverse_pointwise_map.h>
+#include <CGAL/Consistent_cross_fields/map_quality.h>
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/mirror_symmetric_quad_mesh.h>
 #include <CGAL/Consistent_cross_fields/quad_mesh.h>
@@ -82,6 +83,32 @@ struct Cli_error : std::runtime_error
 // the mean distance of the mirror images of the vertices to the surface, as a fraction of the
 // bounding-box diagonal, above which --symmetry warns that the mesh is not symmetric
 constexpr double poor_mirror_distance = 0.02;
+
+// the measures of pointwise_map_quality() above which a given pointwise map is called poor:
+// the known conformal pairs and mirror self-maps of the tests stay below a Dirichlet ratio of
+// 1.02 and 0.5% of distorted or folded area, 4-ring noise reaches 22 and 15%, a tear 3.6 and
+// 8%, a half folded onto the other 50% (test pairs_map_quality)
+constexpr double poor_dirichlet_ratio = 2., poor_distorted_area = 0.05, poor_folded_area = 0.05,
+                 poor_round_trip = 0.02;
+
+/// why `q` makes its map poor ("" if it does not); the round trip is judged apart, for the two
+/// maps of a pair together (a self-map need not be its own inverse: a rotational symmetry)
+std::string poor_map_reasons(const CCF::Pointwise_map_quality& q)
+{
+  std::string why;
+  auto add = [&](bool poor, const std::string& what) {
+    if(poor) why += (why.empty() ? "" : ", ") + what;
+  };
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, "its Dirichlet energy is %.3g times the area it maps onto (1 for a conformal map)",
+                q.dirichlet_ratio);
+  add(q.dirichlet_ratio > poor_dirichlet_ratio, buffer);
+  std::snprintf(buffer, sizeof buffer, "%.3g%% of the area is torn or distorted", 100. * q.distorted_area);
+  add(q.distorted_area > poor_distorted_area, buffer);
+  std::snprintf(buffer, sizeof buffer, "%.3g%% of the area is folded over", 100. * q.folded_area);
+  add(q.folded_area > poor_folded_area, buffer);
+  return why;
+}
 
 /// the program's --curvature-sizing and --feature-angle: the library's
 const double default_curvature_sizing = CCF::Quad_mesh_options().curvature_sizing;
@@ -1358,6 +1385,46 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       usage_error("--quad-layout transfer carries the quads by a pointwise map: " + quote(o.map12.empty() ? o.map21 : o.map12) +
                   " is a functional map");
   }
+  // how far the given pointwise maps are from continuous, conformal ones
+  struct Measured_map
+  {
+    std::string name;
+    CCF::Pointwise_map_quality quality;
+  };
+  std::vector<Measured_map> measured_maps;
+  bool poor_map = false;
+  if(!functional && pair && consistency) {
+    progress.say("measuring the maps");
+    measured_maps.push_back({"map12", CCF::pointwise_map_quality(shape.mesh(), shape2->mesh(), map12, &map21)});
+    measured_maps.push_back({"map21", CCF::pointwise_map_quality(shape2->mesh(), shape.mesh(), map21, &map12)});
+  } else if(!functional && !pair && !o.self_map.empty() && consistency) {
+    progress.say("measuring the map");
+    measured_maps.push_back({"self_map", CCF::pointwise_map_quality(shape.mesh(), shape.mesh(), self_map, &self_map)});
+  }
+  for(const Measured_map& mm : measured_maps) {
+    const std::string why = poor_map_reasons(mm.quality);
+    if(why.empty()) continue;
+    poor_map = true;
+    const std::string& path = mm.name == "map12" ? o.map12 : mm.name == "map21" ? o.map21 : o.self_map;
+    const std::string which = path.empty() ? "the map derived for --" + mm.name : quote(path);
+    std::fprintf(stderr,
+                 "%s: warning: %s is far from a continuous, conformal correspondence: %s; the consistency will "
+                 "pull the field toward what the map says (--alpha-c 0 designs without the map)\n",
+                 program, which.c_str(), why.c_str());
+  }
+  if(measured_maps.size() == 2) {
+    const double round_trip = std::max(measured_maps[0].quality.round_trip_distance, measured_maps[1].quality.round_trip_distance);
+    if(round_trip > poor_round_trip) {
+      poor_map = true;
+      std::fprintf(stderr,
+                   "%s: warning: %s and %s are far from inverse to each other: a round trip lands on average up to "
+                   "%.3g times the root of the area away from its start (more than %g); the two meshes are pulled "
+                   "toward different correspondences\n",
+                   program, (o.map12.empty() ? std::string("the derived map12") : quote(o.map12)).c_str(),
+                   (o.map21.empty() ? std::string("the derived map21") : quote(o.map21)).c_str(), round_trip,
+                   poor_round_trip);
+    }
+  }
   stages.emplace_back("map", stage.time());
   stage.reset();
 
@@ -1754,6 +1821,16 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"mean_mirror_distance\": " << json_number(mirror_distance)
         << ", \"relative_mirror_distance\": " << json_number(relative_mirror_distance)
         << ", \"poor\": " << (poor_symmetry ? "true" : "false") << "},\n";
+    if(!measured_maps.empty()) {
+      j << "  \"map_quality\": {";
+      for(const Measured_map& mm : measured_maps)
+        j << json_string(mm.name) << ": {\"dirichlet_ratio\": " << json_number(mm.quality.dirichlet_ratio)
+          << ", \"distorted_area\": " << json_number(mm.quality.distorted_area)
+          << ", \"folded_area\": " << json_number(mm.quality.folded_area)
+          << ", \"median_stretch\": " << json_number(mm.quality.median_stretch)
+          << ", \"round_trip_distance\": " << json_number(mm.quality.round_trip_distance) << "}, ";
+      j << "\"poor\": " << (poor_map ? "true" : "false") << "},\n";
+    }
     j << "  \"stages\": {";
     for(std::size_t i = 0; i < stages.size(); ++i)
       j << (i ? ", " : "") << json_string(stages[i].first) << ": " << json_number(stages[i].second, "%.6g");

@@ -28,7 +28,7 @@ endforeach()
 
 add_executable(test_pairs_and_reduced_bases test_pairs_and_reduced_bases.cpp)
 target_link_libraries(test_pairs_and_reduced_bases PRIVATE Consistent_cross_fields)
-foreach(case conformal_pair genus_one_pair vertex_counts_differ_by_three reduced_basis_convergence noisy_maps face_graph_pair
+foreach(case conformal_pair genus_one_pair vertex_counts_differ_by_three reduced_basis_convergence noisy_maps face_graph_pair map_quality
              functional_maps reduced_term)
   add_test(NAME pairs_${case} COMMAND test_pairs_and_reduced_bases ${case} ${CCF_TEST_DATA})
 endforeach()

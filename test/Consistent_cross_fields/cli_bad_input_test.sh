@@ -604,6 +604,51 @@ else
 fi
 rm -f "$OUT/p.json" "$OUT/s.json"
 
+# a poor pointwise map: every vertex of the icosphere sent to a random vertex; the run goes on
+# (exit 0) with a warning that names the file and the measure, and the stats say so; the
+# identity gives no warning. The same for the second map of a pair.
+python3 - "$ICO" "$IN/ico_identity.map" "$IN/ico_scrambled.map" <<'PY'
+import random, sys
+with open(sys.argv[1]) as f:
+    words = f.read().split()
+n = int(words[1])
+random.seed(5)
+open(sys.argv[2], "w").write("".join("%d\n" % v for v in range(n)))
+open(sys.argv[3], "w").write("".join("%d\n" % random.randrange(n) for v in range(n)))
+PY
+reset_outputs
+"$EXE" --mesh "$ICO" --self-map "$IN/ico_scrambled.map" --stats "$OUT/p.json" --quiet > "$W/stdout" 2> "$W/stderr"
+status=$?
+if [ $status -eq 0 ] && grep -qF "warning: '$IN/ico_scrambled.map' is far from a continuous, conformal correspondence" "$W/stderr" &&
+  grep -qF "Dirichlet energy" "$W/stderr" &&
+  python3 -c 'import json,sys; q=json.load(open(sys.argv[1]))["map_quality"]; assert q["poor"] is True and q["self_map"]["dirichlet_ratio"] > 2' \
+    "$OUT/p.json" 2> /dev/null; then
+  pass "poor self-map: a warning naming the file, poor in the stats, exit 0"
+else
+  fail "poor self-map: a warning naming the file, poor in the stats, exit 0" "exit status $status" "stderr: $(cat "$W/stderr")"
+fi
+"$EXE" --mesh "$ICO" --self-map "$IN/ico_identity.map" --stats "$OUT/s.json" --quiet > "$W/stdout" 2> "$W/stderr"
+if ! grep -q "warning" "$W/stderr" &&
+  python3 -c 'import json,sys; q=json.load(open(sys.argv[1]))["map_quality"]; assert q["poor"] is False and abs(q["self_map"]["dirichlet_ratio"] - 1) < 1e-9' \
+    "$OUT/s.json" 2> /dev/null; then
+  pass "identity self-map: no warning, not poor"
+else
+  fail "identity self-map: no warning, not poor" "stderr: $(cat "$W/stderr")"
+fi
+"$EXE" --mesh "$ICO" --mesh2 "$ICO" --map12 "$IN/ico_identity.map" --map21 "$IN/ico_scrambled.map" --stats "$OUT/p.json" \
+  --quiet > "$W/stdout" 2> "$W/stderr"
+status=$?
+if [ $status -eq 0 ] && grep -qF "warning: '$IN/ico_scrambled.map' is far from" "$W/stderr" &&
+  ! grep -qF "warning: '$IN/ico_identity.map' is far" "$W/stderr" &&
+  grep -qF "warning: '$IN/ico_identity.map' and '$IN/ico_scrambled.map' are far from inverse to each other" "$W/stderr" &&
+  python3 -c 'import json,sys; q=json.load(open(sys.argv[1]))["map_quality"]; assert q["poor"] is True and q["map21"]["dirichlet_ratio"] > 2 and q["map12"]["round_trip_distance"] > 0.02' \
+    "$OUT/p.json" 2> /dev/null; then
+  pass "pair with a poor map21: warnings naming it and the round trip, poor in the stats, exit 0"
+else
+  fail "pair with a poor map21: warnings naming it and the round trip, poor in the stats, exit 0" "exit status $status" "stderr: $(cat "$W/stderr")"
+fi
+rm -f "$OUT/p.json" "$OUT/s.json"
+
 # a quad mesh that is not valid (here empty: quads larger than the mesh) is not a result:
 # exit status 3 and nothing written, or everything written with --keep-invalid, still 3
 run_bad "quad mesh not valid (edge length larger than the mesh)" "ico2.off|not valid|no quad|--keep-invalid" \

@@ -22,6 +22,7 @@
 
 #include <CGAL/Consistent_cross_fields/design_cross_fields.h>
 #include <CGAL/Consistent_cross_fields/inverse_pointwise_map.h>
+#include <CGAL/Consistent_cross_fields/map_quality.h>
 #include <CGAL/Consistent_cross_fields/quality_measures.h>
 #include <CGAL/Consistent_cross_fields/symmetry_map.h>
 
@@ -250,6 +251,30 @@ static std::vector<int> ring(const std::vector<std::vector<int> >& adj, int v, i
   return out;
 }
 
+/// `exact` with noise: every vertex goes to a random vertex within `rings` rings of the
+/// nearest vertex of its true image (Gaussian weights in the ring distance, sigma = rings / 2)
+static CCF::Pointwise_map noisy_vertex_map(const Mesh& m, const CCF::Pointwise_map& exact, int rings, std::mt19937& rng)
+{
+  std::vector<std::vector<int> > adj(num_vertices(m));
+  for(auto e : edges(m)) {
+    const int a = int(source(e, m)), b = int(target(e, m));
+    adj[a].push_back(b);
+    adj[b].push_back(a);
+  }
+  CCF::Pointwise_map phi;
+  phi.number_of_target_vertices = exact.number_of_target_vertices;
+  for(const CCF::Surface_point& s : exact.images) {
+    int best = 0;
+    for(int i = 1; i < 3; ++i)
+      if(s.weights[i] > s.weights[best]) best = i;
+    std::vector<double> weight;
+    const std::vector<int> r = ring(adj, s.vertices[best], rings, &weight);
+    for(double& x : weight) x = std::exp(-x * x / (0.5 * rings * rings));
+    phi.images.push_back(CCF::Surface_point::at_vertex(r[std::discrete_distribution<int>(weight.begin(), weight.end())(rng)]));
+  }
+  return phi;
+}
+
 /// Noisy symmetry maps (the paper's Fig. 15): every vertex goes to a random vertex within
 /// 2 or 4 rings of its true image (Gaussian weights in the ring distance). The reduced
 /// basis keeps much of the gain of the exact map where the full basis, which trusts every
@@ -259,28 +284,8 @@ static void test_noisy_maps()
   const Mesh m = asymmetric_cow(0.6 * mean_edge_length(load("cow.off")));
   const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m, 2);
   const CCF::Pointwise_map exact = CCF::reflection_symmetry_map(m, plane);
-  std::vector<std::vector<int> > adj(num_vertices(m));
-  for(auto e : edges(m)) {
-    const int a = int(source(e, m)), b = int(target(e, m));
-    adj[a].push_back(b);
-    adj[b].push_back(a);
-  }
   std::mt19937 rng(7);
-  auto noisy = [&](int rings) {
-    CCF::Pointwise_map phi;
-    phi.number_of_target_vertices = exact.number_of_target_vertices;
-    for(const CCF::Surface_point& s : exact.images) {
-      // the true image's nearest vertex, then a random vertex of its rings
-      int best = 0;
-      for(int i = 1; i < 3; ++i)
-        if(s.weights[i] > s.weights[best]) best = i;
-      std::vector<double> weight;
-      const std::vector<int> r = ring(adj, s.vertices[best], rings, &weight);
-      for(double& x : weight) x = std::exp(-x * x / (0.5 * rings * rings)); // sigma = rings / 2
-      phi.images.push_back(CCF::Surface_point::at_vertex(r[std::discrete_distribution<int>(weight.begin(), weight.end())(rng)]));
-    }
-    return phi;
-  };
+  auto noisy = [&](int rings) { return noisy_vertex_map(m, exact, rings, rng); };
   const CCF::Cross_field_shape s(m);
   auto error = [&](const CCF::Pointwise_map& phi, double ac, int k, const std::string& name) {
     CCF::Design_options o;
@@ -510,6 +515,118 @@ static void test_face_graph_pair()
   const K::Plane_3 back = plane.plane_3<K>();
   VERIFY(back.has_on(K::Point_3(5., -7., 3.)) && back.orthogonal_vector() == K::Vector_3(0., 0., 1.),
          "a Reflection_plane as a Plane_3");
+  const CCF::Reflection_plane axis = CCF::axis_reflection_plane(m1d, 2);
+  const K::Plane_3 kernel_plane(K::Point_3(axis.point.x(), axis.point.y(), axis.point.z()), K::Vector_3(0., 0., 1.));
+  const CCF::Pointwise_map by_plane_3 = CCF::reflection_symmetry_map(m1d, kernel_plane);
+  const CCF::Pointwise_map by_reflection_plane = CCF::reflection_symmetry_map(m1d, axis);
+  bool same_map = by_plane_3.images.size() == num_vertices(m1d) && axis.normal == Eigen::Vector3d::UnitZ();
+  for(std::size_t v = 0; same_map && v < by_plane_3.images.size(); ++v)
+    same_map = by_plane_3.images[v].vertices == by_reflection_plane.images[v].vertices &&
+               (Eigen::Vector3d(by_plane_3.images[v].weights.data()) -
+                Eigen::Vector3d(by_reflection_plane.images[v].weights.data())).norm() < 1e-12;
+  VERIFY(same_map, "reflection_symmetry_map() takes the kernel's Plane_3 as it is");
+}
+
+/// pointwise_map_quality(): the identity is conformal (Dirichlet ratio 1, nothing distorted
+/// or folded, round trip 0); the known conformal pair stays near that although its scale
+/// varies about 4x, and so does the mirror self-map; a map of 4-ring noise, a map torn along
+/// a plane and a map that folds one half onto the other do not; the measures do not change
+/// under a rigid motion and a scaling of a mesh.
+static void test_map_quality()
+{
+  const Mesh m1 = load("cow.off");
+  const CCF::Cross_field_shape s1(m1);
+  const int n = int(num_vertices(m1));
+  auto print = [](const std::string& name, const CCF::Pointwise_map_quality& q) {
+    std::cout << name << ": Dirichlet ratio " << q.dirichlet_ratio << ", distorted area " << q.distorted_area
+              << ", folded area " << q.folded_area << ", median stretch " << q.median_stretch << ", round trip "
+              << q.round_trip_distance << std::endl;
+  };
+  CCF::Pointwise_map id;
+  id.number_of_target_vertices = n;
+  for(int v = 0; v < n; ++v) id.images.push_back(CCF::Surface_point::at_vertex(v));
+  const CCF::Pointwise_map_quality qi = CCF::pointwise_map_quality(s1.mesh(), s1.mesh(), id, &id);
+  print("identity", qi);
+  VERIFY(std::abs(qi.dirichlet_ratio - 1.) < 1e-9 && qi.distorted_area == 0. && qi.folded_area == 0. &&
+             qi.round_trip_distance < 1e-15 && std::abs(qi.median_stretch - 1.) < 1e-12,
+         "the identity is a conformal bijection");
+
+  const Pair p = make_pair_of(m1, remeshed(m1, 1.));
+  const CCF::Cross_field_shape s2(p.m2);
+  const CCF::Pointwise_map_quality q12 = CCF::pointwise_map_quality(s1.mesh(), s2.mesh(), p.map12, &p.map21);
+  const CCF::Pointwise_map_quality q21 = CCF::pointwise_map_quality(s2.mesh(), s1.mesh(), p.map21, &p.map12);
+  print("conformal pair, 1 to 2", q12);
+  print("conformal pair, 2 to 1", q21);
+  VERIFY(q12.dirichlet_ratio < 1.2 && q21.dirichlet_ratio < 1.2 && q12.dirichlet_ratio > 0.9 && q21.dirichlet_ratio > 0.9,
+         "the conformal pair has a Dirichlet ratio near 1 both ways");
+  VERIFY(q12.distorted_area < 0.01 && q21.distorted_area < 0.01 && q12.folded_area < 0.01 && q21.folded_area < 0.01,
+         "and under 1% of distorted and of folded area");
+  VERIFY(q12.round_trip_distance < 0.005 && q21.round_trip_distance < 0.005,
+         "and round trips within 0.005 of the root of the area");
+
+  const CCF::Reflection_plane plane = CCF::axis_reflection_plane(m1, 2);
+  const CCF::Pointwise_map mirror = CCF::reflection_symmetry_map(m1, plane);
+  const CCF::Pointwise_map_quality qs = CCF::pointwise_map_quality(s1.mesh(), s1.mesh(), mirror, &mirror);
+  print("mirror", qs);
+  VERIFY(qs.dirichlet_ratio < 1.1 && qs.distorted_area < 0.01 && qs.folded_area < 0.01 && qs.round_trip_distance < 0.005,
+         "the mirror self-map of the cow: reversing every face is not a fold");
+
+  std::mt19937 rng(11);
+  const CCF::Pointwise_map_quality qn = CCF::pointwise_map_quality(s1.mesh(), s1.mesh(), noisy_vertex_map(m1, id, 4, rng));
+  print("4-ring noise", qn);
+  VERIFY(qn.dirichlet_ratio > 4. && qn.distorted_area > 0.1 && qn.round_trip_distance == -1.,
+         "a map of 4-ring noise: a Dirichlet ratio above 4 and a tenth of the area distorted");
+
+  // torn: the side z > 0 turned by 20 degrees about the normal of the plane, the other kept
+  Mesh turned = m1;
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(-20. * CGAL_PI / 180., plane.normal).toRotationMatrix();
+  for(auto v : vertices(turned)) {
+    const Eigen::Vector3d y = plane.point + turn * (E(turned.point(v)) - plane.point);
+    turned.point(v) = K::Point_3(y.x(), y.y(), y.z());
+  }
+  const CCF::Pointwise_map along = closest_point_map(m1, turned); // x -> the point of m1 turned by 20 degrees
+  CCF::Pointwise_map torn = id, folded = id;
+  for(int v = 0; v < n; ++v)
+    if((E(m1.point(Mesh::Vertex_index(v))) - plane.point).dot(plane.normal) > 0.) {
+      torn.images[v] = along.images[v];
+      folded.images[v] = mirror.images[v];
+    }
+  const CCF::Pointwise_map_quality qt = CCF::pointwise_map_quality(s1.mesh(), s1.mesh(), torn);
+  const CCF::Pointwise_map_quality qf = CCF::pointwise_map_quality(s1.mesh(), s1.mesh(), folded);
+  print("torn", qt);
+  print("folded", qf);
+  VERIFY(qt.distorted_area > 0.005 && qt.distorted_area < 0.2 && qt.dirichlet_ratio > 1.2,
+         "a map torn along a plane: the faces across the tear are distorted");
+  VERIFY(qf.folded_area > 0.4 && qf.distorted_area < 0.01,
+         "a map that folds one half onto the other: about half the area folded, little distorted");
+
+  // a rigid motion and a scaling of mesh 2
+  Mesh moved = p.m2;
+  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1., 2., 3.).normalized()).toRotationMatrix();
+  for(auto v : vertices(moved)) {
+    const Eigen::Vector3d y = 3.5 * (rotation * E(moved.point(v))) + Eigen::Vector3d(1., -2., 5.);
+    moved.point(v) = K::Point_3(y.x(), y.y(), y.z());
+  }
+  const CCF::Cross_field_shape s2m(moved);
+  const CCF::Pointwise_map_quality qm12 = CCF::pointwise_map_quality(s1.mesh(), s2m.mesh(), p.map12, &p.map21);
+  const CCF::Pointwise_map_quality qm21 = CCF::pointwise_map_quality(s2m.mesh(), s1.mesh(), p.map21, &p.map12);
+  auto same = [](const CCF::Pointwise_map_quality& a, const CCF::Pointwise_map_quality& b) {
+    auto close = [](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(1., std::abs(y)); };
+    return close(a.dirichlet_ratio, b.dirichlet_ratio) && close(a.distorted_area, b.distorted_area) &&
+           close(a.folded_area, b.folded_area) && close(a.median_stretch, b.median_stretch) &&
+           close(a.round_trip_distance, b.round_trip_distance);
+  };
+  print("conformal pair, 1 to 2, mesh 2 moved", qm12);
+  print("conformal pair, 2 to 1, mesh 2 moved", qm21);
+  VERIFY(same(qm12, q12) && same(qm21, q21), "the measures do not change under a rigid motion and a scaling of a mesh");
+
+  bool refused = false;
+  try {
+    CCF::pointwise_map_quality(s2.mesh(), s1.mesh(), p.map12);
+  } catch(const CCF::Invalid_input& e) {
+    refused = std::string(e.what()).find("pointwise_map_quality(): the map") != std::string::npos;
+  }
+  VERIFY(refused, "a map that does not fit the meshes is refused");
 }
 
 int main(int argc, char** argv)
@@ -522,6 +639,7 @@ int main(int argc, char** argv)
       {"noisy_maps", test_noisy_maps},
       {"functional_maps", test_functional_maps},
       {"reduced_term", test_reduced_term},
-      {"face_graph_pair", test_face_graph_pair}};
+      {"face_graph_pair", test_face_graph_pair},
+      {"map_quality", test_map_quality}};
   return run_test_case(argc, argv, cases);
 }

@@ -1068,12 +1068,6 @@ static void test_quads_rerounding()
          "no trial, no move");
 }
 
-// The refinement where the quads stay poor (Quad_mesh_options::refinement_rounds,
-// internal/Quad_refinement.h). Alone: the sizes it asks for are halved at the poor faces,
-// untouched far from them, within (0, 1], and the parametrization refuses sizes out of that
-// range. On the rotor at 4% of the diagonal, whose flanges are thinner than the quads: without
-// the refinement corners stay inverted; with it the round is kept and the quad mesh is valid
-// with no inverted corner and a 1st percentile of the scaled Jacobian of at least 0.5.
 // one chain of named parameters in place of the options structures (issue 15)
 static void test_quads_named_parameters()
 {
@@ -1095,6 +1089,27 @@ static void test_quads_named_parameters()
          "mirror_quad_mesh_options() reads the design's, the quads' and its own parameters");
   VERIFY(CCF::quad_transfer_options(CCF::parameters::max_stretch(2.5)).max_stretch == 2.5,
          "quad_transfer_options() reads max_stretch");
+  const std::vector<double> sizes = {0.5, 1., 1.};
+  const std::vector<int> release = {1};
+  const CCF::Parametrization_options po = CCF::parametrization_options(
+      CCF::parameters::edge_length(0.4).stiffening_iterations(3).curvature_sizing(0.8).min_size_ratio(0.2)
+          .face_sizes(sizes).vertex_symmetry(symmetry).feature_angle(70.).feature_alignment(15.)
+          .feature_release_vertices(release).feature_release_radius(3.).untangle(false).reround_cones(false)
+          .max_rerounding_trials(7).progress_callback([](const std::string&, double) {}));
+  VERIFY(po.edge_length == 0.4 && po.stiffening_iterations == 3 && po.curvature_sizing == 0.8 &&
+             po.min_size_ratio == 0.2 && po.face_sizes == sizes && po.vertex_symmetry == symmetry &&
+             po.feature_angle == 70. && po.feature_alignment == 15. && po.feature_release_vertices == release &&
+             po.feature_release_radius == 3. && !po.untangle && !po.reround_cones && po.max_rerounding_trials == 7 &&
+             bool(po.progress),
+         "parametrization_options() reads every parameter of the chain");
+  const CCF::Singularity_simplification_options so = CCF::singularity_simplification_options(
+      CCF::parameters::edge_length(0.2).cancellation_distance(2.5).relaxation_radius(1.5).split_high_indices(false)
+          .vertex_symmetry(symmetry).simplification_rounds(3).focus_vertices(release).focus_distance(4.)
+          .merge_distance(1.));
+  VERIFY(so.edge_length == 0.2 && so.cancellation_distance == 2.5 && so.relaxation_radius == 1.5 &&
+             !so.split_high_indices && so.vertex_symmetry == symmetry && so.rounds == 3 &&
+             so.focus_vertices == release && so.focus_distance == 4. && so.merge_distance == 1.,
+         "singularity_simplification_options() reads every parameter of the chain");
 
   // the same quads from the chain as from the structure
   const Mesh m = load("sphere966.off");
@@ -1115,6 +1130,24 @@ static void test_quads_named_parameters()
   bool same = num_vertices(a) == num_vertices(b) && num_faces(a) == num_faces(b) && sa == sb;
   for(auto v : vertices(a)) same = same && a.point(v) == b.point(v);
   VERIFY(ra.valid() && same && num_faces(a) > 0, "quad_mesh() with a chain gives the quads of the options structure");
+  CCF::Parametrization_options pso;
+  pso.edge_length = h;
+  pso.stiffening_iterations = 2;
+  CCF::Parametrization_report pr1, pr2;
+  const CCF::Seamless_parametrization p1 = CCF::integer_grid_parametrization(shape, f, pso, pr1);
+  const CCF::Seamless_parametrization p2 =
+      CCF::integer_grid_parametrization(shape, f, CCF::parameters::stiffening_iterations(2).edge_length(h), pr2);
+  VERIFY(p1.uv == p2.uv && !p1.uv.empty() && pr1.flipped_triangles == pr2.flipped_triangles,
+         "integer_grid_parametrization() with a chain gives the map of the options structure");
+  CCF::Singularity_simplification_options sso;
+  sso.edge_length = 2. * h;
+  sso.vertex_symmetry = CCF::symmetry_vertex_map(phi);
+  CCF::Singularity_simplification_report sr1, sr2;
+  const CCF::Cross_field s1 = CCF::simplify_singularities(shape, f, sso, sr1);
+  const CCF::Cross_field s2 = CCF::simplify_singularities(
+      shape, f, CCF::parameters::vertex_symmetry(sso.vertex_symmetry).edge_length(2. * h), sr2);
+  VERIFY(s1.crosses == s2.crosses && s1.indices == s2.indices && sr1.singularities_after == sr2.singularities_after,
+         "simplify_singularities() with a chain gives the field of the options structure");
   CCF::Mirror_quad_mesh_options mso;
   mso.quads.edge_length = h;
   CCF::Mirror_quad_mesh_report mr1, mr2;
@@ -1125,6 +1158,12 @@ static void test_quads_named_parameters()
   VERIFY(mr1.valid() && same, "mirror_symmetric_quad_mesh() with a chain gives the quads of the options structure");
 }
 
+// The refinement where the quads stay poor (Quad_mesh_options::refinement_rounds,
+// internal/Quad_refinement.h). Alone: the sizes it asks for are halved at the poor faces,
+// untouched far from them, within (0, 1], and the parametrization refuses sizes out of that
+// range. On the rotor at 4% of the diagonal, whose flanges are thinner than the quads: without
+// the refinement corners stay inverted; with it the round is kept and the quad mesh is valid
+// with no inverted corner and a 1st percentile of the scaled Jacobian of at least 0.5.
 static void test_quads_refinement()
 {
   const Mesh m = load("rotor.off");

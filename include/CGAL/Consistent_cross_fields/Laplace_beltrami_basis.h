@@ -87,7 +87,7 @@ public:
     const int n = m.number_of_vertices();
     if(k < 1 || k > n - 1)
       throw Invalid_input("the number of eigenfunctions must lie in [1, " +
-                                  std::to_string(n - 1) + "]");
+                          std::to_string(n - 1) + "]");
     m_mass = lumped_vertex_mass(m);
     const Sparse_matrix L = cotan_laplacian(m);
     Sparse_matrix M(n, n);

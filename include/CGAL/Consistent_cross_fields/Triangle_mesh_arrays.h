@@ -91,16 +91,16 @@ inline void compute_adjacency(Triangle_mesh_arrays& m)
         const int g = out_face[k], j = out_edge[k];
         if(g != f && m.faces[g][(j + 1) % 3] == b)
           throw Invalid_input("edge (" + std::to_string(a) + ", " + std::to_string(b) +
-                                      ") is used twice in the same direction: the mesh is "
-                                      "non-manifold or not consistently oriented");
+                              ") is used twice in the same direction: the mesh is "
+                              "non-manifold or not consistently oriented");
       }
       for(int k = first[b]; k < first[b + 1]; ++k) {
         const int g = out_face[k], j = out_edge[k];
         if(m.faces[g][(j + 1) % 3] == a) {
           if(++found > 1)
             throw Invalid_input("edge (" + std::to_string(a) + ", " + std::to_string(b) +
-                                        ") has more than two incident faces: the mesh is "
-                                        "non-manifold");
+                                ") has more than two incident faces: the mesh is "
+                                "non-manifold");
           m.neighbor[f][i] = g;
           m.neighbor_edge[f][i] = j;
         }

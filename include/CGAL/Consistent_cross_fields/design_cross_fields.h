@@ -121,24 +121,20 @@ struct Design_report
 template <class NamedParameters>
 Design_options design_options(const NamedParameters& np, Design_options defaults = Design_options())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   namespace np_ = Consistent_cross_fields::internal_np;
   Design_options& o = defaults;
-  o.alpha_consistency = choose_parameter(get_parameter(np, np_::alpha_consistency), o.alpha_consistency);
-  o.alpha_alignment = choose_parameter(get_parameter(np, np_::alpha_alignment), o.alpha_alignment);
-  o.number_of_test_functions =
-      choose_parameter(get_parameter(np, np_::number_of_test_functions), o.number_of_test_functions);
-  o.basis_size = choose_parameter(get_parameter(np, np_::basis_size), o.basis_size);
-  o.solver_tolerance = choose_parameter(get_parameter(np, np_::solver_tolerance), o.solver_tolerance);
-  o.unit_length = choose_parameter(get_parameter(np, np_::unit_length), o.unit_length);
-  o.unit_length_solver = choose_parameter(get_parameter(np, np_::unit_length_solver), o.unit_length_solver);
-  o.unit_length_iterations =
-      choose_parameter(get_parameter(np, np_::unit_length_iterations), o.unit_length_iterations);
-  o.edge_length = choose_parameter(get_parameter(np, np_::edge_length), o.edge_length);
-  o.cancellation_distance = choose_parameter(get_parameter(np, np_::cancellation_distance), o.cancellation_distance);
-  o.threads = choose_parameter(get_parameter(np, np_::number_of_threads), o.threads);
-  o.progress = choose_parameter(get_parameter(np, np_::progress_callback), o.progress);
+  internal::read_parameter(np, np_::alpha_consistency, o.alpha_consistency);
+  internal::read_parameter(np, np_::alpha_alignment, o.alpha_alignment);
+  internal::read_parameter(np, np_::number_of_test_functions, o.number_of_test_functions);
+  internal::read_parameter(np, np_::basis_size, o.basis_size);
+  internal::read_parameter(np, np_::solver_tolerance, o.solver_tolerance);
+  internal::read_parameter(np, np_::unit_length, o.unit_length);
+  internal::read_parameter(np, np_::unit_length_solver, o.unit_length_solver);
+  internal::read_parameter(np, np_::unit_length_iterations, o.unit_length_iterations);
+  internal::read_parameter(np, np_::edge_length, o.edge_length);
+  internal::read_parameter(np, np_::cancellation_distance, o.cancellation_distance);
+  internal::read_parameter(np, np_::number_of_threads, o.threads);
+  internal::read_parameter(np, np_::progress_callback, o.progress);
   return o;
 }
 
@@ -165,7 +161,7 @@ inline void check_alphas(const Design_options& o)
     throw Invalid_input("unit_length_iterations must be at least 1");
   if(o.unit_length && !has_unit_length_variant())
     throw Invalid_input("the unit-length variant needs Ceres: the package was built without it "
-                                "(CMake option CGAL_CONSISTENT_CROSS_FIELDS_WITH_CERES)");
+                        "(CMake option CGAL_CONSISTENT_CROSS_FIELDS_WITH_CERES)");
   if(!(o.alpha_consistency >= 0. && o.alpha_consistency <= 1.))
     throw Invalid_input("alpha_consistency must lie in [0, 1]");
   if(!(o.alpha_alignment >= 0. && o.alpha_alignment <= 1.))

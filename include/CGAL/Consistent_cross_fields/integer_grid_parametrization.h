@@ -5,6 +5,7 @@
 #define CGAL_CONSISTENT_CROSS_FIELDS_INTEGER_GRID_PARAMETRIZATION_H
 
 #include <CGAL/Consistent_cross_fields/exceptions.h>
+#include <CGAL/Consistent_cross_fields/named_parameters.h>
 
 #include <CGAL/Consistent_cross_fields/Cross_field.h>
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
@@ -27,6 +28,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -98,6 +100,36 @@ struct Parametrization_options
   /// told of the progress of long stages
   std::function<void(const std::string&, double)> progress;
 };
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The options that a chain of named parameters asks for: those it names
+/// (`edge_length`, `stiffening_iterations`, `curvature_sizing`, `min_size_ratio`,
+/// `face_sizes`, `vertex_symmetry`, `feature_angle`, `feature_alignment`,
+/// `feature_release_vertices`, `feature_release_radius`, `untangle`, `reround_cones`,
+/// `max_rerounding_trials`, `progress_callback`; see \ref PkgConsistentCrossFieldsNamedParameters),
+/// the others as in `defaults`.
+template <class NamedParameters>
+Parametrization_options parametrization_options(const NamedParameters& np,
+                                                Parametrization_options defaults = Parametrization_options())
+{
+  namespace np_ = Consistent_cross_fields::internal_np;
+  Parametrization_options& o = defaults;
+  internal::read_parameter(np, np_::edge_length, o.edge_length);
+  internal::read_parameter(np, np_::stiffening_iterations, o.stiffening_iterations);
+  internal::read_parameter(np, np_::curvature_sizing, o.curvature_sizing);
+  internal::read_parameter(np, np_::min_size_ratio, o.min_size_ratio);
+  internal::read_parameter(np, np_::face_sizes, o.face_sizes);
+  internal::read_parameter(np, np_::vertex_symmetry, o.vertex_symmetry);
+  internal::read_parameter(np, np_::feature_angle, o.feature_angle);
+  internal::read_parameter(np, np_::feature_alignment, o.feature_alignment);
+  internal::read_parameter(np, np_::feature_release_vertices, o.feature_release_vertices);
+  internal::read_parameter(np, np_::feature_release_radius, o.feature_release_radius);
+  internal::read_parameter(np, np_::untangle, o.untangle);
+  internal::read_parameter(np, np_::reround_cones, o.reround_cones);
+  internal::read_parameter(np, np_::max_rerounding_trials, o.max_rerounding_trials);
+  internal::read_parameter(np, np_::progress_callback, o.progress);
+  return o;
+}
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// What the parametrization computed, and how long each stage took.
@@ -375,6 +407,18 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
 {
   return integer_grid_parametrization<EigenSolver>(shape, field.crosses, field.indices, options, report,
                                                    field.period_jumps);
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The same with a chain of named parameters in place of the options
+/// (`parametrization_options(np)`), e.g. `parameters::edge_length(h).feature_angle(60.)`.
+template <class EigenSolver = Default_parametrization_solver, class NamedParameters,
+          class = std::enable_if_t<is_named_parameters<NamedParameters>::value> >
+Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& shape, const Cross_field& field,
+                                                      const NamedParameters& np,
+                                                      Parametrization_report& report)
+{
+  return integer_grid_parametrization<EigenSolver>(shape, field, parametrization_options(np), report);
 }
 
 } // namespace Consistent_cross_fields

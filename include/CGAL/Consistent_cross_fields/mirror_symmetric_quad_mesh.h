@@ -77,15 +77,13 @@ template <class NamedParameters>
 Mirror_quad_mesh_options mirror_quad_mesh_options(const NamedParameters& np,
                                                   Mirror_quad_mesh_options defaults = Mirror_quad_mesh_options())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   namespace np_ = Consistent_cross_fields::internal_np;
   Mirror_quad_mesh_options& o = defaults;
   o.design = design_options(np, o.design);
   o.quads = quad_mesh_options(np, o.quads);
-  o.side = choose_parameter(get_parameter(np, np_::mirror_side), o.side);
-  o.snap = choose_parameter(get_parameter(np, np_::mirror_snap_distance), o.snap);
-  o.max_mirror_gap = choose_parameter(get_parameter(np, np_::max_mirror_gap), o.max_mirror_gap);
+  internal::read_parameter(np, np_::mirror_side, o.side);
+  internal::read_parameter(np, np_::mirror_snap_distance, o.snap);
+  internal::read_parameter(np, np_::max_mirror_gap, o.max_mirror_gap);
   return o;
 }
 

@@ -56,7 +56,20 @@
   X(mirror_side_t, mirror_side)                       \
   X(mirror_snap_distance_t, mirror_snap_distance)     \
   X(max_mirror_gap_t, max_mirror_gap)                 \
-  X(max_stretch_t, max_stretch)
+  X(max_stretch_t, max_stretch)                       \
+  X(feature_alignment_t, feature_alignment)           \
+  X(feature_release_vertices_t, feature_release_vertices) \
+  X(feature_release_radius_t, feature_release_radius) \
+  X(face_sizes_t, face_sizes)                         \
+  X(untangle_t, untangle)                             \
+  X(reround_cones_t, reround_cones)                   \
+  X(max_rerounding_trials_t, max_rerounding_trials)   \
+  X(relaxation_radius_t, relaxation_radius)           \
+  X(split_high_indices_t, split_high_indices)         \
+  X(simplification_rounds_t, simplification_rounds)   \
+  X(focus_vertices_t, focus_vertices)                 \
+  X(focus_distance_t, focus_distance)                 \
+  X(merge_distance_t, merge_distance)
 
 namespace CGAL {
 namespace Consistent_cross_fields {
@@ -140,6 +153,18 @@ public:
 /// \endcond
 
 namespace Consistent_cross_fields {
+namespace internal {
+
+/// `value` becomes the parameter of `np` tagged `tag` if `np` names it, and stays otherwise:
+/// the one line of every reader of an options structure (`design_options()`, ...)
+template <class NamedParameters, class Tag, class T>
+void read_parameter(const NamedParameters& np, Tag tag, T& value)
+{
+  value = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, tag), value);
+}
+
+} // namespace internal
+
 namespace parameters {
 
 /// \cond SKIP_IN_MANUAL
@@ -268,7 +293,8 @@ template <class K>
 Named_parameters<K, unspecified_type> stiffening_iterations(const K& value);
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
 /// A `double`: quads of edge at most this times the radius of curvature
-/// (`Quad_mesh_options::curvature_sizing`). Default: 0.5; 0: one edge length everywhere.
+/// (`Quad_mesh_options::curvature_sizing`). Default: 0.5 in `quad_mesh()`, 0 in
+/// `integer_grid_parametrization()`; 0: one edge length everywhere.
 template <class K>
 Named_parameters<K, unspecified_type> curvature_sizing(const K& value);
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
@@ -278,7 +304,8 @@ template <class K>
 Named_parameters<K, unspecified_type> min_size_ratio(const K& value);
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
 /// A `double`, in degrees: sharp edges whose faces turn by at least this become feature
-/// lines of the quads (`Quad_mesh_options::feature_angle`). Default: 80; 0: none.
+/// lines of the quads (`Quad_mesh_options::feature_angle`). Default: 80 in `quad_mesh()`, 0
+/// in `integer_grid_parametrization()`; 0: none.
 template <class K>
 Named_parameters<K, unspecified_type> feature_angle(const K& value);
 /// \ingroup PkgConsistentCrossFieldsNamedParameters
@@ -332,6 +359,69 @@ Named_parameters<K, unspecified_type> max_mirror_gap(const K& value);
 /// Default: 4.
 template <class K>
 Named_parameters<K, unspecified_type> max_stretch(const K& value);
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// A `double`, in degrees: a feature line is followed by the grid where the field turns
+/// from it by at most this (`Parametrization_options::feature_alignment`). Default: 20.
+template <class K>
+Named_parameters<K, unspecified_type> feature_alignment(const K& value);
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// A `std::vector<int>`: vertices near which the feature lines are released
+/// (`Parametrization_options::feature_release_vertices`). Default: empty.
+template <class K>
+Named_parameters<K, unspecified_type> feature_release_vertices(const K& value);
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// A `double`: the radius, in edge lengths, of `feature_release_vertices`
+/// (`Parametrization_options::feature_release_radius`). Default: 2.
+template <class K>
+Named_parameters<K, unspecified_type> feature_release_radius(const K& value);
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// A `std::vector<double>`: empty, or one size factor in (0, 1] per face
+/// (`Parametrization_options::face_sizes`). Default: empty.
+template <class K>
+Named_parameters<K, unspecified_type> face_sizes(const K& value);
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// A `bool`: untangle the folds left by the rounding (`Parametrization_options::untangle`).
+/// Default: true.
+template <class K>
+Named_parameters<K, unspecified_type> untangle(const K& value);
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// A `bool`: move the cones next to a winding defect to a neighboring grid point
+/// (`Parametrization_options::reround_cones`). Default: true.
+template <class K>
+Named_parameters<K, unspecified_type> reround_cones(const K& value);
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// An `int`: at most this many cone moves are tried
+/// (`Parametrization_options::max_rerounding_trials`). Default: 96.
+template <class K>
+Named_parameters<K, unspecified_type> max_rerounding_trials(const K& value);
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// A `double`: the field is re-solved within this many edge lengths of a cancellation
+/// (`Singularity_simplification_options::relaxation_radius`). Default: 1.
+template <class K>
+Named_parameters<K, unspecified_type> relaxation_radius(const K& value);
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// A `bool`: split the indices beyond a quarter into quarter singularities
+/// (`Singularity_simplification_options::split_high_indices`). Default: true.
+template <class K>
+Named_parameters<K, unspecified_type> split_high_indices(const K& value);
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// An `int`: at most this many rounds of pairing and re-solving
+/// (`Singularity_simplification_options::rounds`). Default: 8.
+template <class K>
+Named_parameters<K, unspecified_type> simplification_rounds(const K& value);
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// A `std::vector<int>`: vertices where a quad layout failed
+/// (`Singularity_simplification_options::focus_vertices`). Default: empty.
+template <class K>
+Named_parameters<K, unspecified_type> focus_vertices(const K& value);
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// A `double`, in edge lengths (`Singularity_simplification_options::focus_distance`). Default: 6.
+template <class K>
+Named_parameters<K, unspecified_type> focus_distance(const K& value);
+/// \ingroup PkgConsistentCrossFieldsNamedParameters
+/// A `double`, in edge lengths (`Singularity_simplification_options::merge_distance`). Default: 1.5.
+template <class K>
+Named_parameters<K, unspecified_type> merge_distance(const K& value);
 #endif
 
 /// \ingroup PkgConsistentCrossFieldsNamedParameters

@@ -102,22 +102,20 @@ struct Quad_mesh_options
 template <class NamedParameters>
 Quad_mesh_options quad_mesh_options(const NamedParameters& np, Quad_mesh_options defaults = Quad_mesh_options())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   namespace np_ = Consistent_cross_fields::internal_np;
   Quad_mesh_options& o = defaults;
-  o.edge_length = choose_parameter(get_parameter(np, np_::edge_length), o.edge_length);
-  o.stiffening_iterations = choose_parameter(get_parameter(np, np_::stiffening_iterations), o.stiffening_iterations);
-  o.curvature_sizing = choose_parameter(get_parameter(np, np_::curvature_sizing), o.curvature_sizing);
-  o.min_size_ratio = choose_parameter(get_parameter(np, np_::min_size_ratio), o.min_size_ratio);
-  o.feature_angle = choose_parameter(get_parameter(np, np_::feature_angle), o.feature_angle);
-  o.relaxation_sweeps = choose_parameter(get_parameter(np, np_::relaxation_sweeps), o.relaxation_sweeps);
-  o.repair_rounds = choose_parameter(get_parameter(np, np_::repair_rounds), o.repair_rounds);
-  o.repair_distance = choose_parameter(get_parameter(np, np_::repair_distance), o.repair_distance);
-  o.refinement_rounds = choose_parameter(get_parameter(np, np_::refinement_rounds), o.refinement_rounds);
-  o.handle_sizing = choose_parameter(get_parameter(np, np_::handle_sizing), o.handle_sizing);
-  o.vertex_symmetry = choose_parameter(get_parameter(np, np_::vertex_symmetry), o.vertex_symmetry);
-  o.progress = choose_parameter(get_parameter(np, np_::progress_callback), o.progress);
+  internal::read_parameter(np, np_::edge_length, o.edge_length);
+  internal::read_parameter(np, np_::stiffening_iterations, o.stiffening_iterations);
+  internal::read_parameter(np, np_::curvature_sizing, o.curvature_sizing);
+  internal::read_parameter(np, np_::min_size_ratio, o.min_size_ratio);
+  internal::read_parameter(np, np_::feature_angle, o.feature_angle);
+  internal::read_parameter(np, np_::relaxation_sweeps, o.relaxation_sweeps);
+  internal::read_parameter(np, np_::repair_rounds, o.repair_rounds);
+  internal::read_parameter(np, np_::repair_distance, o.repair_distance);
+  internal::read_parameter(np, np_::refinement_rounds, o.refinement_rounds);
+  internal::read_parameter(np, np_::handle_sizing, o.handle_sizing);
+  internal::read_parameter(np, np_::vertex_symmetry, o.vertex_symmetry);
+  internal::read_parameter(np, np_::progress_callback, o.progress);
   return o;
 }
 

@@ -5,6 +5,7 @@
 #define CGAL_CONSISTENT_CROSS_FIELDS_SINGULARITY_SIMPLIFICATION_H
 
 #include <CGAL/Consistent_cross_fields/exceptions.h>
+#include <CGAL/Consistent_cross_fields/named_parameters.h>
 
 #include <CGAL/Consistent_cross_fields/Cross_field.h>
 #include <CGAL/Consistent_cross_fields/Cross_field_shape.h>
@@ -23,6 +24,7 @@
 #include <queue>
 #include <stdexcept>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -66,6 +68,30 @@ struct Singularity_simplification_options
   /// within that distance (`Singularity_simplification_report::moved_onto_defects`)
   double merge_distance = 1.5;
 };
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// The options that a chain of named parameters asks for: those it names
+/// (`edge_length`, `cancellation_distance`, `relaxation_radius`, `split_high_indices`,
+/// `vertex_symmetry`, `simplification_rounds`, `focus_vertices`, `focus_distance`,
+/// `merge_distance`; see \ref PkgConsistentCrossFieldsNamedParameters), the others as in `defaults`.
+template <class NamedParameters>
+Singularity_simplification_options
+singularity_simplification_options(const NamedParameters& np,
+                                   Singularity_simplification_options defaults = Singularity_simplification_options())
+{
+  namespace np_ = Consistent_cross_fields::internal_np;
+  Singularity_simplification_options& o = defaults;
+  internal::read_parameter(np, np_::edge_length, o.edge_length);
+  internal::read_parameter(np, np_::cancellation_distance, o.cancellation_distance);
+  internal::read_parameter(np, np_::relaxation_radius, o.relaxation_radius);
+  internal::read_parameter(np, np_::split_high_indices, o.split_high_indices);
+  internal::read_parameter(np, np_::vertex_symmetry, o.vertex_symmetry);
+  internal::read_parameter(np, np_::simplification_rounds, o.rounds);
+  internal::read_parameter(np, np_::focus_vertices, o.focus_vertices);
+  internal::read_parameter(np, np_::focus_distance, o.focus_distance);
+  internal::read_parameter(np, np_::merge_distance, o.merge_distance);
+  return o;
+}
 
 /// \ingroup PkgConsistentCrossFieldsRef
 /// What `simplify_singularities()` did.
@@ -962,6 +988,17 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
                                                    Singularity_simplification_report& report)
 {
   return internal::simplify_singularities(shape, crosses, options, report, nullptr);
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
+/// `simplify_singularities()` of a field with a chain of named parameters in place of the
+/// options (`singularity_simplification_options(np)`), e.g.
+/// `parameters::edge_length(h).vertex_symmetry(s)`.
+template <class NamedParameters, class = std::enable_if_t<is_named_parameters<NamedParameters>::value> >
+Cross_field simplify_singularities(const Cross_field_shape& shape, const Cross_field& field, const NamedParameters& np,
+                                   Singularity_simplification_report& report)
+{
+  return simplify_singularities(shape, field, singularity_simplification_options(np), report);
 }
 
 } // namespace Consistent_cross_fields

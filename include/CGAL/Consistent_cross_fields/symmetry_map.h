@@ -37,10 +37,12 @@ struct Reflection_plane
 
   /// the plane x = 0
   Reflection_plane() = default;
-  /// the plane of a kernel's `Plane_3` (its point and its normalized orthogonal vector)
+  /// the plane of a kernel's `Plane_3` (its point and its normalized orthogonal vector); not
+  /// explicit, so that a `Plane_3` can be passed wherever a `Reflection_plane` is taken
+  /// (`reflection_symmetry_map()`, `mirror_symmetric_quad_mesh()`, ...)
   /// \throws Invalid_input if the plane is degenerate (a zero orthogonal vector)
   template <class Plane_3, class = decltype(std::declval<const Plane_3&>().orthogonal_vector())>
-  explicit Reflection_plane(const Plane_3& plane)
+  Reflection_plane(const Plane_3& plane)
   {
     const auto p = plane.point();
     const auto n = plane.orthogonal_vector();

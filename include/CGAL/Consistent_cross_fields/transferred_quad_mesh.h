@@ -173,10 +173,7 @@ template <class NamedParameters>
 Quad_transfer_options quad_transfer_options(const NamedParameters& np,
                                             Quad_transfer_options defaults = Quad_transfer_options())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  defaults.max_stretch =
-      choose_parameter(get_parameter(np, Consistent_cross_fields::internal_np::max_stretch), defaults.max_stretch);
+  internal::read_parameter(np, Consistent_cross_fields::internal_np::max_stretch, defaults.max_stretch);
   return defaults;
 }
 

@@ -292,7 +292,7 @@ inline void check_unit_length_solver(const std::vector<const Consistency_term*>&
   for(const Consistency_term* t : terms)
     if(!t->has_sparse_residuals())
       throw Invalid_input("the sparse least-squares unit-length solver needs consistency terms with sparse "
-                                  "rows (the full basis); use L-BFGS for a reduced basis");
+                          "rows (the full basis); use L-BFGS for a reduced basis");
 }
 
 inline double shrink_ratio(const Eigen::VectorXd& y)
@@ -396,7 +396,7 @@ inline Eigen::VectorXd unit_length_refinement(const Quadratic_problem& p,
   (void)progress;
   (void)report;
   throw Invalid_input("the unit-length variant needs Ceres: the package was built without it "
-                              "(CMake option CGAL_CONSISTENT_CROSS_FIELDS_WITH_CERES)");
+                      "(CMake option CGAL_CONSISTENT_CROSS_FIELDS_WITH_CERES)");
 #endif
 }
 

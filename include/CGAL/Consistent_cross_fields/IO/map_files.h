@@ -245,7 +245,7 @@ void write_pointwise_map(std::ostream& out, const Pointwise_map& phi, const Poly
     const auto it = face_of.find(key);
     if(it == face_of.end())
       throw Invalid_input("the image of source vertex " + std::to_string(i) +
-                                  " lies on three vertices that are not a face of the target");
+                          " lies on three vertices that are not a face of the target");
     out << it->second;
     for(auto v : *(std::begin(target_faces) + it->second))
       for(int k = 0; k < 3; ++k)

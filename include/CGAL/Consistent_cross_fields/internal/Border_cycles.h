@@ -31,7 +31,7 @@ std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> bord
     const std::size_t i = get(him, h);
     if(i >= seen.size())
       throw Invalid_input(std::string(caller) +
-                                  ": halfedge indices are not contiguous (call collect_garbage())");
+                          ": halfedge indices are not contiguous (call collect_garbage())");
     return i;
   };
   std::vector<halfedge_descriptor> cycles;

@@ -118,11 +118,12 @@ inline int refine_face_sizes_at_handles(const Triangle_mesh_arrays& m, const Fac
   if(!(fraction > 0.) || !(h > 0.)) return 0;
   int refined = 0;
   for(const Handle_ball& b : handles) {
+    if(!(b.radius < h)) continue;
     std::vector<int> seeds;
     for(int f = 0; f < m.number_of_faces(); ++f)
       if(m.faces[f][0] == b.vertex || m.faces[f][1] == b.vertex || m.faces[f][2] == b.vertex) seeds.push_back(f);
+    if(seeds.empty()) continue;
     const double factor = std::max(0.05, std::min(0.5, fraction * b.radius / h));
-    if(seeds.empty() || !(b.radius < h)) continue;
     refine_face_sizes(m, frames, seeds, h, factor, vertex_symmetry, sizes);
     ++refined;
   }
