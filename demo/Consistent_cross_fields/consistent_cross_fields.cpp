@@ -1660,7 +1660,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         << ", \"mean\": " << json_number(a.mean_scaled_jacobian) << "}"
         << ", \"edge_length\": {\"min\": " << json_number(a.min_edge_length) << ", \"max\": "
         << json_number(a.max_edge_length) << ", \"mean\": " << json_number(a.mean_edge_length)
-        << ", \"variation\": " << json_number(a.edge_length_variation) << "}"
+        << ", \"variation\": " << json_number(a.edge_length_variation)
+        << ", \"collapsed\": " << a.collapsed_edges << "}"
         << ", \"distance_to_input\": {\"max\": " << json_number(a.vertex_distance.max)
         << ", \"mean\": " << json_number(a.vertex_distance.mean)
         << ", \"centroid_max\": " << json_number(a.centroid_distance.max)

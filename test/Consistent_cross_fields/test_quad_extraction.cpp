@@ -816,6 +816,14 @@ static void quality_regular_grid()
     VERIFY(near(r.min_edge_length, 1. / n) && near(r.max_edge_length, 1. / n) && near(r.mean_edge_length, 1. / n));
     VERIFY(r.edge_length_variation < 1e-6);
     VERIFY(near(r.edge_length_ratio, 1.));
+    VERIFY(r.collapsed_edges == 0);
+    // an interior vertex pulled onto its neighbour: one collapsed edge, the others not
+    Mesh pulled = q;
+    const auto v = *std::next(vertices(pulled).begin(), (n / 2) * (n + 1) + n / 2);
+    const auto u = target(halfedge(v, pulled), pulled) == v ? source(halfedge(v, pulled), pulled)
+                                                           : target(halfedge(v, pulled), pulled);
+    pulled.point(v) = pulled.point(u) + 1e-9 * (pulled.point(v) - pulled.point(u));
+    VERIFY(CCF::quad_mesh_quality(pulled, input).collapsed_edges == 1);
   }
   // the singularities: none, then a regular vertex claimed singular
   const Mesh input = grid_mesh(n, n, t);

@@ -255,6 +255,12 @@ struct Quad_mesh_quality
   double mean_edge_length = 0.;      ///< the mean edge length
   double edge_length_variation = 0.; ///< the coefficient of variation: standard deviation / mean
   double edge_length_ratio = 0.;     ///< longest / shortest (infinite if an edge has length 0)
+  /// edges shorter than `collapsed_edge_fraction` times the mean edge: two quad vertices on
+  /// (nearly) one point, a quad that is a triangle in space. Reported; `valid()` does not
+  /// look at it (the relaxation of `quad_mesh()` can still make such edges, see the manual)
+  int collapsed_edges = 0;
+  /// see `collapsed_edges`
+  static constexpr double collapsed_edge_fraction = 1e-3;
   /// @}
 
   /// the share of the corners that are inverted, in [0, 1]
@@ -642,6 +648,8 @@ void measure_quad_edge_lengths(const QuadMesh& quads, VertexIndexMap vim, const 
   q.max_edge_length = *std::max_element(l.begin(), l.end());
   q.edge_length_variation = q.mean_edge_length > 0. ? std::sqrt(variance) / q.mean_edge_length : 0.;
   q.edge_length_ratio = relative_length(q.max_edge_length, q.min_edge_length);
+  q.collapsed_edges = static_cast<int>(std::count_if(
+      l.begin(), l.end(), [&](double x) { return x < Quad_mesh_quality::collapsed_edge_fraction * q.mean_edge_length; }));
 }
 
 /// checks the sizes of the singularity arguments of `quad_mesh_quality()`
