@@ -586,6 +586,17 @@ static void test_quads_transfer()
   const Quad_result q1 = quads_of(m1, 0.);
   check_quad_mesh(m1, q1, "ellipsoid (source of the transfers)");
   const CCF::Pointwise_map map12 = closest_point_map(m1, remeshed);
+  {
+    CCF::Pointwise_map wrong = map12;
+    wrong.images[3].weights = {{1.5, -0.5, 0.}};
+    bool refused = false;
+    try {
+      CCF::Extended_pointwise_map<Mesh, Mesh>(m1, remeshed, wrong);
+    } catch(const CCF::Invalid_input& e) {
+      refused = std::string(e.what()).find("vertex 3") != std::string::npos;
+    }
+    VERIFY(refused, "Extended_pointwise_map refuses a negative weight and names the vertex");
+  }
   for(const auto& [name, deform] : deformations) {
     Mesh m2 = remeshed;
     for(auto v : vertices(m2)) {

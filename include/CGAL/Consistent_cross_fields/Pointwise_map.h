@@ -35,6 +35,19 @@ struct Surface_point
 };
 
 /// \ingroup PkgConsistentCrossFieldsRef
+/// The position of the surface point `s`, given the positions of the target vertices:
+/// \f$ \sum_k w_k \, p_{v_k} \f$. `points[i]` is the position of target vertex `i`, an
+/// `Eigen::Vector3d` (as in `Triangle_mesh_arrays::points`); the indices of `s` are not
+/// checked (see `check_pointwise_map()`).
+template <class PointRange>
+Eigen::Vector3d surface_point_position(const Surface_point& s, const PointRange& points)
+{
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  for(int k = 0; k < 3; ++k) x += s.weights[k] * points[std::size_t(s.vertices[k])];
+  return x;
+}
+
+/// \ingroup PkgConsistentCrossFieldsRef
 /// A pointwise map \f$ \phi : M_{source} \to M_{target} \f$ given at the source vertices:
 /// `images[v]` is \f$ \phi(v) \f$. A self-map (symmetry) has the same mesh on both sides.
 struct Pointwise_map

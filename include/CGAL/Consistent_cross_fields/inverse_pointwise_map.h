@@ -47,9 +47,7 @@ inline Pointwise_map inverse_pointwise_map(const Triangle_mesh_arrays& source,
   typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
 
   auto image = [&](int v) {
-    Eigen::Vector3d p = Eigen::Vector3d::Zero();
-    const Surface_point& s = phi.images[v];
-    for(int i = 0; i < 3; ++i) p += s.weights[i] * target.points[s.vertices[i]];
+    const Eigen::Vector3d p = surface_point_position(phi.images[v], target.points);
     return K::Point_3(p.x(), p.y(), p.z());
   };
   std::vector<Triangle> soup;

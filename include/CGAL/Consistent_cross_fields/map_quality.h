@@ -60,14 +60,6 @@ namespace internal {
 /// images of faces within acos(this) of edge-on count neither as kept nor as reversed
 constexpr double edge_on_cosine = 0.25;
 
-/// the position of a surface point of `m`, in the normalized coordinates of `m`
-inline Eigen::Vector3d surface_point_position(const Triangle_mesh_arrays& m, const Surface_point& s)
-{
-  Eigen::Vector3d x = Eigen::Vector3d::Zero();
-  for(int k = 0; k < 3; ++k) x += s.weights[k] * m.points[std::size_t(s.vertices[k])];
-  return x;
-}
-
 /// The normal of a target mesh under the image of a source face, to orient the image: the
 /// normal of the target face that the images of the three corners are the vertices of, if
 /// they are (a map of vertices onto vertices); otherwise the sum over the corners of the
@@ -189,7 +181,7 @@ inline Pointwise_map_quality pointwise_map_quality(const Triangle_mesh_arrays& s
   Pointwise_map_quality q;
   const int nf = source.number_of_faces();
   std::vector<Eigen::Vector3d> image(map.images.size());
-  for(std::size_t v = 0; v < image.size(); ++v) image[v] = internal::surface_point_position(target, map.images[v]);
+  for(std::size_t v = 0; v < image.size(); ++v) image[v] = surface_point_position(map.images[v], target.points);
 
   double target_area = 0.;
   for(int f = 0; f < target.number_of_faces(); ++f)
@@ -240,7 +232,7 @@ inline Pointwise_map_quality pointwise_map_quality(const Triangle_mesh_arrays& s
 
   if(inverse) {
     std::vector<Eigen::Vector3d> back(inverse->images.size());
-    for(std::size_t w = 0; w < back.size(); ++w) back[w] = internal::surface_point_position(source, inverse->images[w]);
+    for(std::size_t w = 0; w < back.size(); ++w) back[w] = surface_point_position(inverse->images[w], source.points);
     double sum = 0.;
     for(std::size_t v = 0; v < map.images.size(); ++v) {
       const Surface_point& s = map.images[v];

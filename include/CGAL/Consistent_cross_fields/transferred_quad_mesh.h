@@ -59,21 +59,11 @@ public:
       : m_source(source_mesh, get(CGAL::vertex_point, source_mesh)), m_target(target_mesh),
         m_source_vim(CGAL::get_initialized_vertex_index_map(source_mesh))
   {
-    if(map.images.size() != num_vertices(source_mesh))
-      throw Invalid_input("Extended_pointwise_map: the map needs one image per source vertex");
-    if(map.number_of_target_vertices != static_cast<int>(num_vertices(target_mesh)))
-      throw Invalid_input("Extended_pointwise_map: the map is for a target with another number of vertices");
+    check_pointwise_map(map, static_cast<int>(num_vertices(source_mesh)), static_cast<int>(num_vertices(target_mesh)),
+                        "Extended_pointwise_map: the map");
     const std::vector<Eigen::Vector3d> t = internal::vertex_positions(target_mesh, CGAL::parameters::default_values());
     m_images.reserve(map.images.size());
-    for(const Surface_point& s : map.images) {
-      Eigen::Vector3d x = Eigen::Vector3d::Zero();
-      for(int k = 0; k < 3; ++k) {
-        if(s.vertices[k] < 0 || s.vertices[k] >= static_cast<int>(t.size()))
-          throw Invalid_input("Extended_pointwise_map: an image refers to a vertex the target does not have");
-        x += s.weights[k] * t[std::size_t(s.vertices[k])];
-      }
-      m_images.push_back(x);
-    }
+    for(const Surface_point& s : map.images) m_images.push_back(surface_point_position(s, t));
     m_source_points = internal::vertex_positions(source_mesh, CGAL::parameters::default_values());
     std::vector<double> stretch;
     for(auto f : faces(source_mesh)) {
@@ -106,8 +96,7 @@ public:
   Eigen::Vector3d blend(const Eigen::Vector3d& p, double* stretch = nullptr) const
   {
     const Surface_point s = m_source.query(p, m_source_vim);
-    Eigen::Vector3d x = Eigen::Vector3d::Zero();
-    for(int k = 0; k < 3; ++k) x += s.weights[k] * m_images[std::size_t(s.vertices[k])];
+    const Eigen::Vector3d x = surface_point_position(s, m_images);
     if(stretch) {
       double image = 0., face = 0.;
       for(int k = 0; k < 3; ++k) {
