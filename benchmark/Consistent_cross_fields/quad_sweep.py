@@ -112,12 +112,13 @@ def row(name, fraction, alpha_c, d):
     sj = qual.get("scaled_jacobian", {})
     quad_time = sum(v for k, v in d["stages"].items() if k.startswith("quads "))
     relax = q.get("relaxation", {})
-    return ("| %s | %g%% | %s | %s | %d | %d | %d | %s | %s | %s | %s | %s | %s -> %d | %s | %s | %s -> %d | %.2f | %.1f |" % (
+    return ("| %s | %g%% | %s | %s | %d | %d | %d | %s | %s | %s | %s | %s | %s -> %d | %s | %s | %s | %s -> %d | %.2f | %.1f |" % (
         name, 100 * fraction, alpha_c, "yes" if q["valid"] else "no", q["quads"], q["irregular_vertices"],
         q["flipped_triangles"], q.get("winding_defects", "-"), q.get("degenerate_triangles", "-"), q.get("holes_closed", "-"),
         q.get("boundary_loops", "?"), q.get("removed_doublets", "-"), relax.get("inverted_corners_before", "-"),
         qual.get("inverted_corners", -1),
         "%.3f" % sj["percentile_1"] if sj.get("percentile_1") is not None else "-",
+        qual.get("edge_length", {}).get("collapsed", "-"),
         "yes" if qual.get("topology_matches") else "no", s.get("before_simplification", s["count"]), s["count"],
         quad_time, d["seconds"]))
 
@@ -146,9 +147,10 @@ def main():
                 add_noise(os.path.join(work, member.name), a.noise, zlib.crc32(m.encode()))
     print("| mesh | h | alpha_c | valid | quads | irregular | folded triangles | winding defects | degenerate triangles "
           "| holes closed "
-          "| boundary loops | doublets | inverted corners (relaxation) | SJ 1st pct | topology | singularities "
+          "| boundary loops | doublets | inverted corners (relaxation) | SJ 1st pct | collapsed edges | topology "
+          "| singularities "
           "| quad s | run s |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     valid = total = 0
     for m in a.meshes:
         path = os.path.join(work, m + ".off")

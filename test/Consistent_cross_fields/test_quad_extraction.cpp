@@ -1531,6 +1531,34 @@ static int case_relax()
     VERIFY(moved > 0. && moved <= 0.25 * shortest * (1. + 1e-12));
   }
   {
+    // an interior vertex pulled onto its neighbour keeps right angles at the collapsed edge
+    // (the scaled Jacobian does not see it); the relaxation's corner measure does, and the
+    // relaxation pulls the two apart
+    Mesh q = grid_mesh(n, n);
+    const Mesh::Vertex_index v(std::size_t(3 * (n + 1) + 3)), u(std::size_t(3 * (n + 1) + 4));
+    q.point(v) = q.point(u) + 1e-9 * (q.point(v) - q.point(u));
+    VERIFY(CCF::quad_mesh_quality(q, input).collapsed_edges == 1);
+    CCF::internal::relax_quad_mesh(q, m, std::vector<char>(), 50);
+    const CCF::Quad_mesh_quality after = CCF::quad_mesh_quality(q, input);
+    const double gap = std::sqrt(CGAL::squared_distance(q.point(v), q.point(u)));
+    std::cout << "collapsed edge: " << gap / h << " h after the relaxation" << std::endl;
+    VERIFY(after.collapsed_edges == 0 && gap > 0.5 * h && after.inverted_corners == 0);
+    const Eigen::Vector3d up(0., 0., 1.), o(0., 0., 0.), a(1., 0., 0.), b(0., 1., 0.);
+    // the measure: 1 on a square corner, the scaled Jacobian at an edge ratio of 1:2, w q
+    // below about 1:(2 w), and 0 as an edge collapses
+    auto measure = [&](double ratio, double w) {
+      const Eigen::Vector3d c = ratio * b;
+      return CCF::internal::relaxation_corner_measure(CCF::internal::scaled_jacobian(o, a, c, up),
+                                                      CCF::internal::conformal_corner_quality(o, a, c, up), w);
+    };
+    for(double w : {CCF::internal::untangling_edge_weight, CCF::internal::relaxation_edge_weight}) {
+      VERIFY(near(measure(1., w), 1.) && near(measure(0.5, w), 1.));
+      VERIFY(near(measure(0.02, w), w * 0.04 / (1. + 0.02 * 0.02)));
+      VERIFY(measure(1e-9, w) < 1e-7);
+    }
+    VERIFY(near(measure(0.1, 3.), 3. * 0.2 / 1.01) && near(measure(0.1, 8.), 1.));
+  }
+  {
     // a regular grid is left as it is
     Mesh q = grid_mesh(n, n);
     const Mesh start = q;

@@ -256,8 +256,8 @@ struct Quad_mesh_quality
   double edge_length_variation = 0.; ///< the coefficient of variation: standard deviation / mean
   double edge_length_ratio = 0.;     ///< longest / shortest (infinite if an edge has length 0)
   /// edges shorter than `collapsed_edge_fraction` times the mean edge: two quad vertices on
-  /// (nearly) one point, a quad that is a triangle in space. Reported; `valid()` does not
-  /// look at it (the relaxation of `quad_mesh()` can still make such edges, see the manual)
+  /// (nearly) one point, a quad that is a triangle in space. Its two corners there can keep a
+  /// scaled Jacobian near 1, so `valid()` refuses them on their own.
   int collapsed_edges = 0;
   /// see `collapsed_edges`
   static constexpr double collapsed_edge_fraction = 1e-3;
@@ -270,7 +270,8 @@ struct Quad_mesh_quality
   /// the boundary vertices on the input's boundary; every vertex on the input surface (within
   /// the tolerance); when the singularities were given, the irregular interior vertices
   /// exactly on them; no inverted corner and a 1st percentile of the scaled Jacobian of at
-  /// least `min_jacobian_percentile`
+  /// least `min_jacobian_percentile`; and, stricter than SPEC 5, no collapsed edge
+  /// (`collapsed_edges`)
   bool valid() const { return message().empty(); }
 
   /// what makes the quad mesh not `valid()`, in one line (empty if it is valid)
@@ -299,6 +300,7 @@ struct Quad_mesh_quality
     add(singularities_checked && singularities_without_irregular_vertex > 0, singularities_without_irregular_vertex,
         " singularity(ies) without an irregular vertex");
     add(inverted_corners > 0, inverted_corners, " inverted corner(s)");
+    add(collapsed_edges > 0, collapsed_edges, " edge(s) collapsed to a point");
     add(!(scaled_jacobian_percentile_1 >= min_jacobian_percentile), "1st percentile of the scaled Jacobian ",
         scaled_jacobian_percentile_1, " below ", min_jacobian_percentile);
     return s.str();

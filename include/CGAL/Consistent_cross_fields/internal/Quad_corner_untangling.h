@@ -51,12 +51,12 @@ inline double untangling_corner_energy(double q, double eps)
 }
 
 /// The penalty of a corner whose scaled Jacobian is `j` and conformal quality `q` (against
-/// the same normal): (t - m)^2 where m = min(j, 3 q) is below the threshold `t`, 0 above. The
-/// scaled Jacobian judges the angle only; 3 q is below it only where one edge is less than a
-/// third of the other, which keeps the edges from collapsing.
+/// the same normal): (t - m)^2 where m = `relaxation_corner_measure(j, q,
+/// untangling_edge_weight)` is below the threshold `t`, 0 above; the measure keeps the edges
+/// from collapsing.
 inline double corner_penalty(double j, double q, double t)
 {
-  const double m = (std::min)(j, 3. * q);
+  const double m = relaxation_corner_measure(j, q, untangling_edge_weight);
   return m < t ? (t - m) * (t - m) : 0.;
 }
 

@@ -166,7 +166,18 @@ struct Relaxed_quads
     const std::array<int, 4>& f = quads[q];
     return scaled_jacobian(x[f[k]], x[f[(k + 1) % 4]], x[f[(k + 3) % 4]], corner_normal[4 * q + k]);
   }
-  /// the corners of the quads around `v`: the worst, their sum, and how many are inverted
+  /// the relaxation's measure of corner `k` of quad `q` (`relaxation_corner_measure()` with
+  /// `relaxation_edge_weight`): its scaled Jacobian, lower where an edge of the corner collapses
+  double corner_measure(int q, int k) const
+  {
+    const std::array<int, 4>& f = quads[q];
+    const Eigen::Vector3d &p = x[f[k]], &a = x[f[(k + 1) % 4]], &b = x[f[(k + 3) % 4]];
+    const Eigen::Vector3d& normal = corner_normal[4 * q + k];
+    return relaxation_corner_measure(scaled_jacobian(p, a, b, normal), conformal_corner_quality(p, a, b, normal),
+                                     relaxation_edge_weight);
+  }
+  /// the corners of the quads around `v` by `corner_measure()`: the worst, their sum, and how
+  /// many are inverted
   void measure_around(int v, double& worst, double& sum, int& inverted) const
   {
     worst = 1.;
@@ -174,7 +185,7 @@ struct Relaxed_quads
     inverted = 0;
     for(const auto& qk : around[v])
       for(int k = 0; k < 4; ++k) {
-        const double j = corner(qk.first, k);
+        const double j = corner_measure(qk.first, k);
         worst = (std::min)(worst, j);
         sum += j;
         inverted += j <= 0.;

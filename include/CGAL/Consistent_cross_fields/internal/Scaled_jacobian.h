@@ -38,6 +38,23 @@ inline double conformal_corner_quality(const Eigen::Vector3d& p, const Eigen::Ve
   return s > 0. ? 2. * n.dot(ea.cross(eb)) / s : 0.;
 }
 
+/// How the relaxation and the untangling of the quad vertices judge a corner whose scaled
+/// Jacobian is `j` and conformal quality `q` (against the same normal): min(j, w q). The
+/// scaled Jacobian judges the angle alone, and a quad whose edge collapses to a point keeps
+/// two corners of 90 degrees there; w q = j 2 w r / (1 + r^2) for the ratio r < 1 of the two
+/// edges, below j only where r is under about 1 / (2 w). So the measure is the scaled
+/// Jacobian on the quads of a grid, and falls to 0 as an edge collapses.
+inline double relaxation_corner_measure(double j, double q, double w) { return j < w * q ? j : w * q; }
+
+/// the weight w of `relaxation_corner_measure()` in the relaxation: an edge under about 1/16
+/// of the other edge at its corner lowers the corner (measured on libcgal-demo's meshes: 3,
+/// about 1/6, held the relaxation back on coarse quads, 30 of 46 runs valid at 4% of the
+/// diagonal against 28)
+constexpr double relaxation_edge_weight = 8.;
+/// the weight w of `relaxation_corner_measure()` in the penalty of the untangling
+/// (`corner_penalty()`): an edge under about 1/6 of the other
+constexpr double untangling_edge_weight = 3.;
+
 /// The point just inside the corner `p` (neighbours `a` and `b`) whose closest input face
 /// gives the corner's normal: 1% along the sum of its two edges, so that at a crease of the
 /// input it is the normal of the side the quad lies on.
