@@ -42,6 +42,15 @@ if(CGAL_CONSISTENT_CROSS_FIELDS_WITH_AVX2 AND CMAKE_CXX_COMPILER_ID MATCHES "GNU
   endif()
 endif()
 
+# The same input gives the same quads in every program built on the package (the command-line
+# program, the demo plugin, a user's program): by default GCC contracts a * b + c into fused
+# multiply-adds wherever its inlining puts them side by side, differently in each translation
+# unit, and the quad stage, whose relaxation follows the last bit of its corner measures, ends
+# differently. Measured (benchmark README, "The same quads from every build"): no loss of speed.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(Consistent_cross_fields INTERFACE -ffp-contract=off)
+endif()
+
 if(CGAL_CONSISTENT_CROSS_FIELDS_WITH_CHOLMOD)
   find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
   find_library(CHOLMOD_LIBRARY cholmod)

@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <array>
 #include <memory>
+#include <mutex>
 #include <cerrno>
 #include <cctype>
 #include <cmath>
@@ -50,6 +51,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -1172,6 +1174,7 @@ public:
   void say(const std::string& what)
   {
     if(m_quiet) return;
+    const std::lock_guard<std::mutex> lock(m_mutex); // the quads of a pair, computed side by side, both report
     std::fprintf(stderr, "[%6.2f s] %s ...\n", m_total.time(), what.c_str());
     std::fflush(stderr);
   }
@@ -1180,6 +1183,7 @@ public:
 private:
   bool m_quiet;
   CGAL::Real_timer m_total;
+  std::mutex m_mutex;
 };
 
 int run(int argc, char** argv, std::vector<Output>& outputs)
@@ -1484,11 +1488,8 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     std::vector<CCF::Small_handle> small_handles; // named in the message where the genus was lost
   };
   std::array<Quads, 2> quads;
-  for(int k = 0; k < 2; ++k) {
-    if(!want_quads[k]) continue;
-    Quads& q = quads[k];
-    const std::string what = "mesh " + std::to_string(k + 1) + " " + quote(k == 0 ? o.mesh : o.mesh2);
-    progress.say("quadrangulating " + what + " (target edge length " + format_double(edge_length[k], "%.6g") + ")");
+  // the options of mesh k's quads, without the progress
+  auto quad_options = [&](int k) {
     CCF::Quad_mesh_options qo;
     qo.edge_length = o.edge_length; // 0: the library's default, the one computed above
     qo.curvature_sizing = o.curvature_sizing >= 0. ? o.curvature_sizing : default_curvature_sizing;
@@ -1499,33 +1500,75 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     // a symmetric design is repaired in mirror couples and sized symmetrically
     if(k == 0 && !pair && o.alpha_c > 0. && !self_map.images.empty())
       qo.vertex_symmetry = CCF::symmetry_vertex_map(self_map);
-    std::string last;
-    qo.progress = [&](const std::string& s, double) {
-      if(s != last) progress.say(s);
+    return qo;
+  };
+  // the library's progress, each stage said once, after `prefix`
+  auto reporter = [&progress](const std::string& prefix) {
+    return [&progress, prefix, last = std::string()](const std::string& s, double) mutable {
+      if(s != last) progress.say(prefix + s);
       last = s;
     };
+  };
+  // the quads of mesh k's own field, their irregular vertices matched with its singularities
+  auto independent_layout = [&](int k, Quads& r, const CCF::Quad_mesh_options& options) {
+    std::vector<int> source;
+    r.report = CCF::quad_mesh(k == 0 ? shape : *shape2, fields[std::size_t(k)], r.mesh, options, &source);
+    CGAL::Real_timer t;
+    t.start();
+    if(r.mesh.number_of_faces() > 0)
+      r.quality = CCF::quad_mesh_quality(r.mesh, k == 0 ? mesh : mesh2, source, r.report.singular_vertices);
+    r.report.stage_seconds.emplace_back("quality", t.time());
+  };
+  // Where B's quads do not depend on A's (no transfer: alpha_c = 0, a functional map or
+  // --quad-layout independent), they are computed beside A's on a second core; the results
+  // are the same as one after the other.
+  const bool transfer_wanted = pair && !functional && want_quads[0] && want_quads[1] &&
+                               (o.quad_layout == "transfer" || (o.quad_layout.empty() && o.alpha_c > 0.));
+  Quads quads2_beside;
+  std::exception_ptr quads2_error;
+  std::thread quads2_thread;
+  if(pair && want_quads[0] && want_quads[1] && !transfer_wanted && CCF::internal::thread_count(o.threads) > 1) {
+    CCF::Quad_mesh_options qo2 = quad_options(1);
+    qo2.progress = reporter("mesh 2: ");
+    progress.say("quadrangulating mesh 2 " + quote(o.mesh2) + " beside mesh 1 (target edge length " +
+                 format_double(edge_length[1], "%.6g") + ")");
+    quads2_thread = std::thread([&, qo2]() {
+      try {
+        independent_layout(1, quads2_beside, qo2);
+      } catch(...) {
+        quads2_error = std::current_exception();
+      }
+    });
+  }
+  // joins the thread on every way out, an exception included
+  struct Join
+  {
+    std::thread& t;
+    ~Join()
+    {
+      if(t.joinable()) t.join();
+    }
+  } join_quads2{quads2_thread};
+  for(int k = 0; k < 2; ++k) {
+    if(!want_quads[k]) continue;
+    Quads& q = quads[k];
+    const std::string what = "mesh " + std::to_string(k + 1) + " " + quote(k == 0 ? o.mesh : o.mesh2);
+    const bool computed_beside = k == 1 && quads2_thread.joinable();
+    if(!computed_beside)
+      progress.say("quadrangulating " + what + " (target edge length " + format_double(edge_length[k], "%.6g") + ")");
+    CCF::Quad_mesh_options qo = quad_options(k);
+    qo.progress = reporter("");
     q.mirrored = k == 0 && !pair && !o.symmetry.empty() &&
                  (o.quad_layout == "mirror" || (o.quad_layout.empty() && o.alpha_c > 0.));
-    q.transferred = k == 1 && pair && !functional && want_quads[0] && quads[0].mesh.number_of_faces() > 0 &&
-                    (o.quad_layout == "transfer" || (o.quad_layout.empty() && o.alpha_c > 0.));
+    q.transferred = k == 1 && transfer_wanted && quads[0].mesh.number_of_faces() > 0;
     try {
-      // the quads of mesh k's own field, their irregular vertices matched with its singularities
-      auto independent_layout = [&](Quads& r) {
-        std::vector<int> source;
-        r.report = CCF::quad_mesh(k == 0 ? shape : *shape2, fields[std::size_t(k)], r.mesh, qo, &source);
-        CGAL::Real_timer t;
-        t.start();
-        if(r.mesh.number_of_faces() > 0)
-          r.quality = CCF::quad_mesh_quality(r.mesh, k == 0 ? mesh : mesh2, source, r.report.singular_vertices);
-        r.report.stage_seconds.emplace_back("quality", t.time());
-      };
       // the default: the independent layout where the consistent one is not valid, kept if it
       // is valid (or if `always`)
       auto fall_back = [&](const std::string& why, bool always) {
         Quads independent;
         progress.say("the " + std::string(q.mirrored ? "mirrored" : "transferred") + " layout is not valid (" + why +
                      "): trying the independent layout");
-        independent_layout(independent);
+        independent_layout(k, independent, qo);
         if(!always && !(independent.report.valid() && independent.quality.valid() && independent.mesh.number_of_faces() > 0))
           return;
         q.mirror_fallback = why;
@@ -1559,8 +1602,14 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         q.report.stage_seconds = q.transfer.stage_seconds;
         q.quality = q.transfer.quality;
         if(!q.transfer.valid() && o.quad_layout.empty()) fall_back(q.transfer.message(), false);
+      } else if(computed_beside) {
+        quads2_thread.join();
+        if(quads2_error) std::rethrow_exception(quads2_error);
+        q.mesh = std::move(quads2_beside.mesh);
+        q.report = std::move(quads2_beside.report);
+        q.quality = std::move(quads2_beside.quality);
       } else {
-        independent_layout(q);
+        independent_layout(k, q, qo);
       }
       CGAL::Real_timer consistency_timer;
       consistency_timer.start();
@@ -1569,8 +1618,10 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         q.consistency_measured = true;
         q.report.stage_seconds.emplace_back("consistency", consistency_timer.time());
       }
-      if(k == 1 && pair && !functional && want_quads[0] && quads[0].mesh.number_of_faces() > 0 && q.mesh.number_of_faces() > 0) {
-        // A's quads carried by the map from A to B, against B's
+      if(k == 1 && pair && !functional && !map12.images.empty() && want_quads[0] && quads[0].mesh.number_of_faces() > 0 &&
+         q.mesh.number_of_faces() > 0) {
+        // A's quads carried by the map from A to B, against B's (without consistency, alpha-c
+        // 0, no map is read and nothing is measured)
         q.consistency = CCF::quad_mesh_consistency(quads[0].mesh, q.mesh,
                                                    CCF::Extended_pointwise_map<Mesh, Mesh>(mesh, mesh2, map12));
         q.consistency_measured = true;

@@ -555,6 +555,16 @@ if sys.argv[2] == "mirror":
     fail "--quad-layout $layout: the layout and its consistency in the stats" "$(cat "$W/py_err")"
   fi
 done
+# the icosphere stretched by 1.6 on the side x > 0: the second mesh of a pair below
+python3 - "$ICO" "$IN/ico_lopsided.off" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+n = int(lines[1].split()[0])
+for i in range(2, 2 + n):
+    x, y, z = map(float, lines[i].split())
+    lines[i] = "%.17g %.17g %.17g" % (1.6 * x if x > 0 else x, y, z)
+open(sys.argv[2], "w").write("\n".join(lines))
+PY
 # a pair: B's quads are A's carried by the map (here the identity of the icosphere)
 python3 -c 'import sys; print("\n".join(str(i) for i in range(int(sys.argv[1]))))' \
   "$(sed -n 2p "$ICO" | cut -d" " -f1)" > "$IN/ico_identity.map"
@@ -575,6 +585,28 @@ assert c["landed_share"] == 1 and c["matched_irregular_share"] == 1, c
 else
   fail "transferred layout: every quad vertex of A lands on one of B" "$(cat "$W/py_err")"
 fi
+# a pair without consistency: B's quads do not depend on A's and are computed beside them, on a
+# second core; with --threads 1 one after the other, the same files byte for byte
+reset_outputs
+"$EXE" --mesh "$ICO" --mesh2 "$IN/ico_lopsided.off" --map12 "$IN/ico_identity.map" --alpha-c 0 --quads "$OUT/a_beside.obj" \
+  --quads2 "$OUT/b_beside.obj" --stats "$OUT/q.json" --quiet > "$W/stdout" 2> "$W/stderr"
+status=$?
+"$EXE" --mesh "$ICO" --mesh2 "$IN/ico_lopsided.off" --map12 "$IN/ico_identity.map" --alpha-c 0 --quads "$OUT/a_serial.obj" \
+  --quads2 "$OUT/b_serial.obj" --threads 1 --quiet > "$W/stdout" 2>> "$W/stderr"
+status_serial=$?
+if [ $status -eq 0 ] && [ $status_serial -eq 0 ] && cmp -s "$OUT/a_beside.obj" "$OUT/a_serial.obj" &&
+  cmp -s "$OUT/b_beside.obj" "$OUT/b_serial.obj" && python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["mesh1"]["quads"]["quads"] > 0 and d["mesh2"]["quads"]["quads"] > 0
+assert "quads relaxation" in d["stages"] and "quads2 relaxation" in d["stages"], list(d["stages"])
+' "$OUT/q.json" 2> "$W/py_err"; then
+  pass "a pair's quads computed side by side: the same as one after the other"
+else
+  fail "a pair's quads computed side by side: the same as one after the other" "exit $status and $status_serial" \
+    "$(cat "$W/stderr" "$W/py_err" 2> /dev/null)"
+fi
+rm -f "$OUT/a_beside.obj" "$OUT/b_beside.obj" "$OUT/a_serial.obj" "$OUT/b_serial.obj"
 run_bad "--quad-layout transfer without a second mesh" "--quad-layout transfer|--mesh2" --mesh "$ICO" --symmetry x \
   --quads "$OUT/q.obj" --quad-layout transfer
 run_bad "--quad-layout with a bad value" "--quad-layout|sideways" --mesh "$ICO" --symmetry x --quads "$OUT/q.obj" --quad-layout sideways

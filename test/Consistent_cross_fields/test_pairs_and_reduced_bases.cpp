@@ -299,15 +299,20 @@ static void test_noisy_maps()
     return e;
   };
   const int k = 100;
-  const CCF::Pointwise_map n2 = noisy(2), n4 = noisy(4);
   const CCF::Angle_error_summary off = error(exact, 0., 0, "no map");
   const CCF::Angle_error_summary e0 = error(exact, 0.9, k, "exact map");
-  const CCF::Angle_error_summary e2 = error(n2, 0.9, k, "2-ring noise");
+  // the 2-ring noise on three draws, their mean median error: one draw decides the share of
+  // the gain kept to within about 0.1 (the remeshed side of the cow, and so its noise, change
+  // with the last bits of the build)
+  double e2 = 0.;
+  for(int draw = 0; draw < 3; ++draw) e2 += error(noisy(2), 0.9, k, "2-ring noise, draw " + std::to_string(draw)).median / 3.;
+  const CCF::Pointwise_map n4 = noisy(4);
   const CCF::Angle_error_summary e4 = error(n4, 0.9, k, "4-ring noise");
   const CCF::Angle_error_summary f4 = error(n4, 0.9, 0, "4-ring noise");
+  std::cout << "2-ring noise keeps " << (off.median - e2) / (off.median - e0.median) << " of the gain" << std::endl;
   VERIFY(e0.median < off.median, "the exact map gains in the reduced basis");
-  VERIFY(e2.median < e0.median + 0.6 * (off.median - e0.median), "2-ring noise keeps 40% of the gain (reduced basis)");
-  VERIFY(e2.median < off.median, "2-ring noise still beats alpha_c = 0 (reduced basis)");
+  VERIFY(e2 < e0.median + 0.6 * (off.median - e0.median), "2-ring noise keeps 40% of the gain (reduced basis)");
+  VERIFY(e2 < off.median, "2-ring noise still beats alpha_c = 0 (reduced basis)");
   VERIFY(e4.median < 0.5 * f4.median, "with 4-ring noise the reduced basis halves the error of the full basis");
 }
 
