@@ -34,6 +34,9 @@ fi
 # the defines of the package travel with the target
 grep -q -- "-DCGAL_CONSISTENT_CROSS_FIELDS_USE_CHOLMOD" "$commands" ||
   { echo "FAIL: the CHOLMOD define did not travel with CGAL::Consistent_cross_fields"; exit 1; }
+# and so does -ffp-contract=off, which makes every program built on it give the same quads
+grep -q -- "-ffp-contract=off" "$commands" ||
+  { echo "FAIL: -ffp-contract=off did not travel with CGAL::Consistent_cross_fields"; exit 1; }
 cmake --build "$work/build" > "$work/build.log"
 "$work/build/user_program" "$mesh" > "$work/run.log"
 grep -q "singularities" "$work/run.log" || { echo "FAIL: unexpected output"; cat "$work/run.log"; exit 1; }
