@@ -52,6 +52,7 @@
 #include <string>
 #include <string_view>
 #include <thread>
+#include <atomic>
 #include <utility>
 #include <vector>
 
@@ -1297,6 +1298,14 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     last_tenth = tenth;
   };
   const bool consistency = o.alpha_c > 0.;
+  // without consistency (alpha-c 0) the design does not use the maps, but given pointwise
+  // maps are still read when both quad meshes are asked for, to measure how they correspond
+  auto pointwise_maps_for_quads = [&]() {
+    if(!pair || consistency || o.quads.empty() || o.quads2.empty() || (o.map12.empty() && o.map21.empty())) return false;
+    for(const std::string& path : {o.map12, o.map21})
+      if(!path.empty() && is_functional_map_file(path)) return false;
+    return true;
+  };
 
   // the maps: pointwise, or functional with their bases; a missing direction derived
   CCF::Pointwise_map self_map, map12, map21;
@@ -1348,7 +1357,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
                    "(--symmetry auto chooses the best plane; --alpha-c 0 designs without the map)\n",
                    program, quote(o.mesh).c_str(), o.symmetry.c_str(), mirror_distance,
                    100. * relative_mirror_distance, 100. * poor_mirror_distance);
-  } else if(pair && consistency) {
+  } else if(pair && (consistency || pointwise_maps_for_quads())) {
     const bool f12 = !o.map12.empty() && is_functional_map_file(o.map12);
     const bool f21 = !o.map21.empty() && is_functional_map_file(o.map21);
     if(!o.map12.empty() && !o.map21.empty() && f12 != f21)
@@ -1561,16 +1570,61 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
     q.mirrored = k == 0 && !pair && !o.symmetry.empty() &&
                  (o.quad_layout == "mirror" || (o.quad_layout.empty() && o.alpha_c > 0.));
     q.transferred = k == 1 && transfer_wanted && quads[0].mesh.number_of_faces() > 0;
+    // The mirrored layout's fallback, the independent layout, computed in advance on a second
+    // core while the mirrored one runs: where that one is valid the advance computation is
+    // stopped at its next stage (its progress callback throws `Cancelled`) and thrown away,
+    // otherwise it is the fallback, the same as computed after. The quads do not depend on it.
+    struct Cancelled
+    {};
+    std::atomic<bool> cancel_advance{false};
+    Quads advance;
+    std::exception_ptr advance_error;
+    std::thread advance_thread;
+    struct Stop_and_join
+    {
+      std::atomic<bool>& cancel;
+      std::thread& t;
+      ~Stop_and_join()
+      {
+        cancel = true;
+        if(t.joinable()) t.join();
+      }
+    } stop_advance{cancel_advance, advance_thread};
+    if(q.mirrored && o.quad_layout.empty() && CCF::internal::thread_count(o.threads) > 1) {
+      CCF::Quad_mesh_options qa = qo;
+      qa.progress = [&cancel_advance, say = reporter("independent layout, in advance: ")](const std::string& st,
+                                                                                           double x) mutable {
+        if(cancel_advance) throw Cancelled();
+        say(st, x);
+      };
+      advance_thread = std::thread([&, qa, k]() {
+        try {
+          independent_layout(k, advance, qa);
+        } catch(const Cancelled&) {
+        } catch(...) {
+          advance_error = std::current_exception();
+        }
+      });
+    }
     try {
       // the default: the independent layout where the consistent one is not valid, kept if it
       // is valid (or if `always`)
       auto fall_back = [&](const std::string& why, bool always) {
         Quads independent;
         progress.say("the " + std::string(q.mirrored ? "mirrored" : "transferred") + " layout is not valid (" + why +
-                     "): trying the independent layout");
-        independent_layout(k, independent, qo);
-        if(!always && !(independent.report.valid() && independent.quality.valid() && independent.mesh.number_of_faces() > 0))
+                     "): " + (advance_thread.joinable() ? "waiting for the independent layout" : "trying the independent layout"));
+        if(advance_thread.joinable()) {
+          advance_thread.join();
+          if(advance_error) std::rethrow_exception(advance_error);
+          independent = std::move(advance);
+        } else
+          independent_layout(k, independent, qo);
+        if(!always && !(independent.report.valid() && independent.quality.valid() && independent.mesh.number_of_faces() > 0)) {
+          // not kept, but its time was spent
+          for(const auto& st : independent.report.stage_seconds)
+            q.report.stage_seconds.emplace_back("independent (not kept) " + st.first, st.second);
           return;
+        }
         q.mirror_fallback = why;
         std::vector<std::pair<std::string, double> > times = q.report.stage_seconds;
         for(const auto& st : independent.report.stage_seconds) times.emplace_back("independent " + st.first, st.second);
@@ -1590,6 +1644,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
         q.report = q.mirror.half;
         q.report.stage_seconds = q.mirror.stage_seconds;
         q.quality = q.mirror.quality;
+        if(q.mirror.valid() && q.mesh.number_of_faces() > 0) cancel_advance = true;
         if(!(q.mirror.valid() && q.mesh.number_of_faces() > 0) && o.quad_layout.empty())
           fall_back(q.mirror.message(), q.mirror.largest_vertex_mirror_gap > q.mirror.max_mirror_gap ||
                                             q.mirror.largest_mirror_gap > q.mirror.max_mirror_gap ||
@@ -1621,7 +1676,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
       if(k == 1 && pair && !functional && !map12.images.empty() && want_quads[0] && quads[0].mesh.number_of_faces() > 0 &&
          q.mesh.number_of_faces() > 0) {
         // A's quads carried by the map from A to B, against B's (without consistency, alpha-c
-        // 0, no map is read and nothing is measured)
+        // 0, only given pointwise maps are read, and only when both quad meshes are asked for)
         q.consistency = CCF::quad_mesh_consistency(quads[0].mesh, q.mesh,
                                                    CCF::Extended_pointwise_map<Mesh, Mesh>(mesh, mesh2, map12));
         q.consistency_measured = true;
@@ -1883,9 +1938,19 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
           << ", \"round_trip_distance\": " << json_number(mm.quality.round_trip_distance) << "}, ";
       j << "\"poor\": " << (poor_map ? "true" : "false") << "},\n";
     }
+    // a stage that ran more than once under one name (the library's stages repeat in its own
+    // rounds) is one key with the sum of its times, in the order it first ran: a JSON reader
+    // keeps one value per key, and no time may be lost
+    std::vector<std::pair<std::string, double> > summed;
+    std::map<std::string, std::size_t> position;
+    for(const auto& st : stages) {
+      const auto it = position.emplace(st.first, summed.size());
+      if(it.second) summed.push_back(st);
+      else summed[it.first->second].second += st.second;
+    }
     j << "  \"stages\": {";
-    for(std::size_t i = 0; i < stages.size(); ++i)
-      j << (i ? ", " : "") << json_string(stages[i].first) << ": " << json_number(stages[i].second, "%.6g");
+    for(std::size_t i = 0; i < summed.size(); ++i)
+      j << (i ? ", " : "") << json_string(summed[i].first) << ": " << json_number(summed[i].second, "%.6g");
     j << "},\n";
     j << "  \"total_seconds\": " << json_number(progress.total(), "%.6g") << ",\n";
     j << "  \"energies\": {\"smoothness\": " << json_number(report.smoothness_energy)

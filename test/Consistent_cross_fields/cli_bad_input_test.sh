@@ -504,11 +504,19 @@ reset_outputs
 "$EXE" --mesh "$ICO" --symmetry x --quads "$OUT/pre_quads.obj" --stats "$OUT/q.json" > "$W/stdout" 2> "$W/stderr"
 status=$?
 check_quads "good run: --quads (obj) of an icosphere, replacing a pre-existing file" $status "$OUT/pre_quads.obj" obj "$OUT/q.json" quads
-if python3 -c 'import json,sys; s=json.load(open(sys.argv[1]))["stages"]; assert "quads rounding" in s and "quads extraction" in s' "$OUT/q.json" 2> /dev/null &&
-   grep -qF "quadrangulating mesh 1" "$W/stderr"; then
-  pass "good run: --quads stages in the stats and progress on stderr"
+if python3 -c '
+import json, sys
+def unique(pairs):
+    keys = [k for k, _ in pairs]
+    assert len(keys) == len(set(keys)), "a key written twice: %s" % keys
+    return dict(pairs)
+d = json.load(open(sys.argv[1]), object_pairs_hook=unique)
+s = d["stages"]
+assert "quads rounding" in s and "quads extraction" in s
+' "$OUT/q.json" 2> "$W/py_err" && grep -qF "quadrangulating mesh 1" "$W/stderr"; then
+  pass "good run: --quads stages in the stats, each once, and progress on stderr"
 else
-  fail "good run: --quads stages in the stats and progress on stderr" "stderr: $(cat "$W/stderr")"
+  fail "good run: --quads stages in the stats, each once, and progress on stderr" "$(cat "$W/py_err")" "stderr: $(cat "$W/stderr")"
 fi
 extra=$(ls -A "$OUT" | grep -v -e '^pre\.field$' -e '^pre_quads\.obj$' -e '^q\.json$')
 if [ -z "$extra" ]; then pass "good run: --quads leaves no stray files"; else fail "good run: --quads leaves no stray files" "$extra"; fi
@@ -600,13 +608,42 @@ import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["mesh1"]["quads"]["quads"] > 0 and d["mesh2"]["quads"]["quads"] > 0
 assert "quads relaxation" in d["stages"] and "quads2 relaxation" in d["stages"], list(d["stages"])
+# the design does not use the map, but the quads are measured against it
+c = d["mesh2"]["quads"]["consistency"]
+assert 0 <= c["landed_share"] <= 1 and c["median_distance"] >= 0, c
+assert "quads2 consistency" in d["stages"], list(d["stages"])
 ' "$OUT/q.json" 2> "$W/py_err"; then
-  pass "a pair's quads computed side by side: the same as one after the other"
+  pass "a pair's quads computed side by side: the same as one after the other, measured against the map"
 else
   fail "a pair's quads computed side by side: the same as one after the other" "exit $status and $status_serial" \
     "$(cat "$W/stderr" "$W/py_err" 2> /dev/null)"
 fi
 rm -f "$OUT/a_beside.obj" "$OUT/b_beside.obj" "$OUT/a_serial.obj" "$OUT/b_serial.obj"
+# a symmetric design: the independent layout, the mirrored one's fallback, is computed in
+# advance on a second core and stopped where the mirrored layout is valid (the icosphere
+# across x), used where it is not (the lopsided icosphere is not symmetric across x); the
+# same files as with --threads 1 either way
+for case in "$ICO:mirror" "$IN/ico_lopsided.off:independent"; do
+  in=${case%:*}
+  expected=${case##*:}
+  reset_outputs
+  "$EXE" --mesh "$in" --symmetry x --quads "$OUT/s_advance.obj" --stats "$OUT/q.json" --quiet --keep-invalid \
+    > "$W/stdout" 2> "$W/stderr"
+  status=$?
+  "$EXE" --mesh "$in" --symmetry x --quads "$OUT/s_serial.obj" --threads 1 --quiet --keep-invalid > "$W/stdout" 2>> "$W/stderr"
+  status_serial=$?
+  if [ $status -ne 1 ] && [ $status -eq $status_serial ] && cmp -s "$OUT/s_advance.obj" "$OUT/s_serial.obj" && python3 -c '
+import json, sys
+q = json.load(open(sys.argv[1]))["quads"]
+assert q["layout"] == sys.argv[2], q["layout"]
+' "$OUT/q.json" "$expected" 2> "$W/py_err"; then
+    pass "symmetric design, $expected layout kept: the fallback computed in advance changes nothing"
+  else
+    fail "symmetric design, $expected layout kept: the fallback computed in advance changes nothing" \
+      "exit $status and $status_serial" "$(cat "$W/stderr" "$W/py_err" 2> /dev/null)"
+  fi
+  rm -f "$OUT/s_advance.obj" "$OUT/s_serial.obj"
+done
 run_bad "--quad-layout transfer without a second mesh" "--quad-layout transfer|--mesh2" --mesh "$ICO" --symmetry x \
   --quads "$OUT/q.obj" --quad-layout transfer
 run_bad "--quad-layout with a bad value" "--quad-layout|sideways" --mesh "$ICO" --symmetry x --quads "$OUT/q.obj" --quad-layout sideways

@@ -335,6 +335,37 @@ static void test_quads_mirror_parts()
     VERIFY(off_side <= 1e-12, tag + "every vertex on its side of the plane");
     VERIFY(off_plane <= 1e-12, tag + "its boundary in the plane");
   }
+  // snapping within 0.6 mean edge of the plane moves whole triangles near it: none of them
+  // is flattened into the plane (a hole in the half); each half is still a disk
+  {
+    double mean_edge = 0.;
+    for(const auto& t : triangles)
+      for(int i = 0; i < 3; ++i) mean_edge += (points[t[i]] - points[t[(i + 1) % 3]]).norm();
+    mean_edge /= 3. * double(triangles.size());
+    int flattened_before = 0; // what snapping every vertex of the band would flatten
+    for(const auto& t : triangles) {
+      bool all = true;
+      for(int v : t) all = all && std::abs((points[v] - plane.point).dot(plane.normal)) <= 0.6 * mean_edge;
+      flattened_before += all;
+    }
+    for(int side : {1, -1}) {
+      const CCF::internal::Mirror_soup soup = CCF::internal::split_along_plane(points, triangles, plane, side, 0.6 * mean_edge);
+      Mesh half;
+      CCF::internal::half_mesh(soup, half);
+      const std::string tag = "ellipsoid snapped within 0.6 edge (" + std::to_string(flattened_before) +
+                              " triangles in the band), half " + std::to_string(side) + ": ";
+      VERIFY(flattened_before > 0, tag + "the band holds whole triangles");
+      VERIFY(soup.faces_in_plane == 0, tag + "no face flattened into the plane");
+      VERIFY(CGAL::is_valid_polygon_mesh(half) && euler_characteristic(half) == 1, tag + "a disk");
+      double off_plane = 0.;
+      for(auto v : vertices(half))
+        if(CGAL::is_border(v, half)) {
+          const Eigen::Vector3d x(half.point(v).x(), half.point(v).y(), half.point(v).z());
+          off_plane = (std::max)(off_plane, std::abs((x - plane.point).dot(plane.normal)));
+        }
+      VERIFY(off_plane <= 1e-12, tag + "its boundary in the plane");
+    }
+  }
   const double total = PMP::area(m);
   VERIFY(std::abs(areas[0] + areas[1] - total) <= 1e-9 * total, "ellipsoid: the halves add up to the area of the mesh");
   VERIFY(std::abs(areas[0] - areas[1]) <= 0.02 * total, "ellipsoid: the halves have the same area (2%)");

@@ -551,6 +551,13 @@ void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& 
     r.largest_vertex_mirror_gap = report.largest_vertex_mirror_gap;
     r.sides_tried = report.sides_tried + 1;
     r.stage_seconds = report.stage_seconds;
+    const std::size_t times_before = r.stage_seconds.size();
+    // the stages of the second side are told apart from the first's
+    auto name_second_side = [&]() {
+      if(side == first) return;
+      for(std::size_t i = times_before; i < r.stage_seconds.size(); ++i)
+        r.stage_seconds[i].first = "other side " + r.stage_seconds[i].first;
+    };
     Half half_quads;
     PolygonMesh glued;
     try {
@@ -559,6 +566,8 @@ void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& 
       // this side cannot be cut off as a surface: the other one may
       report.half_error = "side " + std::to_string(side) + ": " + e.what();
       report.sides_tried = r.sides_tried;
+      name_second_side();
+      report.stage_seconds = r.stage_seconds;
       continue;
     }
     internal::Mirror_pairing pairing;
@@ -571,6 +580,7 @@ void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& 
       internal::relax_glued_quads(glued, tm, *surface, pairing, options.quads.relaxation_sweeps, r);
       internal::untangle_glued_quads(glued, tm, *surface, options.quads.relaxation_sweeps, r);
     }
+    name_second_side();
     if(side == first || report.sides_tried == 0 || num_faces(quads) == 0 || internal::better_mirror_result(r, report)) {
       report = std::move(r);
       quads = std::move(glued);

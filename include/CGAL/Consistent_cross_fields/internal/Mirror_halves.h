@@ -35,7 +35,9 @@ struct Mirror_soup
 
 /// The part of the triangle mesh (`points`, `triangles`) on the side `side` (+1: where the
 /// plane's normal points, -1: the other) of `plane`, as triangles. Vertices closer to the
-/// plane than `snap` are moved onto it first, so that no sliver is cut off next to them; an
+/// plane than `snap` are moved onto it first, so that no sliver is cut off next to them
+/// (unless that would flatten a triangle into the plane: only triangles that lie in it in
+/// the input are left to neither half, `faces_in_plane`); an
 /// edge between the two sides is split where it crosses the plane. The points no kept
 /// triangle uses are left out. The boundary of the half along the plane lies exactly in it.
 inline Mirror_soup split_along_plane(const std::vector<Eigen::Vector3d>& points,
@@ -45,13 +47,29 @@ inline Mirror_soup split_along_plane(const std::vector<Eigen::Vector3d>& points,
   const std::size_t nv = points.size();
   std::vector<double> d(nv);
   std::vector<Eigen::Vector3d> p(points);
+  std::vector<char> snapped(nv, 0);
   for(std::size_t v = 0; v < nv; ++v) {
     d[v] = side * (points[v] - plane.point).dot(plane.normal);
-    if(std::abs(d[v]) <= snap) {
+    snapped[v] = d[v] != 0. && std::abs(d[v]) <= snap;
+  }
+  // a triangle whose three vertices would all lie in the plane, not all of them there
+  // before, would be flattened into it and kept by neither half (a hole): its vertex
+  // farthest from the plane keeps its place (one pass: keeping a vertex in place never
+  // flattens another triangle)
+  for(const std::array<int, 3>& t : triangles) {
+    int farthest = -1;
+    bool flat = true;
+    for(int v : t) {
+      flat = flat && (snapped[v] || d[v] == 0.);
+      if(snapped[v] && (farthest < 0 || std::abs(d[v]) > std::abs(d[farthest]))) farthest = v;
+    }
+    if(flat && farthest >= 0) snapped[farthest] = 0;
+  }
+  for(std::size_t v = 0; v < nv; ++v)
+    if(snapped[v]) {
       p[v] -= (side * d[v]) * plane.normal;
       d[v] = 0.;
     }
-  }
   Mirror_soup soup;
   std::vector<long> new_index(nv, -1);
   auto vertex = [&](int v) {
