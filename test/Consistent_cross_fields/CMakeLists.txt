@@ -19,7 +19,7 @@ endif()
 
 add_executable(test_cross_fields test_cross_fields.cpp)
 target_link_libraries(test_cross_fields PRIVATE Consistent_cross_fields)
-foreach(case poincare_hopf known_indices frame_invariance rigid_motion_scaling refinement
+foreach(case poincare_hopf index_geometry known_indices frame_invariance rigid_motion_scaling refinement
              consistency_hessian polyhedron_model symmetric_gain
              simplification_dipole simplification_focus simplification_merge simplification_spread simplification_move_onto_defect symmetry_best_plane simplification_no_op simplification_symmetric_cow simplification_frame_invariance simplification_noisy
              io_files threads solve_accuracy named_parameters preconditions)

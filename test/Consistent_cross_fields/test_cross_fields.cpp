@@ -96,6 +96,51 @@ static void test_poincare_hopf()
   VERIFY(sum == 8, "sphere with consistency: index sum 2");
 }
 
+// The index geometry shared by many index computations on one mesh
+// (internal::index_geometry()): the angle defects sum to 2 pi times the Euler characteristic
+// on closed meshes (Gauss-Bonnet), and the indices computed with it are those computed without
+// it, bit for bit, for random fields with many singularities (which still sum to the Euler
+// characteristic: Poincare-Hopf holds for any field), on closed meshes and with a boundary
+static void test_index_geometry()
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  for(const std::string name : {"sphere966.off", "knot1.off", "eight.off", "mushroom.off"}) {
+    const Mesh m = load(name);
+    const CCF::Cross_field_shape s(m);
+    const CCF::Triangle_mesh_arrays& a = s.mesh();
+    const CCF::internal::Index_geometry g = CCF::internal::index_geometry(a, s.frames());
+    bool closed = true;
+    for(char b : a.vertex_on_boundary) closed = closed && !b;
+    double defects = 0.;
+    int known = 0;
+    for(double d : g.angle_defects)
+      if(!std::isnan(d)) {
+        defects += d;
+        ++known;
+      }
+    if(closed)
+      VERIFY(std::abs(defects - 2. * M_PI * euler_characteristic(m)) < 1e-9 && known == a.number_of_vertices(),
+             name + ": the angle defects sum to 2 pi times the Euler characteristic");
+    else
+      VERIFY(known < a.number_of_vertices(), name + ": no angle defect on the boundary");
+    std::vector<CCF::Complex> z(a.number_of_faces());
+    for(CCF::Complex& c : z) c = std::polar(1., angle(rng));
+    const std::vector<std::array<int, 3> > jumps = CCF::internal::nearest_period_jumps(a, s.frames(), z);
+    VERIFY(jumps == CCF::internal::nearest_period_jumps(a, s.frames(), z, &g), name + ": the same period jumps");
+    const std::vector<int> without = CCF::internal::quarter_indices_with_jumps(a, s.frames(), z, jumps);
+    const std::vector<int> with = CCF::internal::quarter_indices_with_jumps(a, s.frames(), z, jumps, &g);
+    int singular = 0, sum = 0;
+    for(int i : with) {
+      singular += i != 0;
+      sum += i;
+    }
+    VERIFY(with == without && singular > 50,
+           name + ": the same indices of a random field (" + std::to_string(singular) + " singularities)");
+    if(closed) VERIFY(sum == 4 * euler_characteristic(m), name + ": the random field's indices sum to the Euler characteristic");
+  }
+}
+
 // A closed surface of 120 x 80 quads split in two (9482 vertices, beyond the sample of
 // best_reflection_plane()): the ellipsoid of semi-axes 3, 2, 1 bent by z += 0.4 x + 0.3 y^2,
 // a mirror symmetry across y = 0 and no other, moved by `rotation` and `shift`.
@@ -705,7 +750,8 @@ static std::vector<CCF::Complex> sphere_dipole(const CCF::Cross_field_shape& s, 
   search.run(start, 0.1, [](int) { return true; });
   const std::vector<int> path = search.path_to(end);
   VERIFY(path.size() >= 3, "a path of a few edges");
-  CCF::internal::Period_jump_field field(s.mesh(), s.frames(), s.transports(), combed);
+  const CCF::internal::Index_geometry geometry = CCF::internal::index_geometry(s.mesh(), s.frames());
+  CCF::internal::Period_jump_field field(s.mesh(), geometry, s.transports(), combed);
   field.move_index_along(graph, path, 1);
   const std::vector<int> planned = field.planned_quarter_indices();
   VERIFY(planned[path.front()] == 1 && planned[path.back()] == -1, "the path carries a quarter of index");
@@ -1291,7 +1337,7 @@ static void test_solve_accuracy()
 int main(int argc, char** argv)
 {
   const std::map<std::string, std::function<void()> > cases = {
-      {"poincare_hopf", test_poincare_hopf},       {"known_indices", test_known_indices},
+      {"poincare_hopf", test_poincare_hopf},       {"index_geometry", test_index_geometry},       {"known_indices", test_known_indices},
       {"frame_invariance", test_frame_invariance}, {"rigid_motion_scaling", test_rigid_motion_and_scaling},
       {"refinement", test_refinement},             {"consistency_hessian", test_consistency_hessian},
       {"polyhedron_model", test_polyhedron_model}, {"symmetric_gain", test_symmetric_gain},

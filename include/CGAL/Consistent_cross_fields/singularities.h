@@ -7,6 +7,7 @@
 #include <CGAL/Consistent_cross_fields/connection.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -57,46 +58,101 @@ face_edge_transports(const Triangle_mesh_arrays& m, const std::vector<Edge_trans
 
 namespace internal {
 
+/// The fan of faces around every vertex, for `walk_vertex_fan()`: a first corner (face and
+/// corner index, -1 for a vertex without faces) and the number of faces.
+struct Vertex_fans
+{
+  std::vector<int> start_face, start_corner, size;
+};
+
+inline Vertex_fans vertex_fans(const Triangle_mesh_arrays& m)
+{
+  const int nv = m.number_of_vertices();
+  Vertex_fans fans{std::vector<int>(nv, -1), std::vector<int>(nv, -1), std::vector<int>(nv, 0)};
+  for(int f = 0; f < m.number_of_faces(); ++f)
+    for(int i = 0; i < 3; ++i) {
+      const int v = m.faces[f][i];
+      ++fans.size[v];
+      if(fans.start_face[v] < 0) {
+        fans.start_face[v] = f;
+        fans.start_corner[v] = i;
+      }
+    }
+  return fans;
+}
+
+/// Walks the faces around the interior vertex `v` counterclockwise from its first corner:
+/// `corner(f, c)` at every corner of v (corner c of face f), then `step(f, e, g)` across the
+/// edge e of f entering v into the next face g. Returns whether the walk went once around a
+/// disk of faces (false on the boundary and at a vertex whose faces are not one fan).
+template <class Corner, class Step>
+bool walk_vertex_fan(const Triangle_mesh_arrays& m, const Vertex_fans& fans, int v, const Corner& corner,
+                     const Step& step)
+{
+  if(fans.start_face[v] < 0 || m.vertex_on_boundary[v]) return false;
+  int f = fans.start_face[v], c = fans.start_corner[v], steps = 0;
+  do {
+    corner(f, c);
+    // counterclockwise, the next face is across the edge entering v
+    const int e = (c + 2) % 3;
+    const int g = m.neighbor[f][e];
+    if(g < 0) break;
+    step(f, e, g);
+    const int eg = m.neighbor_edge[f][e];
+    f = g;
+    c = eg; // edge eg of g goes from v to the next corner: v is its first corner
+    ++steps;
+  } while((f != fans.start_face[v] || c != fans.start_corner[v]) && steps <= fans.size[v]);
+  return f == fans.start_face[v] && c == fans.start_corner[v] && steps == fans.size[v];
+}
+
+/// the angle of corner c of face f
+inline double corner_angle(const Triangle_mesh_arrays& m, int f, int c)
+{
+  const Eigen::Vector3d a = m.corner(f, (c + 1) % 3) - m.corner(f, c);
+  const Eigen::Vector3d b = m.corner(f, (c + 2) % 3) - m.corner(f, c);
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+/// The angle defect of every vertex, \f$ 2\pi \f$ minus the sum of its corner angles in the
+/// order of `walk_vertex_fan()`; NaN where the walk does not go around a disk (boundary
+/// vertices, vertices without faces, faces that are not one fan).
+inline std::vector<double> vertex_angle_defects(const Triangle_mesh_arrays& m)
+{
+  const int nv = m.number_of_vertices();
+  const Vertex_fans fans = vertex_fans(m);
+  std::vector<double> defect(nv, std::numeric_limits<double>::quiet_NaN());
+  for(int v = 0; v < nv; ++v) {
+    double angle_sum = 0.;
+    if(walk_vertex_fan(m, fans, v, [&](int f, int c) { angle_sum += corner_angle(m, f, c); }, [](int, int, int) {}))
+      defect[v] = 2. * M_PI - angle_sum;
+  }
+  return defect;
+}
+
 /// Walks the fan of faces of every interior vertex counterclockwise and returns, per vertex,
 /// \f$ (\sum_j t(f_j, e_j, f_{j+1}) + 4 K_v) / 2\pi \f$ rounded, with \f$ K_v \f$ the angle
 /// defect and t the turn of the power field across edge \f$ e_j \f$ of \f$ f_j \f$ (the edge
 /// entering v) into the next face: four times the index of v. 0 on boundary vertices and
-/// where the fan of faces is not a disk.
+/// where the fan of faces is not a disk. `angle_defects`, if given, holds
+/// `vertex_angle_defects()` of the mesh, which are then not summed again (the same numbers,
+/// bit for bit: a stage that computes the indices of many fields on one mesh passes them).
 template <class EdgeTurn>
-std::vector<int> quarter_indices_from_turns(const Triangle_mesh_arrays& m, const EdgeTurn& turn_of)
+std::vector<int> quarter_indices_from_turns(const Triangle_mesh_arrays& m, const EdgeTurn& turn_of,
+                                            const std::vector<double>* angle_defects = nullptr)
 {
-  const int nv = m.number_of_vertices(), nf = m.number_of_faces();
-  std::vector<int> start_face(nv, -1), start_corner(nv, -1), fan_size(nv, 0);
-  for(int f = 0; f < nf; ++f)
-    for(int i = 0; i < 3; ++i) {
-      const int v = m.faces[f][i];
-      ++fan_size[v];
-      if(start_face[v] < 0) {
-        start_face[v] = f;
-        start_corner[v] = i;
-      }
-    }
+  const int nv = m.number_of_vertices();
+  const bool known = angle_defects != nullptr && int(angle_defects->size()) == nv;
+  const Vertex_fans fans = vertex_fans(m);
   std::vector<int> index(nv, 0);
   for(int v = 0; v < nv; ++v) {
-    if(start_face[v] < 0 || m.vertex_on_boundary[v]) continue;
-    int f = start_face[v], c = start_corner[v], steps = 0;
+    if(known && std::isnan((*angle_defects)[v])) continue; // not a disk of faces
     double turn = 0., angle_sum = 0.;
-    do {
-      const Eigen::Vector3d a = m.corner(f, (c + 1) % 3) - m.corner(f, c);
-      const Eigen::Vector3d b = m.corner(f, (c + 2) % 3) - m.corner(f, c);
-      angle_sum += std::atan2(a.cross(b).norm(), a.dot(b));
-      // counterclockwise, the next face is across the edge entering v
-      const int e = (c + 2) % 3;
-      const int g = m.neighbor[f][e];
-      if(g < 0) break;
-      turn += turn_of(f, e, g);
-      const int eg = m.neighbor_edge[f][e];
-      f = g;
-      c = eg; // edge eg of g goes from v to the next corner: v is its first corner
-      ++steps;
-    } while((f != start_face[v] || c != start_corner[v]) && steps <= fan_size[v]);
-    if(f != start_face[v] || c != start_corner[v] || steps != fan_size[v]) continue;
-    const double defect = 2. * M_PI - angle_sum;
+    auto corner = [&](int f, int c) {
+      if(!known) angle_sum += corner_angle(m, f, c);
+    };
+    if(!walk_vertex_fan(m, fans, v, corner, [&](int f, int e, int g) { turn += turn_of(f, e, g); })) continue;
+    const double defect = known ? (*angle_defects)[v] : 2. * M_PI - angle_sum;
     index[v] = static_cast<int>(std::lround((turn + 4. * defect) / (2. * M_PI)));
   }
   return index;

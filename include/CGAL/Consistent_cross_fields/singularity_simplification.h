@@ -238,21 +238,20 @@ private:
 class Period_jump_field
 {
 public:
-  Period_jump_field(const Triangle_mesh_arrays& m, const Face_frames& frames,
+  /// `geometry` is `index_geometry()` of `m` (not copied: it must outlive the field)
+  Period_jump_field(const Triangle_mesh_arrays& m, const Index_geometry& geometry,
                     const std::vector<Edge_transport>& transports, const Combed_cross_field& combed)
-      : m_mesh(m), m_theta(m.number_of_faces()), m_c(m.number_of_faces(), {{0., 0., 0.}}),
-        m_frame_change(m.number_of_faces(), {{0., 0., 0.}}), m_weight(m.number_of_faces(), {{0., 0., 0.}})
+      : m_mesh(m), m_geometry(geometry), m_theta(m.number_of_faces()), m_c(m.number_of_faces(), {{0., 0., 0.}}),
+        m_weight(m.number_of_faces(), {{0., 0., 0.}})
   {
     const int nf = m.number_of_faces();
+    const std::vector<std::array<double, 3> >& frame_change = geometry.frame_change;
     for(int f = 0; f < nf; ++f) m_theta[f] = std::arg(combed.combed[f]);
-    for(int f = 0; f < nf; ++f)
-      for(int i = 0; i < 3; ++i)
-        if(m.neighbor[f][i] >= 0) m_frame_change[f][i] = frame_change_angle(m, frames, f, i);
     for(int f = 0; f < nf; ++f)
       for(int i = 0; i < 3; ++i) {
         const int g = m.neighbor[f][i];
         if(g < 0 || g < f || (g == f && m.neighbor_edge[f][i] < i)) continue;
-        const double target = m_theta[f] + m_frame_change[f][i] + 0.5 * M_PI * combed.matching[f][i];
+        const double target = m_theta[f] + frame_change[f][i] + 0.5 * M_PI * combed.matching[f][i];
         const double turn = std::remainder(m_theta[g] - target, 2. * M_PI);
         m_c[f][i] = m_theta[g] - m_theta[f] - turn;
         m_c[g][m.neighbor_edge[f][i]] = -m_c[f][i];
@@ -287,7 +286,8 @@ public:
   /// four times the index of every vertex, from the period jumps alone
   std::vector<int> planned_quarter_indices() const
   {
-    return quarter_indices_from_turns(m_mesh, [&](int f, int e, int) { return -4. * m_c[f][e]; });
+    return quarter_indices_from_turns(
+        m_mesh, [&](int f, int e, int) { return -4. * m_c[f][e]; }, &m_geometry.angle_defects);
   }
 
   /// Minimizes the energy over the angles of the faces in `free_faces`, the others held:
@@ -337,7 +337,7 @@ public:
     for(std::size_t f = 0; f < m_c.size(); ++f)
       for(int i = 0; i < 3; ++i)
         if(m_mesh.neighbor[f][i] >= 0) {
-          const long q = std::lround((m_c[f][i] - m_frame_change[f][i]) / (0.5 * M_PI));
+          const long q = std::lround((m_c[f][i] - m_geometry.frame_change[f][i]) / (0.5 * M_PI));
           k[f][i] = static_cast<int>(((q % 4) + 4) % 4);
         }
     return k;
@@ -353,9 +353,9 @@ public:
 
 private:
   const Triangle_mesh_arrays& m_mesh;
+  const Index_geometry& m_geometry;
   std::vector<double> m_theta;
   std::vector<std::array<double, 3> > m_c;
-  std::vector<std::array<double, 3> > m_frame_change;
   std::vector<std::array<double, 3> > m_weight;
 };
 
@@ -749,14 +749,15 @@ inline int count_close_opposite_pairs(const Triangle_mesh_arrays& m, const Verte
 /// degrees the index differs from the planned one, and the region grows around it, a few
 /// times. Otherwise `jumps` receives the period jumps of the result, and its indices are
 /// those planned.
-inline std::vector<Complex> apply_index_moves(const Cross_field_shape& shape, const Vertex_graph& graph,
-                                              const Combed_cross_field& combed, const std::vector<Index_move>& moves,
-                                              double radius, std::vector<char>& region, std::vector<int>& mismatched,
+inline std::vector<Complex> apply_index_moves(const Cross_field_shape& shape, const Index_geometry& geometry,
+                                              const Vertex_graph& graph, const Combed_cross_field& combed,
+                                              const std::vector<Index_move>& moves, double radius,
+                                              std::vector<char>& region, std::vector<int>& mismatched,
                                               std::vector<std::array<int, 3> >* jumps = nullptr)
 {
   const Triangle_mesh_arrays& m = shape.mesh();
   const int nv = m.number_of_vertices(), nf = m.number_of_faces();
-  Period_jump_field field(m, shape.frames(), shape.transports(), combed);
+  Period_jump_field field(m, geometry, shape.transports(), combed);
   for(const Index_move& move : moves) field.move_index_along(graph, move.path, move.delta);
   const std::vector<int> planned = field.planned_quarter_indices();
   region.assign(nf, 0);
@@ -769,7 +770,7 @@ inline std::vector<Complex> apply_index_moves(const Cross_field_shape& shape, co
     z = field.crosses();
     if(jumps) *jumps = field.period_jumps();
     const std::vector<int> now =
-        jumps ? quarter_indices_with_jumps(m, shape.frames(), z, *jumps) : indices_of_crosses(shape, z);
+        jumps ? quarter_indices_with_jumps(m, shape.frames(), z, *jumps, &geometry) : indices_of_crosses(shape, z);
     seeds.clear();
     for(int v = 0; v < nv; ++v)
       if(now[v] != planned[v]) seeds.push_back(v);
@@ -854,12 +855,13 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
   timer.start();
   const double h = options.edge_length * m.scale; // on the unit-area mesh
   const Vertex_graph graph(m);
+  const Index_geometry geometry = index_geometry(m, shape.frames()); // shared by every index computed below
   std::vector<Complex> z = crosses;
   std::vector<char> relaxed(nf, 0);
   std::vector<char> frozen(nv, 0);
   for(int round = 0; round < options.rounds; ++round) {
     const Combed_cross_field combed = comb_cross_field(
-        m, shape.frames(), shape.transports(), z, jumps ? *jumps : std::vector<std::array<int, 3> >());
+        m, shape.frames(), shape.transports(), z, jumps ? *jumps : std::vector<std::array<int, 3> >(), &geometry);
     if(round == 0) {
       report.singularities_before = static_cast<int>(nv - std::count(combed.index.begin(), combed.index.end(), 0));
       report.close_pairs_before =
@@ -895,8 +897,8 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
           jumps != nullptr, attempt_report);
       if(moves.empty()) break;
       std::vector<int> mismatched;
-      result = apply_index_moves(shape, graph, combed, moves, options.relaxation_radius * h, region,
-                                           mismatched, jumps ? &result_jumps : nullptr);
+      result = apply_index_moves(shape, geometry, graph, combed, moves, options.relaxation_radius * h, region,
+                                 mismatched, jumps ? &result_jumps : nullptr);
       changed = true;
       if(mismatched.empty()) break;
       freeze_moves_near(m, graph, moves, mismatched, options.cancellation_distance * h, frozen);
@@ -913,7 +915,8 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
   }
   report.relaxed_faces = static_cast<int>(std::count(relaxed.begin(), relaxed.end(), char(1)));
   const std::vector<int> final_indices =
-      jumps && !jumps->empty() ? quarter_indices_with_jumps(m, shape.frames(), z, *jumps) : indices_of_crosses(shape, z);
+      jumps && !jumps->empty() ? quarter_indices_with_jumps(m, shape.frames(), z, *jumps, &geometry)
+                               : indices_of_crosses(shape, z);
   report.singularities_after = static_cast<int>(nv - std::count(final_indices.begin(), final_indices.end(), 0));
   report.close_pairs_after =
       count_close_opposite_pairs(m, graph, final_indices, options.cancellation_distance * h);

@@ -39,6 +39,41 @@ inline double frame_change_angle(const Triangle_mesh_arrays& m, const Face_frame
   return std::arg(frames.to_complex(g, e)) - std::arg(frames.to_complex(f, e));
 }
 
+/// What the indices of many fields on one mesh share, computed once
+/// (`index_geometry()`): the frame change across every face edge, as an angle
+/// (`frame_change_angle()`) and as a rotation (0 and 1 on the boundary), and the angle defect
+/// of every vertex (`vertex_angle_defects()`). Passed to the functions below, it gives the
+/// same numbers, bit for bit, without their trigonometry.
+struct Index_geometry
+{
+  std::vector<std::array<double, 3> > frame_change;
+  std::vector<std::array<Complex, 3> > rotation;
+  std::vector<double> angle_defects;
+};
+
+inline Index_geometry index_geometry(const Triangle_mesh_arrays& m, const Face_frames& frames)
+{
+  const int nf = m.number_of_faces();
+  Index_geometry g;
+  g.frame_change.assign(nf, {{0., 0., 0.}});
+  g.rotation.assign(nf, {{Complex(1., 0.), Complex(1., 0.), Complex(1., 0.)}});
+  for(int f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i)
+      if(m.neighbor[f][i] >= 0) {
+        g.frame_change[f][i] = frame_change_angle(m, frames, f, i);
+        g.rotation[f][i] = std::polar(1., g.frame_change[f][i]);
+      }
+  g.angle_defects = vertex_angle_defects(m);
+  return g;
+}
+
+/// the rotation of the frame change across edge i of f: from `geometry` if given
+inline Complex frame_change_rotation(const Triangle_mesh_arrays& m, const Face_frames& frames, int f, int i,
+                                     const Index_geometry* geometry)
+{
+  return geometry ? geometry->rotation[f][i] : std::polar(1., frame_change_angle(m, frames, f, i));
+}
+
 /// the k in {0, 1, 2, 3} for which \f$ i^k z \f$ is closest to `target`
 inline int best_matching(const Complex& target, const Complex& z)
 {
@@ -54,13 +89,14 @@ inline Complex power_of_i(int k)
 
 /// the period jumps of `crosses` that are the nearest rotations (the field's own matching)
 inline std::vector<std::array<int, 3> > nearest_period_jumps(const Triangle_mesh_arrays& m, const Face_frames& frames,
-                                                             const std::vector<Complex>& crosses)
+                                                             const std::vector<Complex>& crosses,
+                                                             const Index_geometry* geometry = nullptr)
 {
   std::vector<std::array<int, 3> > k(m.number_of_faces(), {{0, 0, 0}});
   for(int f = 0; f < m.number_of_faces(); ++f)
     for(int i = 0; i < 3; ++i) {
       const int g = m.neighbor[f][i];
-      if(g >= 0) k[f][i] = best_matching(crosses[g], crosses[f] * std::polar(1., frame_change_angle(m, frames, f, i)));
+      if(g >= 0) k[f][i] = best_matching(crosses[g], crosses[f] * frame_change_rotation(m, frames, f, i, geometry));
     }
   return k;
 }
@@ -69,15 +105,19 @@ inline std::vector<std::array<int, 3> > nearest_period_jumps(const Triangle_mesh
 /// `jumps` (see `Cross_field::period_jumps`): around an interior vertex the turns
 /// \f$ \arg(z_g / (i^k z_f \text{ moved to } g)) \f$, each in \f$ (-\pi, \pi] \f$, and the
 /// angle defect, as in `singularity_indices()`; the same indices as that function where
-/// every k is the nearest rotation.
+/// every k is the nearest rotation. `geometry`, if given, is `index_geometry()` of the mesh.
 inline std::vector<int> quarter_indices_with_jumps(const Triangle_mesh_arrays& m, const Face_frames& frames,
                                                    const std::vector<Complex>& crosses,
-                                                   const std::vector<std::array<int, 3> >& jumps)
+                                                   const std::vector<std::array<int, 3> >& jumps,
+                                                   const Index_geometry* geometry = nullptr)
 {
-  return quarter_indices_from_turns(m, [&](int f, int e, int g) {
-    const Complex moved = crosses[f] * std::polar(1., frame_change_angle(m, frames, f, e)) * power_of_i(jumps[f][e]);
-    return std::abs(moved) > 0. && std::abs(crosses[g]) > 0. ? 4. * std::arg(crosses[g] / moved) : 0.;
-  });
+  return quarter_indices_from_turns(
+      m,
+      [&](int f, int e, int g) {
+        const Complex moved = crosses[f] * frame_change_rotation(m, frames, f, e, geometry) * power_of_i(jumps[f][e]);
+        return std::abs(moved) > 0. && std::abs(crosses[g]) > 0. ? 4. * std::arg(crosses[g] / moved) : 0.;
+      },
+      geometry ? &geometry->angle_defects : nullptr);
 }
 
 /// Combs `crosses` (one representative per face, any length; zero gives the frame's first
@@ -86,10 +126,12 @@ inline std::vector<int> quarter_indices_with_jumps(const Triangle_mesh_arrays& m
 /// indices are those of `singularity_indices()`; with `jumps` (per face edge, of `crosses`,
 /// see `Cross_field::period_jumps`) those are kept, whatever the turns. Either way indices
 /// and matchings agree.
+/// `geometry`, if given, is `index_geometry()` of the mesh (the same result, faster).
 inline Combed_cross_field comb_cross_field(const Triangle_mesh_arrays& m, const Face_frames& frames,
                                            const std::vector<Edge_transport>& transports,
                                            const std::vector<Complex>& crosses,
-                                           const std::vector<std::array<int, 3> >& jumps = {})
+                                           const std::vector<std::array<int, 3> >& jumps = {},
+                                           const Index_geometry* geometry = nullptr)
 {
   const int nf = m.number_of_faces();
   const bool given = !jumps.empty();
@@ -109,7 +151,7 @@ inline Combed_cross_field comb_cross_field(const Triangle_mesh_arrays& m, const 
   const std::vector<Complex> unit = c.combed;
   // the period jumps between the representatives `unit`; combed[f] = unit[f] i^-turned[f]
   std::vector<std::array<int, 3> > nearest;
-  if(!given) nearest = nearest_period_jumps(m, frames, unit);
+  if(!given) nearest = nearest_period_jumps(m, frames, unit, geometry);
   const std::vector<std::array<int, 3> >& jump = given ? jumps : nearest;
   std::vector<int> turned(nf, 0);
   c.tree.assign(nf, {{0, 0, 0}});
@@ -140,7 +182,7 @@ inline Combed_cross_field comb_cross_field(const Triangle_mesh_arrays& m, const 
     for(int i = 0; i < 3; ++i)
       if(m.neighbor[f][i] >= 0) c.matching[f][i] = ((jump[f][i] + turned[f] - turned[m.neighbor[f][i]]) % 4 + 4) % 4;
   if(given) {
-    c.index = quarter_indices_with_jumps(m, frames, c.combed, c.matching);
+    c.index = quarter_indices_with_jumps(m, frames, c.combed, c.matching, geometry);
   } else {
     std::vector<Complex> powers(nf);
     for(int f = 0; f < nf; ++f) powers[f] = power_vector(c.combed[f]);
