@@ -54,7 +54,9 @@ struct Mirror_quad_mesh_options
   /// are ignored (the half has no map, and its scale is that of `quads`)
   Design_options design;
   /// the quads of the half: the edge length (0 for the default fraction of the diagonal of
-  /// the whole mesh's bounding box), the sizing, the relaxation and the repairs
+  /// the whole mesh's bounding box), the sizing, the relaxation and the repairs; its
+  /// progress callback is also told of the stages of the mirrored layout itself (the cut,
+  /// the half's field, the gluing, the relaxation in pairs)
   Quad_mesh_options quads;
   /// the half that is quadrangulated: +1 the side the plane's normal points to, -1 the
   /// other, 0 the side with more input vertices (its triangulation is the finer)
@@ -276,6 +278,7 @@ void quads_of_half(const Mirror_input& in, const Reflection_plane& plane, int si
   CGAL::Real_timer timer;
   timer.start();
   report.side = side;
+  if(options.quads.progress) options.quads.progress("cutting the mesh along the mirror plane", 0.);
   const Mirror_soup soup = split_along_plane(in.points, in.triangles, plane, side, options.snap * in.mean_edge);
   report.faces_in_plane = soup.faces_in_plane;
   for(std::size_t v = 0; v < soup.points.size(); ++v) {
@@ -290,6 +293,7 @@ void quads_of_half(const Mirror_input& in, const Reflection_plane& plane, int si
   timer.reset();
 
   // its field, at the scale of the quads of the whole mesh
+  if(options.quads.progress) options.quads.progress("designing the field of the half", 0.);
   Quad_mesh_options qo = options.quads;
   qo.edge_length = edge_length;
   qo.vertex_symmetry.clear();
@@ -571,12 +575,14 @@ void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& 
       continue;
     }
     internal::Mirror_pairing pairing;
+    if(options.quads.progress) options.quads.progress("gluing the half's quads to their mirror image", 0.);
     internal::glue_half_quads(half_quads, plane, input, in, edge_length, glued, pairing, r);
     timer.reset();
     if(num_faces(glued) > 0) r.quality = quad_mesh_quality(glued, tm);
     r.stage_seconds.emplace_back("mirror quality", timer.time());
     if(num_faces(glued) > 0) {
       if(!surface) surface = internal::input_projector(in);
+      if(options.quads.progress) options.quads.progress("relaxing the glued quads in mirror pairs", 0.);
       internal::relax_glued_quads(glued, tm, *surface, pairing, options.quads.relaxation_sweeps, r);
       internal::untangle_glued_quads(glued, tm, *surface, options.quads.relaxation_sweeps, r);
     }
