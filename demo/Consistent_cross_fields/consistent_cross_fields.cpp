@@ -1300,12 +1300,11 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
   const bool consistency = o.alpha_c > 0.;
   // without consistency (alpha-c 0) the design does not use the maps, but given pointwise
   // maps are still read when both quad meshes are asked for, to measure how they correspond
-  auto pointwise_maps_for_quads = [&]() {
-    if(!pair || consistency || o.quads.empty() || o.quads2.empty() || (o.map12.empty() && o.map21.empty())) return false;
-    for(const std::string& path : {o.map12, o.map21})
-      if(!path.empty() && is_functional_map_file(path)) return false;
-    return true;
-  };
+  const bool pair_maps_asked =
+      pair && (consistency || (!o.quads.empty() && !o.quads2.empty() && (!o.map12.empty() || !o.map21.empty())));
+  const bool f12 = pair_maps_asked && !o.map12.empty() && is_functional_map_file(o.map12);
+  const bool f21 = pair_maps_asked && !o.map21.empty() && is_functional_map_file(o.map21);
+  const bool read_pair_maps = pair_maps_asked && (consistency || (!f12 && !f21));
 
   // the maps: pointwise, or functional with their bases; a missing direction derived
   CCF::Pointwise_map self_map, map12, map21;
@@ -1357,9 +1356,7 @@ int run(int argc, char** argv, std::vector<Output>& outputs)
                    "(--symmetry auto chooses the best plane; --alpha-c 0 designs without the map)\n",
                    program, quote(o.mesh).c_str(), o.symmetry.c_str(), mirror_distance,
                    100. * relative_mirror_distance, 100. * poor_mirror_distance);
-  } else if(pair && (consistency || pointwise_maps_for_quads())) {
-    const bool f12 = !o.map12.empty() && is_functional_map_file(o.map12);
-    const bool f21 = !o.map21.empty() && is_functional_map_file(o.map21);
+  } else if(read_pair_maps) {
     if(!o.map12.empty() && !o.map21.empty() && f12 != f21)
       usage_error("--map12 and --map21: one is a functional map and the other a pointwise map; give two of a kind");
     functional = f12 || f21;

@@ -114,7 +114,7 @@ static void test_index_geometry()
     for(char b : a.vertex_on_boundary) closed = closed && !b;
     double defects = 0.;
     int known = 0;
-    for(double d : g.angle_defects)
+    for(double d : g.fans.angle_defects)
       if(!std::isnan(d)) {
         defects += d;
         ++known;

@@ -269,6 +269,12 @@ inline std::vector<std::array<Eigen::Vector3d, 3> > faces_reaching_side(const Mi
   return out;
 }
 
+/// tells `options.quads.progress`, if any, that the mirrored layout starts `stage`
+inline void tell_stage(const Mirror_quad_mesh_options& options, const char* stage)
+{
+  if(options.quads.progress) options.quads.progress(stage, 0.);
+}
+
 /// Steps 1 to 3 of `mirror_symmetric_quad_mesh()` on `side`: the half, its field, its quads
 /// (into `half_quads`); the counts and times go to `report`.
 template <class Mesh>
@@ -278,7 +284,7 @@ void quads_of_half(const Mirror_input& in, const Reflection_plane& plane, int si
   CGAL::Real_timer timer;
   timer.start();
   report.side = side;
-  if(options.quads.progress) options.quads.progress("cutting the mesh along the mirror plane", 0.);
+  tell_stage(options, "cutting the mesh along the mirror plane");
   const Mirror_soup soup = split_along_plane(in.points, in.triangles, plane, side, options.snap * in.mean_edge);
   report.faces_in_plane = soup.faces_in_plane;
   for(std::size_t v = 0; v < soup.points.size(); ++v) {
@@ -293,7 +299,7 @@ void quads_of_half(const Mirror_input& in, const Reflection_plane& plane, int si
   timer.reset();
 
   // its field, at the scale of the quads of the whole mesh
-  if(options.quads.progress) options.quads.progress("designing the field of the half", 0.);
+  tell_stage(options, "designing the field of the half");
   Quad_mesh_options qo = options.quads;
   qo.edge_length = edge_length;
   qo.vertex_symmetry.clear();
@@ -575,14 +581,14 @@ void mirror_symmetric_quad_mesh(const TriangleMesh& tm, const Reflection_plane& 
       continue;
     }
     internal::Mirror_pairing pairing;
-    if(options.quads.progress) options.quads.progress("gluing the half's quads to their mirror image", 0.);
+    internal::tell_stage(options, "gluing the half's quads to their mirror image");
     internal::glue_half_quads(half_quads, plane, input, in, edge_length, glued, pairing, r);
     timer.reset();
     if(num_faces(glued) > 0) r.quality = quad_mesh_quality(glued, tm);
     r.stage_seconds.emplace_back("mirror quality", timer.time());
     if(num_faces(glued) > 0) {
       if(!surface) surface = internal::input_projector(in);
-      if(options.quads.progress) options.quads.progress("relaxing the glued quads in mirror pairs", 0.);
+      internal::tell_stage(options, "relaxing the glued quads in mirror pairs");
       internal::relax_glued_quads(glued, tm, *surface, pairing, options.quads.relaxation_sweeps, r);
       internal::untangle_glued_quads(glued, tm, *surface, options.quads.relaxation_sweeps, r);
     }

@@ -117,10 +117,9 @@ inline double corner_angle(const Triangle_mesh_arrays& m, int f, int c)
 /// The angle defect of every vertex, \f$ 2\pi \f$ minus the sum of its corner angles in the
 /// order of `walk_vertex_fan()`; NaN where the walk does not go around a disk (boundary
 /// vertices, vertices without faces, faces that are not one fan).
-inline std::vector<double> vertex_angle_defects(const Triangle_mesh_arrays& m)
+inline std::vector<double> vertex_angle_defects(const Triangle_mesh_arrays& m, const Vertex_fans& fans)
 {
   const int nv = m.number_of_vertices();
-  const Vertex_fans fans = vertex_fans(m);
   std::vector<double> defect(nv, std::numeric_limits<double>::quiet_NaN());
   for(int v = 0; v < nv; ++v) {
     double angle_sum = 0.;
@@ -130,20 +129,43 @@ inline std::vector<double> vertex_angle_defects(const Triangle_mesh_arrays& m)
   return defect;
 }
 
+inline std::vector<double> vertex_angle_defects(const Triangle_mesh_arrays& m)
+{
+  return vertex_angle_defects(m, vertex_fans(m));
+}
+
+/// What the indices of many fields on one mesh share (`fan_geometry()`): the fans of faces
+/// of its vertices and their angle defects.
+struct Fan_geometry
+{
+  Vertex_fans fans;
+  std::vector<double> angle_defects;
+};
+
+inline Fan_geometry fan_geometry(const Triangle_mesh_arrays& m)
+{
+  Fan_geometry g{vertex_fans(m), {}};
+  g.angle_defects = vertex_angle_defects(m, g.fans);
+  return g;
+}
+
 /// Walks the fan of faces of every interior vertex counterclockwise and returns, per vertex,
 /// \f$ (\sum_j t(f_j, e_j, f_{j+1}) + 4 K_v) / 2\pi \f$ rounded, with \f$ K_v \f$ the angle
 /// defect and t the turn of the power field across edge \f$ e_j \f$ of \f$ f_j \f$ (the edge
 /// entering v) into the next face: four times the index of v. 0 on boundary vertices and
-/// where the fan of faces is not a disk. `angle_defects`, if given, holds
-/// `vertex_angle_defects()` of the mesh, which are then not summed again (the same numbers,
-/// bit for bit: a stage that computes the indices of many fields on one mesh passes them).
+/// where the fan of faces is not a disk. `geometry`, if given, is `fan_geometry()` of the
+/// mesh, whose fans and angle defects are then not computed again (the same numbers, bit for
+/// bit: a stage that computes the indices of many fields on one mesh passes it).
 template <class EdgeTurn>
 std::vector<int> quarter_indices_from_turns(const Triangle_mesh_arrays& m, const EdgeTurn& turn_of,
-                                            const std::vector<double>* angle_defects = nullptr)
+                                            const Fan_geometry* geometry = nullptr)
 {
   const int nv = m.number_of_vertices();
-  const bool known = angle_defects != nullptr && int(angle_defects->size()) == nv;
-  const Vertex_fans fans = vertex_fans(m);
+  const bool known = geometry != nullptr && int(geometry->angle_defects.size()) == nv;
+  Vertex_fans own_fans;
+  if(!known) own_fans = vertex_fans(m);
+  const Vertex_fans& fans = known ? geometry->fans : own_fans;
+  const std::vector<double>* angle_defects = known ? &geometry->angle_defects : nullptr;
   std::vector<int> index(nv, 0);
   for(int v = 0; v < nv; ++v) {
     if(known && std::isnan((*angle_defects)[v])) continue; // not a disk of faces

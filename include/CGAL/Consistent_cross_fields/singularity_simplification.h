@@ -287,7 +287,7 @@ public:
   std::vector<int> planned_quarter_indices() const
   {
     return quarter_indices_from_turns(
-        m_mesh, [&](int f, int e, int) { return -4. * m_c[f][e]; }, &m_geometry.angle_defects);
+        m_mesh, [&](int f, int e, int) { return -4. * m_c[f][e]; }, &m_geometry.fans);
   }
 
   /// Minimizes the energy over the angles of the faces in `free_faces`, the others held:

@@ -41,14 +41,14 @@ inline double frame_change_angle(const Triangle_mesh_arrays& m, const Face_frame
 
 /// What the indices of many fields on one mesh share, computed once
 /// (`index_geometry()`): the frame change across every face edge, as an angle
-/// (`frame_change_angle()`) and as a rotation (0 and 1 on the boundary), and the angle defect
-/// of every vertex (`vertex_angle_defects()`). Passed to the functions below, it gives the
+/// (`frame_change_angle()`) and as a rotation (0 and 1 on the boundary), and the fans and
+/// angle defects of the vertices (`fan_geometry()`). Passed to the functions below, it gives the
 /// same numbers, bit for bit, without their trigonometry.
 struct Index_geometry
 {
   std::vector<std::array<double, 3> > frame_change;
   std::vector<std::array<Complex, 3> > rotation;
-  std::vector<double> angle_defects;
+  Fan_geometry fans;
 };
 
 inline Index_geometry index_geometry(const Triangle_mesh_arrays& m, const Face_frames& frames)
@@ -63,7 +63,7 @@ inline Index_geometry index_geometry(const Triangle_mesh_arrays& m, const Face_f
         g.frame_change[f][i] = frame_change_angle(m, frames, f, i);
         g.rotation[f][i] = std::polar(1., g.frame_change[f][i]);
       }
-  g.angle_defects = vertex_angle_defects(m);
+  g.fans = fan_geometry(m);
   return g;
 }
 
@@ -117,7 +117,7 @@ inline std::vector<int> quarter_indices_with_jumps(const Triangle_mesh_arrays& m
         const Complex moved = crosses[f] * frame_change_rotation(m, frames, f, e, geometry) * power_of_i(jumps[f][e]);
         return std::abs(moved) > 0. && std::abs(crosses[g]) > 0. ? 4. * std::arg(crosses[g] / moved) : 0.;
       },
-      geometry ? &geometry->angle_defects : nullptr);
+      geometry ? &geometry->fans : nullptr);
 }
 
 /// Combs `crosses` (one representative per face, any length; zero gives the frame's first
