@@ -138,7 +138,37 @@ static void test_index_geometry()
     VERIFY(with == without && singular > 50,
            name + ": the same indices of a random field (" + std::to_string(singular) + " singularities)");
     if(closed) VERIFY(sum == 4 * euler_characteristic(m), name + ": the random field's indices sum to the Euler characteristic");
+    // a new field on every third face and new period jumps on the edges of every fifth one:
+    // computed again at the vertices of those faces only, the indices are those of the whole
+    std::vector<CCF::Complex> z2 = z;
+    std::vector<std::array<int, 3> > jumps2 = jumps;
+    std::vector<char> changed(a.number_of_faces(), 0);
+    for(int f = 0; f < a.number_of_faces(); f += 3) {
+      z2[f] = std::polar(1., angle(rng));
+      changed[f] = 1;
+    }
+    for(int f = 0; f < a.number_of_faces(); f += 5)
+      for(int i = 0; i < 3; ++i) {
+        const int h = a.neighbor[f][i];
+        if(h < 0) continue;
+        jumps2[f][i] = (jumps2[f][i] + 1) % 4; // both sides of the edge, one turn apart
+        jumps2[h][a.neighbor_edge[f][i]] = (jumps2[h][a.neighbor_edge[f][i]] + 3) % 4;
+        changed[f] = changed[h] = 1;
+      }
+    std::vector<int> updated = with;
+    CCF::internal::update_quarter_indices_with_jumps(a, s.frames(), z2, jumps2,
+                                                     CCF::internal::vertices_of_faces(a, changed, {}), g, updated);
+    const std::vector<int> whole = CCF::internal::quarter_indices_with_jumps(a, s.frames(), z2, jumps2);
+    VERIFY(updated == whole && updated != with, name + ": indices updated at the changed vertices are those of the whole");
   }
+  // the angle of a relative to b without the division: arg(a / b), for far apart magnitudes too
+  for(int k = 0; k < 1000; ++k) {
+    const CCF::Complex a = std::polar(std::exp(20. * angle(rng)), angle(rng)), b = std::polar(std::exp(20. * angle(rng)), angle(rng));
+    VERIFY(std::abs(CCF::internal::relative_angle(a, b) - std::arg(a / b)) < 1e-12, "relative_angle() is arg(a / b)");
+  }
+  VERIFY(CCF::internal::relative_angle(CCF::Complex(-1., 0.), CCF::Complex(1., 0.)) == M_PI &&
+             CCF::internal::relative_angle(CCF::Complex(1e-200, 0.), CCF::Complex(0., 1e-200)) == -0.5 * M_PI,
+         "relative_angle(): pi at the cut, and where the product underflows");
 }
 
 // A closed surface of 120 x 80 quads split in two (9482 vertices, beyond the sample of

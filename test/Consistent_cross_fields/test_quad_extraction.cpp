@@ -2222,6 +2222,50 @@ static int case_igp_degenerate()
   return failures;
 }
 
+// The rings of the local re-solves on finer triangulations of one surface (ring_scale(),
+// Grid_regions::scaled_rings()): the square of k x k cells at h = 1/5.3 keeps its rings up to
+// k = 24 (mean edge at least h / 4), and beyond that the factor is h / (4 mean edge), twice as
+// large where the cells are twice as small; a region grown by r scaled rings is the region of
+// lround(r * factor) rings, the same unknowns in the same order
+static int case_igp_ring_scale()
+{
+  auto mean_edge = [](const CCF::Triangle_mesh_arrays& m) {
+    double sum = 0.;
+    for(int f = 0; f < m.number_of_faces(); ++f)
+      for(int i = 0; i < 3; ++i) sum += m.edge(f, i).norm();
+    return sum / (3. * m.number_of_faces());
+  };
+  std::vector<double> scales;
+  for(int k : {10, 20, 40, 80}) {
+    Igp_problem P;
+    igp_square(P, k, 0.2);
+    const double scale = CI::ring_scale(P.m, P.h);
+    const double expected = (std::max)(1., P.h / (4. * mean_edge(P.m)));
+    VERIFY(near(scale, expected, 1e-12) && scale >= 1.);
+    scales.push_back(scale);
+  }
+  VERIFY(scales[0] == 1. && scales[1] == 1.); // the coarse grids keep their rings
+  VERIFY(near(scales[3], 2. * scales[2], 1e-9)); // half the edge, twice the rings
+  VERIFY(CI::ring_scale(CCF::Triangle_mesh_arrays(), 0.1) == 1.); // no edge: no scaling
+  {
+    Igp_problem P;
+    igp_square(P, 40, 0.2);
+    const int nf = P.m.number_of_faces();
+    const double factor = CI::ring_scale(P.m, P.h);
+    const CI::Grid_regions plain(P.m, P.cm, P.u, P.c), scaled(P.m, P.cm, P.u, P.c, factor);
+    std::vector<char> one(nf, 0);
+    one[nf / 2 + 7] = 1;
+    for(int rings : {1, 2, 3}) {
+      const int n = static_cast<int>(std::lround(rings * factor));
+      VERIFY(scaled.scaled_rings(rings) == n && plain.scaled_rings(rings) == rings);
+      const CI::Grid_region a = scaled.region(one, rings), b = plain.region(one, n);
+      VERIFY(a.unknowns == b.unknowns && a.support == b.support);
+      VERIFY(plain.region(one, rings).unknowns.size() < a.unknowns.size() || n == rings);
+    }
+  }
+  return 0;
+}
+
 static int case_igp_stiffening()
 {
   std::mt19937 rng(5);
@@ -2873,7 +2917,8 @@ int main(int argc, char** argv)
     {"igp_constraints", case_igp_constraints}, {"igp_rounding", case_igp_rounding},
     {"igp_degenerate", case_igp_degenerate}, {"igp_stiffening", case_igp_stiffening},
     {"igp_exact", case_igp_exact}, {"igp_sizing", case_igp_sizing}, {"igp_features", case_igp_features},
-    {"igp_cone_moves", case_igp_cone_moves}, {"igp_ears", case_igp_ears}};
+    {"igp_cone_moves", case_igp_cone_moves}, {"igp_ears", case_igp_ears},
+    {"igp_ring_scale", case_igp_ring_scale}};
   if(argc < 2 || (cases.count(argv[1]) == 0 && std::string(argv[1]) != "all")) {
     std::cerr << "usage: " << argv[0] << " <case> [data directory]; cases: all";
     for(const auto& c : cases) std::cerr << " " << c.first;

@@ -204,7 +204,10 @@ struct Parametrization_report
 /// 5. Local stiffening: while faces fold over, multiply the weights of the folded faces and
 ///    their neighbors by \f$ 1 + |\text{distortion}| \f$ and re-solve the continuous
 ///    unknowns within 4 rings of the folds, the others held (integers stay fixed); keep the
-///    round with the fewest folds, stop when two rounds in a row do not reduce them.
+///    round with the fewest folds, stop when two rounds in a row do not reduce them. Here and
+///    below, on a triangulation finer than a quarter of the edge length h (mean edge e), the
+///    rings are multiplied by h / 4e (and rounded), so that a region covers as much of the
+///    surface, in quads, whatever the resolution of the input.
 /// 6. Untangling (`Parametrization_options::untangle`): what the stiffening leaves folded is
 ///    unfolded by L-BFGS on a regularized barrier energy (Garanzha et al. 2021) over the
 ///    continuous unknowns within 3, 6 and 12 rings of the folds, as long as a larger region
@@ -347,7 +350,7 @@ Seamless_parametrization integer_grid_parametrization(const Cross_field_shape& s
   lap("rounding");
 
   // 5. local stiffening, the degenerate faces aside
-  const internal::Grid_regions regions(m, cm, unknowns, constraints);
+  const internal::Grid_regions regions(m, cm, unknowns, constraints, internal::ring_scale(m, h));
   std::vector<char> degenerate =
       internal::degenerate_faces(cm.wedge, unknowns.number_of_wedges, constraints, constraints.parameters(y));
   report.flipped_before_untangling = internal::stiffen_folds<EigenSolver>(

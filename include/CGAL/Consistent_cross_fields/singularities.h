@@ -58,6 +58,19 @@ face_edge_transports(const Triangle_mesh_arrays& m, const std::vector<Edge_trans
 
 namespace internal {
 
+/// whether `a` is not zero (`std::abs(a) > 0` for finite values, without the square root)
+inline bool is_nonzero(const Complex& a) { return a.real() != 0. || a.imag() != 0.; }
+
+/// \f$ \arg(a / b) \f$ in \f$ (-\pi, \pi] \f$ for nonzero a and b, computed as the argument
+/// of \f$ a \bar b \f$ (the same angle, without the complex division; the division only
+/// where that product underflows)
+inline double relative_angle(const Complex& a, const Complex& b)
+{
+  const double x = a.real() * b.real() + a.imag() * b.imag();
+  const double y = a.imag() * b.real() - a.real() * b.imag();
+  return x != 0. || y != 0. ? std::atan2(y, x) : std::arg(a / b);
+}
+
 /// The fan of faces around every vertex, for `walk_vertex_fan()`: a first corner (face and
 /// corner index, -1 for a vertex without faces) and the number of faces.
 struct Vertex_fans
@@ -149,6 +162,23 @@ inline Fan_geometry fan_geometry(const Triangle_mesh_arrays& m)
   return g;
 }
 
+/// four times the index of the vertex v from the turns of the power field around it (see
+/// `quarter_indices_from_turns()`): 0 on the boundary and where its faces are not a disk;
+/// `angle_defects`, if given, holds the angle defects of the vertices
+template <class EdgeTurn>
+int quarter_index_at(const Triangle_mesh_arrays& m, const Vertex_fans& fans, int v, const EdgeTurn& turn_of,
+                     const std::vector<double>* angle_defects)
+{
+  if(angle_defects && std::isnan((*angle_defects)[v])) return 0; // not a disk of faces
+  double turn = 0., angle_sum = 0.;
+  auto corner = [&](int f, int c) {
+    if(!angle_defects) angle_sum += corner_angle(m, f, c);
+  };
+  if(!walk_vertex_fan(m, fans, v, corner, [&](int f, int e, int g) { turn += turn_of(f, e, g); })) return 0;
+  const double defect = angle_defects ? (*angle_defects)[v] : 2. * M_PI - angle_sum;
+  return static_cast<int>(std::lround((turn + 4. * defect) / (2. * M_PI)));
+}
+
 /// Walks the fan of faces of every interior vertex counterclockwise and returns, per vertex,
 /// \f$ (\sum_j t(f_j, e_j, f_{j+1}) + 4 K_v) / 2\pi \f$ rounded, with \f$ K_v \f$ the angle
 /// defect and t the turn of the power field across edge \f$ e_j \f$ of \f$ f_j \f$ (the edge
@@ -165,19 +195,20 @@ std::vector<int> quarter_indices_from_turns(const Triangle_mesh_arrays& m, const
   Vertex_fans own_fans;
   if(!known) own_fans = vertex_fans(m);
   const Vertex_fans& fans = known ? geometry->fans : own_fans;
-  const std::vector<double>* angle_defects = known ? &geometry->angle_defects : nullptr;
   std::vector<int> index(nv, 0);
-  for(int v = 0; v < nv; ++v) {
-    if(known && std::isnan((*angle_defects)[v])) continue; // not a disk of faces
-    double turn = 0., angle_sum = 0.;
-    auto corner = [&](int f, int c) {
-      if(!known) angle_sum += corner_angle(m, f, c);
-    };
-    if(!walk_vertex_fan(m, fans, v, corner, [&](int f, int e, int g) { turn += turn_of(f, e, g); })) continue;
-    const double defect = known ? (*angle_defects)[v] : 2. * M_PI - angle_sum;
-    index[v] = static_cast<int>(std::lround((turn + 4. * defect) / (2. * M_PI)));
-  }
+  for(int v = 0; v < nv; ++v) index[v] = quarter_index_at(m, fans, v, turn_of, known ? &geometry->angle_defects : nullptr);
   return index;
+}
+
+/// `quarter_indices_from_turns()` at the vertices `vertices` only, written into `index`
+/// (one entry per vertex, the others left as they are): where the turns changed on the
+/// faces and edges around a few vertices, the indices elsewhere are those already known.
+template <class EdgeTurn>
+void update_quarter_indices_from_turns(const Triangle_mesh_arrays& m, const EdgeTurn& turn_of,
+                                       const std::vector<int>& vertices, const Fan_geometry& geometry,
+                                       std::vector<int>& index)
+{
+  for(int v : vertices) index[v] = quarter_index_at(m, geometry.fans, v, turn_of, &geometry.angle_defects);
 }
 
 } // namespace internal
@@ -204,7 +235,7 @@ inline std::vector<int> singularity_indices(const Triangle_mesh_arrays& m,
   const std::vector<std::array<Complex, 3> > r = face_edge_transports(m, transports);
   return internal::quarter_indices_from_turns(m, [&](int f, int e, int g) {
     const Complex moved = r[f][e] * u[f];
-    return std::abs(moved) > 0. && std::abs(u[g]) > 0. ? std::arg(u[g] / moved) : 0.;
+    return internal::is_nonzero(moved) && internal::is_nonzero(u[g]) ? internal::relative_angle(u[g], moved) : 0.;
   });
 }
 

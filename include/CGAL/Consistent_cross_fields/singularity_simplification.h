@@ -719,6 +719,21 @@ inline void mark_faces_near(const Triangle_mesh_arrays& m, const Vertex_graph& g
     if(near[m.faces[f][0]] || near[m.faces[f][1]] || near[m.faces[f][2]]) marked[f] = 1;
 }
 
+/// the vertices of the `marked` faces and the vertices `more`, each once, in increasing order
+inline std::vector<int> vertices_of_faces(const Triangle_mesh_arrays& m, const std::vector<char>& marked,
+                                          const std::vector<int>& more)
+{
+  std::vector<char> in(m.number_of_vertices(), 0);
+  for(int f = 0; f < m.number_of_faces(); ++f)
+    if(marked[f])
+      for(int v : m.faces[f]) in[v] = 1;
+  for(int v : more) in[v] = 1;
+  std::vector<int> vertices;
+  for(int v = 0; v < m.number_of_vertices(); ++v)
+    if(in[v]) vertices.push_back(v);
+  return vertices;
+}
+
 inline std::vector<int> marked_faces(const std::vector<char>& marked)
 {
   std::vector<int> faces;
@@ -748,12 +763,15 @@ inline int count_close_opposite_pairs(const Triangle_mesh_arrays& m, const Verte
 /// With `jumps` null the result is read with the nearest rotations: where a turn exceeds 45
 /// degrees the index differs from the planned one, and the region grows around it, a few
 /// times. Otherwise `jumps` receives the period jumps of the result, and its indices are
-/// those planned.
+/// those planned. `base`, if given with `jumps`, holds the indices of the field of `combed`
+/// before the moves (as `Period_jump_field` reads it): only the vertices of the re-solved
+/// faces and of the paths are computed again, the indices elsewhere cannot change.
 inline std::vector<Complex> apply_index_moves(const Cross_field_shape& shape, const Index_geometry& geometry,
                                               const Vertex_graph& graph, const Combed_cross_field& combed,
                                               const std::vector<Index_move>& moves, double radius,
                                               std::vector<char>& region, std::vector<int>& mismatched,
-                                              std::vector<std::array<int, 3> >* jumps = nullptr)
+                                              std::vector<std::array<int, 3> >* jumps = nullptr,
+                                              const std::vector<int>* base = nullptr)
 {
   const Triangle_mesh_arrays& m = shape.mesh();
   const int nv = m.number_of_vertices(), nf = m.number_of_faces();
@@ -763,14 +781,20 @@ inline std::vector<Complex> apply_index_moves(const Cross_field_shape& shape, co
   region.assign(nf, 0);
   std::vector<int> seeds;
   for(const Index_move& move : moves) seeds.insert(seeds.end(), move.path.begin(), move.path.end());
+  const std::vector<int> path_vertices = seeds;
   std::vector<Complex> z;
   for(int attempt = 0; attempt < 3 && !seeds.empty(); ++attempt) {
     mark_faces_near(m, graph, seeds, radius, region);
     field.relax(marked_faces(region));
     z = field.crosses();
     if(jumps) *jumps = field.period_jumps();
-    const std::vector<int> now =
-        jumps ? quarter_indices_with_jumps(m, shape.frames(), z, *jumps, &geometry) : indices_of_crosses(shape, z);
+    std::vector<int> now;
+    if(jumps && base) { // only the vertices of the re-solved faces and of the paths can differ
+      now = *base;
+      update_quarter_indices_with_jumps(m, shape.frames(), z, *jumps, vertices_of_faces(m, region, path_vertices),
+                                        geometry, now);
+    } else
+      now = jumps ? quarter_indices_with_jumps(m, shape.frames(), z, *jumps, &geometry) : indices_of_crosses(shape, z);
     seeds.clear();
     for(int v = 0; v < nv; ++v)
       if(now[v] != planned[v]) seeds.push_back(v);
@@ -835,7 +859,8 @@ namespace internal {
 inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shape, const std::vector<Complex>& crosses,
                                                    const Singularity_simplification_options& options,
                                                    Singularity_simplification_report& report,
-                                                   std::vector<std::array<int, 3> >* jumps)
+                                                   std::vector<std::array<int, 3> >* jumps,
+                                                   const Index_geometry* known_geometry = nullptr)
 {
   const Triangle_mesh_arrays& m = shape.mesh();
   const int nv = m.number_of_vertices(), nf = m.number_of_faces();
@@ -855,7 +880,9 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
   timer.start();
   const double h = options.edge_length * m.scale; // on the unit-area mesh
   const Vertex_graph graph(m);
-  const Index_geometry geometry = index_geometry(m, shape.frames()); // shared by every index computed below
+  Index_geometry own_geometry;
+  if(!known_geometry) own_geometry = index_geometry(m, shape.frames());
+  const Index_geometry& geometry = known_geometry ? *known_geometry : own_geometry; // shared by every index below
   std::vector<Complex> z = crosses;
   std::vector<char> relaxed(nf, 0);
   std::vector<char> frozen(nv, 0);
@@ -884,6 +911,12 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
     }
     // a round whose result does not have the planned indices is made again without the
     // moves near the vertices that differ: their singularities are frozen where they are
+    // the indices of the combed field as the attempts read it before their moves
+    std::vector<int> base;
+    if(jumps) {
+      const Period_jump_field start(m, geometry, shape.transports(), combed);
+      base = quarter_indices_with_jumps(m, shape.frames(), start.crosses(), start.period_jumps(), &geometry);
+    }
     Singularity_simplification_report attempt_report;
     std::vector<Complex> result;
     std::vector<std::array<int, 3> > result_jumps;
@@ -898,7 +931,7 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
       if(moves.empty()) break;
       std::vector<int> mismatched;
       result = apply_index_moves(shape, geometry, graph, combed, moves, options.relaxation_radius * h, region,
-                                 mismatched, jumps ? &result_jumps : nullptr);
+                                 mismatched, jumps ? &result_jumps : nullptr, jumps ? &base : nullptr);
       changed = true;
       if(mismatched.empty()) break;
       freeze_moves_near(m, graph, moves, mismatched, options.cancellation_distance * h, frozen);
@@ -964,10 +997,13 @@ inline Cross_field simplify_singularities(const Cross_field_shape& shape, const 
   const Triangle_mesh_arrays& m = shape.mesh();
   Cross_field result;
   result.period_jumps = field.period_jumps;
-  result.crosses = internal::simplify_singularities(shape, field.crosses, options, report, &result.period_jumps);
+  const internal::Index_geometry geometry = internal::index_geometry(m, shape.frames());
+  result.crosses =
+      internal::simplify_singularities(shape, field.crosses, options, report, &result.period_jumps, &geometry);
   if(result.period_jumps.empty()) // nothing changed: the nearest rotations
-    result.period_jumps = internal::nearest_period_jumps(m, shape.frames(), field.crosses);
-  result.indices = internal::quarter_indices_with_jumps(m, shape.frames(), result.crosses, result.period_jumps);
+    result.period_jumps = internal::nearest_period_jumps(m, shape.frames(), field.crosses, &geometry);
+  result.indices =
+      internal::quarter_indices_with_jumps(m, shape.frames(), result.crosses, result.period_jumps, &geometry);
   const std::size_t nf = result.crosses.size();
   const bool lengths = std::size_t(field.power.size()) == 2 * nf;
   result.power.resize(2 * nf);

@@ -77,7 +77,7 @@ inline Complex frame_change_rotation(const Triangle_mesh_arrays& m, const Face_f
 /// the k in {0, 1, 2, 3} for which \f$ i^k z \f$ is closest to `target`
 inline int best_matching(const Complex& target, const Complex& z)
 {
-  const double a = std::arg(target / z); // (-pi, pi]
+  const double a = relative_angle(target, z); // (-pi, pi]
   return ((static_cast<int>(std::lround(a / (0.5 * M_PI))) % 4) + 4) % 4;
 }
 
@@ -101,6 +101,19 @@ inline std::vector<std::array<int, 3> > nearest_period_jumps(const Triangle_mesh
   return k;
 }
 
+/// The turn of the field `crosses` with the period jumps `jumps` across edge e of face f into
+/// its neighbor g, in power-field radians: \f$ 4 \arg(z_g / (i^k z_f \text{ moved to } g)) \f$,
+/// 0 where a cross is zero. `geometry`, if not null, is `index_geometry()` of the mesh.
+inline auto turns_with_jumps(const Triangle_mesh_arrays& m, const Face_frames& frames,
+                             const std::vector<Complex>& crosses, const std::vector<std::array<int, 3> >& jumps,
+                             const Index_geometry* geometry)
+{
+  return [&m, &frames, &crosses, &jumps, geometry](int f, int e, int g) {
+    const Complex moved = crosses[f] * frame_change_rotation(m, frames, f, e, geometry) * power_of_i(jumps[f][e]);
+    return is_nonzero(moved) && is_nonzero(crosses[g]) ? 4. * relative_angle(crosses[g], moved) : 0.;
+  };
+}
+
 /// The index of every vertex, in quarters, of the field `crosses` with the period jumps
 /// `jumps` (see `Cross_field::period_jumps`): around an interior vertex the turns
 /// \f$ \arg(z_g / (i^k z_f \text{ moved to } g)) \f$, each in \f$ (-\pi, \pi] \f$, and the
@@ -111,13 +124,20 @@ inline std::vector<int> quarter_indices_with_jumps(const Triangle_mesh_arrays& m
                                                    const std::vector<std::array<int, 3> >& jumps,
                                                    const Index_geometry* geometry = nullptr)
 {
-  return quarter_indices_from_turns(
-      m,
-      [&](int f, int e, int g) {
-        const Complex moved = crosses[f] * frame_change_rotation(m, frames, f, e, geometry) * power_of_i(jumps[f][e]);
-        return std::abs(moved) > 0. && std::abs(crosses[g]) > 0. ? 4. * std::arg(crosses[g] / moved) : 0.;
-      },
-      geometry ? &geometry->fans : nullptr);
+  return quarter_indices_from_turns(m, turns_with_jumps(m, frames, crosses, jumps, geometry),
+                                    geometry ? &geometry->fans : nullptr);
+}
+
+/// `quarter_indices_with_jumps()` at `vertices` only, into `index` (the others kept): the
+/// indices of a field changed on the faces and edges around those vertices.
+inline void update_quarter_indices_with_jumps(const Triangle_mesh_arrays& m, const Face_frames& frames,
+                                              const std::vector<Complex>& crosses,
+                                              const std::vector<std::array<int, 3> >& jumps,
+                                              const std::vector<int>& vertices, const Index_geometry& geometry,
+                                              std::vector<int>& index)
+{
+  update_quarter_indices_from_turns(m, turns_with_jumps(m, frames, crosses, jumps, &geometry), vertices,
+                                    geometry.fans, index);
 }
 
 /// Combs `crosses` (one representative per face, any length; zero gives the frame's first

@@ -299,7 +299,7 @@ inline Rerounded_map rerounded_map(const Triangle_mesh_arrays& m, const Cut_mesh
 
 /// Re-rounds the cones near the winding defects of y (see the top of this file), on the
 /// energy of the map (`energy`, with the weights of its stiffening). Each movable cone
-/// within `rings` rings of a winding defect is tried once, in turn: the eight neighboring
+/// within `rings` rings (`Grid_regions::scaled_rings()` of them) of a winding defect is tried once, in turn: the eight neighboring
 /// grid points for each of its most local moves (`cone_moves()`), the integer unknowns moved
 /// and the continuous unknowns within `solve_rings` rings of what they move solved again (one
 /// factorization per move, `Local_solver`). The `untangled_per_cone` steps with the fewest
@@ -333,7 +333,7 @@ int reround_cones(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_
     moved = false;
     const std::vector<int> windings = winding_defects(m, cm, c.parameters(current.y));
     if(windings.empty()) break;
-    for(int s : cones_near(m, cm, windings, rings)) {
+    for(int s : cones_near(m, cm, windings, regions.scaled_rings(rings))) {
       if(tried[s]) continue;
       tried[s] = 1;
       const std::vector<Cone_move> moves = cone_moves(u, c, s);

@@ -218,13 +218,35 @@ struct Grid_region
   std::vector<char> support;    ///< per face: a face around a vertex that one of them moves
 };
 
+/// The factor of the rings of the local re-solves (`Grid_regions::region()`) on the mesh `m`
+/// for quads of edge length `h` (on the unit-area mesh): the counts of rings of the stages
+/// below hold where the mean edge of the triangles is at least a quarter of h; on a finer
+/// triangulation of the same surface a ring is narrower, and the rings are multiplied by
+/// h / (4 mean edge) (rounded after the multiplication), so that a region covers the same
+/// part of the surface, in edge lengths of the quads, whatever the resolution of the input.
+/// At least 1, at most 64.
+inline double ring_scale(const Triangle_mesh_arrays& m, double h)
+{
+  double sum = 0.;
+  long long edges = 0;
+  for(int f = 0; f < m.number_of_faces(); ++f)
+    for(int i = 0; i < 3; ++i) {
+      sum += m.edge(f, i).norm();
+      ++edges;
+    }
+  const double mean = edges > 0 ? sum / double(edges) : 0.;
+  if(!(mean > 0.) || !(h > 0.) || !std::isfinite(h / mean)) return 1.;
+  return (std::max)(1., (std::min)(64., h / (4. * mean)));
+}
+
 /// Builds the regions of the local re-solves on a cut mesh and its constraints (which it
-/// refers to).
+/// refers to); their rings are multiplied by `ring_factor` (`ring_scale()`) and rounded.
 class Grid_regions
 {
 public:
-  Grid_regions(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_unknowns& u, const Grid_constraints& c)
-      : m_m(m), m_cm(cm), m_u(u), m_c(c), m_vertex_faces(m.number_of_vertices())
+  Grid_regions(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_unknowns& u, const Grid_constraints& c,
+               double ring_factor = 1.)
+      : m_m(m), m_cm(cm), m_u(u), m_c(c), m_vertex_faces(m.number_of_vertices()), m_ring_factor((std::max)(1., ring_factor))
   {
     for(int f = 0; f < m.number_of_faces(); ++f)
       for(int i = 0; i < 3; ++i) m_vertex_faces[m.faces[f][i]].push_back(f);
@@ -233,21 +255,31 @@ public:
   /// per vertex: the faces around it
   const std::vector<std::vector<int> >& vertex_faces() const { return m_vertex_faces; }
 
+  /// `rings` rings times the factor of the rings (`ring_scale()`), rounded
+  int scaled_rings(int rings) const { return static_cast<int>(std::lround(rings * m_ring_factor)); }
+
   /// The continuous free unknowns of the wedges of the faces within `rings` rings (through
-  /// vertices) of the `marked` faces, and the faces around every vertex that one of them
-  /// moves (through any row of N, a seam moves the copies on both sides).
+  /// vertices, `scaled_rings()` of them) of the `marked` faces, and the faces around every vertex
+  /// that one of them moves (through any row of N, a seam moves the copies on both sides).
   Grid_region region(const std::vector<char>& marked, int rings) const
   {
     const int nf = m_m.number_of_faces();
     const int nfree = m_c.number_of_free_unknowns();
     std::vector<char> in(marked);
-    for(int r = 0; r < rings; ++r) {
-      std::vector<char> grown(in);
-      for(int f = 0; f < nf; ++f)
-        if(in[f])
-          for(int i = 0; i < 3; ++i)
-            for(int g : m_vertex_faces[m_m.faces[f][i]]) grown[g] = 1;
-      in.swap(grown);
+    // ring by ring from the faces added last (the same faces as growing the whole set)
+    std::vector<int> front;
+    for(int f = 0; f < nf; ++f)
+      if(in[f]) front.push_back(f);
+    for(int r = 0, n = scaled_rings(rings); r < n && !front.empty(); ++r) {
+      std::vector<int> next;
+      for(int f : front)
+        for(int i = 0; i < 3; ++i)
+          for(int g : m_vertex_faces[m_m.faces[f][i]])
+            if(!in[g]) {
+              in[g] = 1;
+              next.push_back(g);
+            }
+      front.swap(next);
     }
     Grid_region region;
     region.local_index.assign(nfree, -1);
@@ -300,6 +332,7 @@ private:
   const Grid_unknowns& m_u;
   const Grid_constraints& m_c;
   std::vector<std::vector<int> > m_vertex_faces;
+  double m_ring_factor;
 };
 
 /// The local re-solve of region r for the (weighted) energy, every other unknown of y held:
