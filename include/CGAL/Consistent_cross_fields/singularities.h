@@ -142,11 +142,6 @@ inline std::vector<double> vertex_angle_defects(const Triangle_mesh_arrays& m, c
   return defect;
 }
 
-inline std::vector<double> vertex_angle_defects(const Triangle_mesh_arrays& m)
-{
-  return vertex_angle_defects(m, vertex_fans(m));
-}
-
 /// What the indices of many fields on one mesh share (`fan_geometry()`): the fans of faces
 /// of its vertices and their angle defects.
 struct Fan_geometry

@@ -911,12 +911,9 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
     }
     // a round whose result does not have the planned indices is made again without the
     // moves near the vertices that differ: their singularities are frozen where they are
-    // the indices of the combed field as the attempts read it before their moves
+    // the indices of the combed field as the attempts read it before their moves, computed
+    // at the first attempt that has moves
     std::vector<int> base;
-    if(jumps) {
-      const Period_jump_field start(m, geometry, shape.transports(), combed);
-      base = quarter_indices_with_jumps(m, shape.frames(), start.crosses(), start.period_jumps(), &geometry);
-    }
     Singularity_simplification_report attempt_report;
     std::vector<Complex> result;
     std::vector<std::array<int, 3> > result_jumps;
@@ -929,6 +926,10 @@ inline std::vector<Complex> simplify_singularities(const Cross_field_shape& shap
           options.vertex_symmetry, h, frozen, focus, options.focus_distance * h, options.merge_distance * h,
           jumps != nullptr, attempt_report);
       if(moves.empty()) break;
+      if(jumps && base.empty()) {
+        const Period_jump_field start(m, geometry, shape.transports(), combed);
+        base = quarter_indices_with_jumps(m, shape.frames(), start.crosses(), start.period_jumps(), &geometry);
+      }
       std::vector<int> mismatched;
       result = apply_index_moves(shape, geometry, graph, combed, moves, options.relaxation_radius * h, region,
                                  mismatched, jumps ? &result_jumps : nullptr, jumps ? &base : nullptr);

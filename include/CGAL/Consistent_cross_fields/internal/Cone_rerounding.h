@@ -299,8 +299,9 @@ inline Rerounded_map rerounded_map(const Triangle_mesh_arrays& m, const Cut_mesh
 
 /// Re-rounds the cones near the winding defects of y (see the top of this file), on the
 /// energy of the map (`energy`, with the weights of its stiffening). Each movable cone
-/// within `rings` rings (`Grid_regions::scaled_rings()` of them) of a winding defect is tried once, in turn: the eight neighboring
-/// grid points for each of its most local moves (`cone_moves()`), the integer unknowns moved
+/// within `rings` rings (`Grid_regions::scaled_rings()` of them) of a winding defect is tried
+/// once, in turn: the eight neighboring grid points for each of its most local moves
+/// (`cone_moves()`), the integer unknowns moved
 /// and the continuous unknowns within `solve_rings` rings of what they move solved again (one
 /// factorization per move, `Local_solver`). The `untangled_per_cone` steps with the fewest
 /// defects then have the folds among the faces that changed untangled (`untangle_folds()`,
