@@ -36,7 +36,7 @@ endforeach()
 add_executable(test_quad_extraction test_quad_extraction.cpp)
 target_link_libraries(test_quad_extraction PRIVATE Consistent_cross_fields)
 foreach(case quad_plane quad_torus quad_cube quad_flip quad_aligned quad_cone quad_fuzz quad_large quad_untangle quad_quality
-             quad_degenerate quad_holes quad_relax quad_normal_under_point quad_corner_untangling quad_doublets quad_fragments
+             quad_degenerate quad_holes quad_relax quad_normal_under_point quad_triangle_grid quad_corner_untangling quad_doublets quad_fragments
              igp_constraints igp_rounding igp_degenerate igp_stiffening igp_exact igp_sizing igp_features igp_cone_moves igp_ears igp_ring_scale)
   add_test(NAME extraction_${case} COMMAND test_quad_extraction ${case} ${CCF_TEST_DATA})
 endforeach()

@@ -68,12 +68,14 @@
 #include <CGAL/Consistent_cross_fields/internal/Quad_doublets.h>
 #include <CGAL/Consistent_cross_fields/internal/Quad_hole_filling.h>
 #include <CGAL/Consistent_cross_fields/internal/Quad_mesh_relaxation.h>
+#include <CGAL/Consistent_cross_fields/internal/Triangle_grid.h>
 
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <random>
 #include <string>
@@ -2904,6 +2906,95 @@ static int case_igp_cone_moves()
   return failures;
 }
 
+// The grid of triangles behind the projector's searches from a nearby face (Triangle_grid):
+// on a wavy sheet folded back over itself (two layers a tenth of a cell apart) with a few long
+// slivers across it, every search answers the closest point of a brute-force scan over all
+// triangles (the same distance exactly, the smallest index among equally close triangles),
+// from any start face when the cells are not limited; it declines only when its box is large;
+// the triangles meeting a box are those a scan finds; and the projector's
+// search from a hint finds the point of its search from scratch.
+static int case_triangle_grid()
+{
+  typedef CCF::internal::Triangle_grid::K GK;
+  std::vector<GK::Triangle_3> triangles;
+  std::vector<std::array<Eigen::Vector3d, 3> > corners;
+  const int n = 24;
+  auto sheet = [](double x, double y, int layer) {
+    return Eigen::Vector3d(x, y, 0.1 * std::sin(6. * x) * std::cos(5. * y) + 0.004 * layer);
+  };
+  for(int layer = 0; layer < 2; ++layer)
+    for(int i = 0; i < n; ++i)
+      for(int j = 0; j < n; ++j) {
+        const double a = double(i) / n, b = double(j) / n, d = 1. / n;
+        corners.push_back({{sheet(a, b, layer), sheet(a + d, b, layer), sheet(a + d, b + d, layer)}});
+        corners.push_back({{sheet(a, b, layer), sheet(a + d, b + d, layer), sheet(a, b + d, layer)}});
+      }
+  for(int k = 0; k < 4; ++k) // slivers across the whole sheet
+    corners.push_back({{Eigen::Vector3d(0., 0.25 * k, 0.3), Eigen::Vector3d(1., 0.25 * k + 0.01, -0.3),
+                        Eigen::Vector3d(1., 0.25 * k + 0.9, 0.3)}});
+  for(const auto& t : corners)
+    triangles.emplace_back(GK::Point_3(t[0].x(), t[0].y(), t[0].z()), GK::Point_3(t[1].x(), t[1].y(), t[1].z()),
+                           GK::Point_3(t[2].x(), t[2].y(), t[2].z()));
+  const CCF::internal::Triangle_grid grid(triangles);
+  const GK::Construct_projected_point_3 project;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.1, 1.1), w(-0.2, 0.2), e(-0.01, 0.01);
+  std::uniform_int_distribution<std::size_t> any(0, triangles.size() - 1);
+  int declined = 0, answered = 0;
+  for(int i = 0; i < 2000; ++i) {
+    // half the points far from the sheet, half just off it
+    const double x = u(rng), y = u(rng);
+    const GK::Point_3 p(x, y, i % 2 ? w(rng) : sheet(x, y, 0).z() + e(rng));
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t best_face = 0;
+    for(std::size_t t = 0; t < triangles.size(); ++t) {
+      const double d = CGAL::squared_distance(p, project(triangles[t], p));
+      if(d < best) {
+        best = d;
+        best_face = t;
+      }
+    }
+    // from any face, unlimited: the brute-force answer
+    GK::Point_3 c;
+    std::size_t f = 0;
+    VERIFY(grid.closest_point(p, any(rng), c, f, std::numeric_limits<std::size_t>::max()));
+    VERIFY(f == best_face && CGAL::squared_distance(p, c) == best);
+    // from a face near the answer, limited: answered, the same
+    GK::Point_3 c2;
+    std::size_t f2 = 0, near = best_face;
+    if(near + 1 < triangles.size() && near % 2 == 0) ++near;
+    if(grid.closest_point(p, near, c2, f2)) {
+      ++answered;
+      VERIFY(f2 == best_face && c2 == c);
+    } else {
+      ++declined;
+      VERIFY(std::sqrt(CGAL::squared_distance(p, project(triangles[near], p))) > grid.cell_size());
+    }
+    // the triangles meeting a small box
+    const double r = 0.02;
+    const CGAL::Bbox_3 box(p.x() - r, p.y() - r, p.z() - r, p.x() + r, p.y() + r, p.z() + r);
+    std::vector<std::size_t> hits, expected;
+    for(std::size_t t = 0; t < triangles.size(); ++t)
+      if(CGAL::do_intersect(triangles[t], box)) expected.push_back(t);
+    VERIFY(grid.triangles_meeting(box, hits) && hits == expected);
+  }
+  std::cout << "searches from a nearby face: " << answered << " answered, " << declined << " declined" << std::endl;
+  VERIFY(answered > 1000);
+  // the projector: a search from a hint finds the point of a search from scratch
+  const CCF::internal::Surface_projector surface(corners);
+  for(int i = 0; i < 500; ++i) {
+    const Eigen::Vector3d p(u(rng), u(rng), w(rng));
+    std::size_t f = 0, g = 0;
+    const auto a = surface.project(p, &f);
+    const Eigen::Vector3d q = p + 0.01 * Eigen::Vector3d(w(rng), w(rng), w(rng));
+    const auto b = surface.project(q, &g), c = surface.project(q, a.first, f);
+    // the same point up to rounding: on an edge, the two faces through it give points a few
+    // units in the last place apart
+    VERIFY((b.first - c.first).norm() < 1e-15 && (b.second - c.second).norm() < 1e-15);
+  }
+  return failures;
+}
+
 int main(int argc, char** argv)
 {
   const std::map<std::string, std::function<int()> > cases = {
@@ -2918,7 +3009,7 @@ int main(int argc, char** argv)
     {"igp_degenerate", case_igp_degenerate}, {"igp_stiffening", case_igp_stiffening},
     {"igp_exact", case_igp_exact}, {"igp_sizing", case_igp_sizing}, {"igp_features", case_igp_features},
     {"igp_cone_moves", case_igp_cone_moves}, {"igp_ears", case_igp_ears},
-    {"igp_ring_scale", case_igp_ring_scale}};
+    {"igp_ring_scale", case_igp_ring_scale}, {"quad_triangle_grid", case_triangle_grid}};
   if(argc < 2 || (cases.count(argv[1]) == 0 && std::string(argv[1]) != "all")) {
     std::cerr << "usage: " << argv[0] << " <case> [data directory]; cases: all";
     for(const auto& c : cases) std::cerr << " " << c.first;

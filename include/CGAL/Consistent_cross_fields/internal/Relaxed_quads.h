@@ -11,6 +11,7 @@
 
 #include <CGAL/Consistent_cross_fields/internal/Normal_under_point.h>
 #include <CGAL/Consistent_cross_fields/internal/Scaled_jacobian.h>
+#include <CGAL/Consistent_cross_fields/internal/Triangle_grid.h>
 #include <CGAL/Consistent_cross_fields/Triangle_mesh_arrays.h>
 
 #include <CGAL/AABB_traits.h>
@@ -30,6 +31,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -38,7 +40,8 @@ namespace Consistent_cross_fields {
 namespace internal {
 /// Closest points on a triangle mesh, in world coordinates, with the unit normal of the
 /// surface there (`normal_under_point()`: the face's, or the mean of the faces' through an
-/// edge or a vertex).
+/// edge or a vertex). A search from a nearby face is answered by a grid of the triangles
+/// (`Triangle_grid`), other searches by an AABB tree.
 class Surface_projector
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -97,6 +100,9 @@ public:
       if(it == m_local.end()) return project(p, face); // the hint lies outside the subset
       local = it->second;
     }
+    K::Point_3 closest;
+    std::size_t t;
+    if(m_grid->closest_point(point(p), local, closest, t)) return result(std::make_pair(closest, m_triangles.cbegin() + t), face);
     return result(m_tree.closest_point_and_primitive(point(p), std::make_pair(point(hint), m_triangles.cbegin() + local)),
                   face);
   }
@@ -108,7 +114,24 @@ private:
     for(const std::array<Eigen::Vector3d, 3>& t : triangles) m_triangles.emplace_back(point(t[0]), point(t[1]), point(t[2]));
     m_tree.insert(m_triangles.begin(), m_triangles.end());
     m_tree.accelerate_distance_queries();
+    m_grid = std::make_unique<Triangle_grid>(m_triangles);
   }
+  /// the faces through a small box, for `normal_under_point()`: from the grid, or from the
+  /// tree where the box is large
+  struct Faces_through
+  {
+    const Surface_projector& s;
+    template <class OutputIterator>
+    void all_intersected_primitives(const CGAL::Bbox_3& box, OutputIterator out) const
+    {
+      std::vector<std::size_t> hits;
+      if(!s.m_grid->triangles_meeting(box, hits)) {
+        s.m_tree.all_intersected_primitives(box, out);
+        return;
+      }
+      for(std::size_t t : hits) *out++ = s.m_triangles.cbegin() + t;
+    }
+  };
   static K::Point_3 point(const Eigen::Vector3d& p) { return K::Point_3(p.x(), p.y(), p.z()); }
   static Eigen::Vector3d vector(const K::Point_3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); }
   /// the index of face `t` in the whole mesh
@@ -127,11 +150,12 @@ private:
       for(int i = 0; i < 3; ++i) out[i] = Eigen::Vector3d(t->vertex(i).x(), t->vertex(i).y(), t->vertex(i).z());
       return out;
     };
-    return {c, normal_under_point(m_tree, c, hit.second, corners)};
+    return {c, normal_under_point(Faces_through{*this}, c, hit.second, corners)};
   }
 
   Triangles m_triangles;
   Tree m_tree;
+  std::unique_ptr<Triangle_grid> m_grid;
   // for a subset of another projector: the whole mesh's index of every face, and back
   std::vector<std::size_t> m_global;
   std::unordered_map<std::size_t, std::size_t> m_local;
