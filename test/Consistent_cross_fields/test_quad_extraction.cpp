@@ -2081,6 +2081,32 @@ static int case_igp_rounding()
     CCF::Sparse_matrix K;
     Eigen::VectorXd rhs;
     energy.reduced_system(P.c.N, P.c.d, K, rhs);
+    // the reduced system, assembled face by face, is N^T L N (+ 1e-12 I) and N^T (b - L d),
+    // on all the faces and on a part of them, with the weights of a stiffening
+    {
+      CI::Grid_energy stiff = energy;
+      std::uniform_real_distribution<double> G(0., 3.);
+      std::vector<double> growth(P.m.number_of_faces());
+      for(double& g : growth) g = G(rng);
+      stiff.stiffen(growth);
+      std::vector<char> part(P.m.number_of_faces(), 0);
+      for(int f = 0; f < P.m.number_of_faces(); f += 3) part[f] = 1;
+      for(int k = 0; k < 3; ++k) {
+        const CI::Grid_energy& e = k == 0 ? energy : stiff;
+        const std::vector<char>* faces = k == 2 ? &part : nullptr;
+        CCF::Sparse_matrix L, K2;
+        Eigen::VectorXd b, rhs2;
+        e.assemble(L, b, faces);
+        e.reduced_system(P.c.N, P.c.d, K2, rhs2, faces);
+        const CCF::Sparse_matrix Nt = P.c.N.transpose();
+        CCF::Sparse_matrix I(K2.rows(), K2.cols());
+        I.setIdentity();
+        const Eigen::MatrixXd expected = Eigen::MatrixXd(CCF::Sparse_matrix(Nt * L * P.c.N)) + 1e-12 * Eigen::MatrixXd(I);
+        const Eigen::VectorXd expected_rhs = Nt * (b - L * P.c.d);
+        VERIFY((Eigen::MatrixXd(K2) - expected).cwiseAbs().maxCoeff() <= 1e-12 * (1. + expected.cwiseAbs().maxCoeff()));
+        VERIFY((rhs2 - expected_rhs).cwiseAbs().maxCoeff() <= 1e-12 * (1. + expected_rhs.cwiseAbs().maxCoeff()));
+      }
+    }
     VERIFY(!P.c.integers.empty());
     igp_check_rounding(K, rhs, P.c.integers, P.c.is_integer, mesh == 0 ? "square" : "cube");
   }

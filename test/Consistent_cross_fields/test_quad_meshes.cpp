@@ -143,10 +143,15 @@ static void check_quad_mesh(const Mesh& m, const Quad_result& q, const std::stri
   VERIFY(CGAL::is_closed(q.quads) == CGAL::is_closed(m), name + ": closed exactly where the input is");
   VERIFY(euler_characteristic(q.quads) == euler_characteristic(m),
         name + ": Euler characteristic " + std::to_string(euler_characteristic(m)));
-  // the expected number of quads: area / h^2
+  // the expected number of quads: area / h^2, and where the map made its quads smaller (the
+  // curvature sizing, the refinement of poor quads) at most the resized share of the area
+  // over (smallest size h)^2
   const double expected = PMP::area(m) / (r.edge_length * r.edge_length);
-  VERIFY(num_faces(q.quads) > 0.6 * expected && num_faces(q.quads) < 1.6 * expected,
-        name + ": about area / h^2 = " + std::to_string(int(expected)) + " quads");
+  const double resized = r.parametrization.resized_area, smallest = r.parametrization.smallest_size;
+  const double sized = expected * ((1. - resized) + resized / (smallest * smallest));
+  VERIFY(num_faces(q.quads) > 0.6 * expected && num_faces(q.quads) < 1.6 * sized,
+        name + ": about area / h^2 = " + std::to_string(int(expected)) + " quads (at most " + std::to_string(int(sized)) +
+            " with the sizes of the map)");
   // on the surface: vertices on it, edge midpoints and quad centres within a small fraction of h
   Tree tree(faces(m).first, faces(m).second, m);
   tree.accelerate_distance_queries();

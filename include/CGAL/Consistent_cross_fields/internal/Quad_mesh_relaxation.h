@@ -225,8 +225,10 @@ struct Relaxation_sweeps
   bool exhausted = false; ///< stopped by the budget of trial moves
 };
 
-/// At most `sweeps` sweeps of `relaxation_sweep()` (corners settled at 0.8, good at 0.5, the
-/// pattern search below 0.5) over the vertices not `stuck` (and those whose quads change),
+/// At most `sweeps` sweeps of `relaxation_sweep()` (corners settled at 0.8, good at 0.6, the
+/// pattern search below 0.6: a margin above the 0.5 of `Quad_mesh_quality::valid()`, so that
+/// the corners just above it are not traded for the sum of the others) over the vertices not
+/// `stuck` (and those whose quads change),
 /// until no vertex moves by more than 0.1% of its shortest edge, within `trials_per_vertex`
 /// trial moves per movable vertex that has a partner. `moved` marks the vertices moved.
 template <class Pairing>
@@ -242,7 +244,7 @@ Relaxation_sweeps relaxation_sweeps(Relaxed_quads& r, const Surface_projector& s
     double largest = 0.;
     ++result.sweeps;
     const int count =
-        relaxation_sweep(r, surface, pairing, moved, stuck, 0.8, 0.5, 0.5, largest, result.trials, max_trials);
+        relaxation_sweep(r, surface, pairing, moved, stuck, 0.8, 0.6, 0.6, largest, result.trials, max_trials);
     if(result.trials >= max_trials) {
       result.exhausted = true;
       break;
