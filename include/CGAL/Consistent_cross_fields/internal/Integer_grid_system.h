@@ -484,40 +484,16 @@ public:
   void reduced_system(const Sparse_matrix& N, const Eigen::VectorXd& d, Sparse_matrix& K, Eigen::VectorXd& rhs,
                       const std::vector<char>* faces_in = nullptr) const
   {
-    // face by face: the 3x3 block of a face in each coordinate, through the rows of N of its
-    // corners (a few unknowns each), instead of the products of whole-mesh matrices
     const int nfree = static_cast<int>(N.cols());
-    typedef Eigen::SparseMatrix<double, Eigen::RowMajor> Row_matrix;
-    const Row_matrix Nr = N;
-    std::vector<Eigen::Triplet<double> > t;
-    rhs = Eigen::VectorXd::Zero(nfree);
-    const int nf = number_of_faces();
-    for(int f = 0; f < nf; ++f) {
-      if(faces_in && !(*faces_in)[f]) continue;
-      const double wa = m_weight[f] * m_area[f];
-      if(wa == 0.) continue;
-      const auto target = targets(f);
-      const auto& grads = m_gradient[f];
-      for(int a = 0; a < 2; ++a) {
-        int row[3];
-        for(int i = 0; i < 3; ++i) row[i] = 2 * m_cm.wedge[3 * f + i] + a;
-        for(int i = 0; i < 3; ++i) {
-          // the residual (b - L d) of the face at corner i, then its row of K
-          double r = wa * (grads[i][0] * target[a][0] + grads[i][1] * target[a][1]);
-          for(int j = 0; j < 3; ++j) {
-            const double k = wa * (grads[i][0] * grads[j][0] + grads[i][1] * grads[j][1]);
-            r -= k * d(row[j]);
-            for(Row_matrix::InnerIterator p(Nr, row[i]); p; ++p)
-              for(Row_matrix::InnerIterator q(Nr, row[j]); q; ++q)
-                t.emplace_back(static_cast<int>(p.col()), static_cast<int>(q.col()), k * p.value() * q.value());
-          }
-          for(Row_matrix::InnerIterator p(Nr, row[i]); p; ++p) rhs(p.col()) += p.value() * r;
-        }
-      }
-    }
-    for(int k = 0; k < nfree; ++k) t.emplace_back(k, k, 1e-12);
-    K.resize(nfree, nfree);
-    K.setFromTriplets(t.begin(), t.end());
+    Sparse_matrix L;
+    Eigen::VectorXd b;
+    assemble(L, b, faces_in);
+    const Sparse_matrix Nt = N.transpose();
+    K = Nt * L * N;
+    rhs = Nt * (b - L * d);
+    Sparse_matrix I(nfree, nfree);
+    I.setIdentity();
+    K += 1e-12 * I;
   }
 
 private:
