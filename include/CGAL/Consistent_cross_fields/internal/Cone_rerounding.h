@@ -127,20 +127,31 @@ inline std::vector<char> faces_moved_by(const Triangle_mesh_arrays& m, const Gri
 }
 
 /// The interior singular vertices within `rings` rings (through edges) of the vertices in
-/// `defects`, the defects themselves included, in increasing order.
-inline std::vector<int> cones_near(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const std::vector<int>& defects,
+/// `defects`, the defects themselves included, in increasing order. `vertex_faces` gives
+/// the faces around each vertex (`Grid_regions::vertex_faces()`); the rings grow from the
+/// vertices added last.
+inline std::vector<int> cones_near(const Triangle_mesh_arrays& m, const Cut_mesh& cm,
+                                   const std::vector<std::vector<int> >& vertex_faces, const std::vector<int>& defects,
                                    int rings)
 {
   const int nv = m.number_of_vertices();
   std::vector<char> in(nv, 0);
-  for(int v : defects) in[v] = 1;
-  for(int r = 0; r < rings; ++r) {
-    std::vector<char> grown(in);
-    for(int f = 0; f < m.number_of_faces(); ++f) {
-      const auto& t = m.faces[f];
-      if(in[t[0]] || in[t[1]] || in[t[2]]) grown[t[0]] = grown[t[1]] = grown[t[2]] = 1;
+  std::vector<int> front;
+  for(int v : defects)
+    if(!in[v]) {
+      in[v] = 1;
+      front.push_back(v);
     }
-    in.swap(grown);
+  for(int r = 0; r < rings && !front.empty(); ++r) {
+    std::vector<int> next;
+    for(int v : front)
+      for(int f : vertex_faces[v])
+        for(int w : m.faces[f])
+          if(!in[w]) {
+            in[w] = 1;
+            next.push_back(w);
+          }
+    front.swap(next);
   }
   std::vector<int> out;
   for(int v = 0; v < nv; ++v)
@@ -334,7 +345,7 @@ int reround_cones(const Triangle_mesh_arrays& m, const Cut_mesh& cm, const Grid_
     moved = false;
     const std::vector<int> windings = winding_defects(m, cm, c.parameters(current.y));
     if(windings.empty()) break;
-    for(int s : cones_near(m, cm, windings, regions.scaled_rings(rings))) {
+    for(int s : cones_near(m, cm, regions.vertex_faces(), windings, regions.scaled_rings(rings))) {
       if(tried[s]) continue;
       tried[s] = 1;
       const std::vector<Cone_move> moves = cone_moves(u, c, s);

@@ -42,8 +42,7 @@ public:
   /// largest extents of the triangles' bounding boxes, so that a cell meets a few triangles;
   /// a triangle whose box covers more than `max_cells_per_triangle` cells (a sliver across
   /// a CAD face) is listed apart and tested by every search.
-  explicit Triangle_grid(const std::vector<K::Triangle_3>& triangles, std::size_t max_cells_per_triangle = 512,
-                         double cell_factor = 1.)
+  explicit Triangle_grid(const std::vector<K::Triangle_3>& triangles, std::size_t max_cells_per_triangle = 512)
       : m_triangles(triangles)
   {
     const std::size_t n = triangles.size();
@@ -59,14 +58,14 @@ public:
     for(const CGAL::Bbox_3& b : m_boxes)
       for(int a = 0; a < 3; ++a) span = (std::max)(span, b.max(a) - m_lo[a]);
     // at most 2^20 cells along an axis, so that the keys stay unique
-    m_cell = (std::max)(n > 0 ? cell_factor * extent / double(n) : 1., span / double(1 << 20));
+    m_cell = (std::max)(n > 0 ? extent / double(n) : 1., span / double(1 << 20));
     if(!(m_cell > 0.)) m_cell = 1.;
     std::vector<std::pair<std::uint64_t, std::uint32_t> > entries;
     entries.reserve(8 * n);
     for(std::size_t t = 0; t < n; ++t) {
-      const std::array<int, 3> lo = cell_of(m_boxes[t].xmin(), m_boxes[t].ymin(), m_boxes[t].zmin());
-      const std::array<int, 3> hi = cell_of(m_boxes[t].xmax(), m_boxes[t].ymax(), m_boxes[t].zmax());
-      const double cells = double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1);
+      const Cell_range range = cell_range(m_boxes[t]);
+      const std::array<int, 3>&lo = range.lo, &hi = range.hi;
+      const double cells = range.count();
       if(cells > double(max_cells_per_triangle)) {
         m_large.push_back(static_cast<std::uint32_t>(t));
         continue;
@@ -77,7 +76,7 @@ public:
       for(int x = lo[0]; x <= hi[0]; ++x)
         for(int y = lo[1]; y <= hi[1]; ++y)
           for(int z = lo[2]; z <= hi[2]; ++z)
-            if(small || CGAL::do_intersect(triangles[t], cell_box(x, y, z)))
+            if(small || CGAL::do_intersect(triangles[t], cell_box(x, y, z, 1e-6 * m_cell)))
               entries.emplace_back(key(x, y, z), static_cast<std::uint32_t>(t));
     }
     std::sort(entries.begin(), entries.end());
@@ -105,10 +104,9 @@ public:
     // a slightly larger box, so that the rounding of p -+ r loses no cell
     const double r = std::sqrt(d0) * (1. + 1e-9) +
                      1e-12 * (std::max)({std::abs(p.x()), std::abs(p.y()), std::abs(p.z()), m_cell});
-    const std::array<int, 3> lo = cell_of(p.x() - r, p.y() - r, p.z() - r);
-    const std::array<int, 3> hi = cell_of(p.x() + r, p.y() + r, p.z() + r);
-    const double cells = double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1);
-    if(cells > double(max_cells)) return false;
+    const Cell_range range = cell_range(CGAL::Bbox_3(p.x() - r, p.y() - r, p.z() - r, p.x() + r, p.y() + r, p.z() + r));
+    if(range.count() > double(max_cells)) return false;
+    const std::array<int, 3>&lo = range.lo, &hi = range.hi;
     K::Point_3 best_point = c0;
     std::size_t best = start;
     double best_d = d0;
@@ -128,7 +126,7 @@ public:
     const std::array<int, 3> pc = cell_of(p.x(), p.y(), p.z());
     const int shells = (std::max)({pc[0] - lo[0], hi[0] - pc[0], pc[1] - lo[1], hi[1] - pc[1], pc[2] - lo[2], hi[2] - pc[2]});
     auto visit = [&](int x, int y, int z) {
-      if(cell_squared_distance(p, x, y, z) > best_d) return;
+      if(box_squared_distance(p, cell_box(x, y, z, 0.)) > best_d) return;
       const auto it = m_cells.find(key(x, y, z));
       if(it == m_cells.end()) return;
       for(std::uint32_t i = it->second.first; i < it->second.second; ++i) consider(m_entries[i]);
@@ -156,10 +154,9 @@ public:
   bool triangles_meeting(const CGAL::Bbox_3& box, std::vector<std::size_t>& out, std::size_t max_cells = 64) const
   {
     out.clear();
-    const std::array<int, 3> lo = cell_of(box.xmin(), box.ymin(), box.zmin());
-    const std::array<int, 3> hi = cell_of(box.xmax(), box.ymax(), box.zmax());
-    const double cells = double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1);
-    if(cells > double(max_cells)) return false;
+    const Cell_range range = cell_range(box);
+    if(range.count() > double(max_cells)) return false;
+    const std::array<int, 3>&lo = range.lo, &hi = range.hi;
     for(int x = lo[0]; x <= hi[0]; ++x)
       for(int y = lo[1]; y <= hi[1]; ++y)
         for(int z = lo[2]; z <= hi[2]; ++z) {
@@ -199,25 +196,22 @@ private:
     }
     return d;
   }
-  /// cell (x, y, z), enlarged by a millionth of its side
-  CGAL::Bbox_3 cell_box(int x, int y, int z) const
+  /// cell (x, y, z), enlarged by `margin` on every side
+  CGAL::Bbox_3 cell_box(int x, int y, int z, double margin) const
   {
-    const double e = 1e-6 * m_cell;
-    return CGAL::Bbox_3(m_lo[0] + x * m_cell - e, m_lo[1] + y * m_cell - e, m_lo[2] + z * m_cell - e,
-                        m_lo[0] + (x + 1) * m_cell + e, m_lo[1] + (y + 1) * m_cell + e, m_lo[2] + (z + 1) * m_cell + e);
+    return CGAL::Bbox_3(m_lo[0] + x * m_cell - margin, m_lo[1] + y * m_cell - margin, m_lo[2] + z * m_cell - margin,
+                        m_lo[0] + x * m_cell + m_cell + margin, m_lo[1] + y * m_cell + m_cell + margin,
+                        m_lo[2] + z * m_cell + m_cell + margin);
   }
-  /// the squared distance from p to cell (x, y, z)
-  double cell_squared_distance(const K::Point_3& p, int x, int y, int z) const
+  /// the cells from the one of a box's lower corner to the one of its upper corner
+  struct Cell_range
   {
-    const int c[3] = {x, y, z};
-    const double q[3] = {p.x(), p.y(), p.z()};
-    double d = 0.;
-    for(int a = 0; a < 3; ++a) {
-      const double lo = m_lo[a] + c[a] * m_cell, hi = lo + m_cell;
-      const double g = (std::max)({lo - q[a], q[a] - hi, 0.});
-      d += g * g;
-    }
-    return d;
+    std::array<int, 3> lo, hi;
+    double count() const { return double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1); }
+  };
+  Cell_range cell_range(const CGAL::Bbox_3& b) const
+  {
+    return Cell_range{cell_of(b.xmin(), b.ymin(), b.zmin()), cell_of(b.xmax(), b.ymax(), b.zmax())};
   }
   std::array<int, 3> cell_of(double x, double y, double z) const
   {
